@@ -1,0 +1,82 @@
+cmake_minimum_required(VERSION 3.16)
+project(fleet_mapping C CXX)
+
+# Release by default: a -O0 build measured 2x slower and the simulator must keep up with real time.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+add_compile_options(-Wall -Wextra)
+
+find_package(catkin REQUIRED COMPONENTS
+  roscpp rosgraph_msgs std_msgs geometry_msgs sensor_msgs nav_msgs visualization_msgs
+  tf2 tf2_ros tf2_geometry_msgs tf2_eigen rosbag)
+find_package(Eigen3 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(urdfdom REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES fleet_mapping_common fleet_mapping_robot fleet_mapping_sim fleet_mapping_ros
+  CATKIN_DEPENDS roscpp std_msgs geometry_msgs sensor_msgs nav_msgs tf2_ros)
+
+# ---- ROS-free core libraries (one per subsystem) ----
+add_library(fleet_mapping_common
+  src/common/depth_colormap.cpp
+  src/common/depth_image.cpp
+  src/common/param_source.cpp)
+target_include_directories(fleet_mapping_common PUBLIC include ${EIGEN3_INCLUDE_DIR} ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(fleet_mapping_common PUBLIC ${OpenCV_LIBS} yaml-cpp)
+
+add_library(fleet_mapping_robot
+  src/robot/robot_model.cpp)
+target_include_directories(fleet_mapping_robot PUBLIC include ${EIGEN3_INCLUDE_DIR} ${urdfdom_INCLUDE_DIRS})
+target_link_libraries(fleet_mapping_robot PUBLIC ${urdfdom_LIBRARIES})
+
+add_library(fleet_mapping_sim
+  src/sim/prism.cpp
+  src/sim/grid_walls.cpp
+  src/sim/world.cpp
+  src/sim/world_loader.cpp
+  src/sim/ray_caster.cpp
+  src/sim/depth_camera.cpp
+  src/sim/tracked_base.cpp
+  src/sim/wheel_odometry.cpp
+  src/sim/collision.cpp
+  src/sim/route.cpp
+  src/sim/world_raster.cpp
+  src/sim/simulation.cpp
+  src/sim/sim_params.cpp
+  src/sim/trajectory_log.cpp)
+target_link_libraries(fleet_mapping_sim PUBLIC fleet_mapping_common fleet_mapping_robot)
+
+# ---- ROS layer: conversions, params, node classes ----
+add_library(fleet_mapping_ros
+  src/ros/conversions.cpp
+  src/ros/params.cpp
+  src/ros/sim_node.cpp)
+target_include_directories(fleet_mapping_ros PUBLIC ${catkin_INCLUDE_DIRS})
+target_link_libraries(fleet_mapping_ros PUBLIC fleet_mapping_sim ${catkin_LIBRARIES})
+add_dependencies(fleet_mapping_ros ${catkin_EXPORTED_TARGETS})
+
+# ---- nodes ----
+foreach(node sim_node depth_view_node scripted_drive_node)
+  add_executable(${node} src/nodes/${node}.cpp)
+  target_link_libraries(${node} fleet_mapping_ros)
+endforeach()
+
+# ---- benchmarks (run with no arguments) ----
+add_executable(bench_sim_camera src/bench/bench_sim_camera.cpp)
+target_link_libraries(bench_sim_camera fleet_mapping_sim)
+target_compile_definitions(bench_sim_camera PRIVATE FM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# ---- tests ----
+if(CATKIN_ENABLE_TESTING)
+  find_package(GTest REQUIRED)
+  find_package(rostest REQUIRED)
+  add_compile_definitions(FM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  include(test/tests.cmake)
+endif()

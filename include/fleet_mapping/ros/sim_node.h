@@ -1,0 +1,47 @@
+#pragma once
+// ROS face of the simulator: one node for the whole world, publishing /clock and, per robot namespace,
+// the depth cloud, odometry, odom -> base_link TF and ground truth; listening to track speed commands.
+#include <ros/ros.h>
+#include <std_msgs/Float32.h>
+#include <geometry_msgs/Twist.h>
+#include <tf2_ros/transform_broadcaster.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "fleet_mapping/sim/simulation.h"
+
+namespace fleet_mapping {
+
+class SimNode {
+ public:
+  SimNode(ros::NodeHandle nh, ros::NodeHandle pnh);  // throws on a bad world file or settings
+  void run();                                        // steps and publishes until shutdown
+
+ private:
+  struct RobotIo {
+    std::string prefix;  // TF prefix, "robot1/"
+    ros::Publisher cloud, depth, info, odom, truth;
+    std::vector<ros::Subscriber> subs;
+    double left = 0.0, right = 0.0;
+  };
+
+  void addRobot(const std::string& name);
+  void publishOdometry(size_t i, const ros::Time& stamp);
+  void publishCamera(size_t i, const ros::Time& stamp);
+  void onTrack(size_t i, bool left, const std_msgs::Float32::ConstPtr& msg);
+  void onTwist(size_t i, const geometry_msgs::Twist::ConstPtr& msg);
+  ros::Time stamp() const;
+
+  ros::NodeHandle nh_, pnh_;
+  std::unique_ptr<sim::Simulation> sim_;
+  std::vector<RobotIo> io_;
+  ros::Publisher clock_;
+  tf2_ros::TransformBroadcaster tf_;
+  double real_time_factor_ = 1.0, odom_rate_hz_ = 50.0, clock_start_ = 1.0;
+  bool publish_depth_image_ = false;
+  std::string world_frame_ = "world";
+};
+
+}  // namespace fleet_mapping

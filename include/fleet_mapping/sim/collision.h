@@ -1,0 +1,18 @@
+#pragma once
+// Does a robot footprint at a pose touch anything it cannot pass under? (2D, world frame, metres)
+#include <Eigen/Core>
+#include <vector>
+
+#include "fleet_mapping/common/pose2d.h"
+#include "fleet_mapping/sim/world.h"
+
+namespace fleet_mapping {
+namespace sim {
+
+// Samples the footprint outline every spacing metres; prisms entirely above robot_height are passable.
+bool footprintCollides(const World& world, const std::vector<Prism>& extra,
+                       const std::vector<Eigen::Vector2d>& footprint, const Pose2D& pose, double robot_height,
+                       double spacing = 0.02);
+
+}  // namespace sim
+}  // namespace fleet_mapping

@@ -1,0 +1,27 @@
+<!-- The foundation demo: robot1 drives a scripted route through the office world; the run is written
+     to results_dir. With rviz:=true it opens config/demo.rviz and keeps running after the route. -->
+<launch>
+  <arg name="rviz" default="false"/>
+  <arg name="results_dir" default="$(find fleet_mapping)/results"/>
+  <arg name="world" default="$(find fleet_mapping)/config/worlds/office.yaml"/>
+  <arg name="real_time_factor" default="1.0"/>
+  <include file="$(find fleet_mapping)/launch/sim.launch">
+    <arg name="world" value="$(arg world)"/>
+    <arg name="robots" value="[robot1]"/>
+    <arg name="real_time_factor" value="$(arg real_time_factor)"/>
+  </include>
+  <include file="$(find fleet_mapping)/launch/robot.launch">
+    <arg name="ns" value="robot1"/>
+  </include>
+  <include file="$(find fleet_mapping)/launch/depth_view.launch">
+    <arg name="ns" value="robot1"/>
+    <arg name="save_path" value="$(arg results_dir)/camera_depth.png"/>
+  </include>
+  <node pkg="fleet_mapping" type="scripted_drive_node" name="scripted_drive" ns="robot1" output="screen"
+        required="$(eval not rviz)">
+    <rosparam command="load" file="$(find fleet_mapping)/config/demo_route.yaml"/>
+    <param name="results_dir" value="$(arg results_dir)"/>
+    <param name="world" value="$(arg world)"/>
+  </node>
+  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find fleet_mapping)/config/demo.rviz"/>
+</launch>

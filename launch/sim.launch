@@ -1,0 +1,17 @@
+<!-- The simulator for a whole world: publishes /clock (use_sim_time), and per robot namespace the depth
+     cloud, odometry, odom -> base_link TF and ground truth. Include robot.launch once per robot. -->
+<launch>
+  <arg name="world" default="$(find fleet_mapping)/config/worlds/office.yaml"/>
+  <arg name="robots" default="[robot1]"/>
+  <arg name="config" default="$(find fleet_mapping)/config/sim.yaml"/>
+  <arg name="real_time_factor" default="1.0"/>
+  <arg name="seed" default="1"/>
+  <param name="/use_sim_time" value="true"/>
+  <node pkg="fleet_mapping" type="sim_node" name="sim" output="screen" required="true">
+    <rosparam command="load" file="$(arg config)"/>
+    <param name="world" value="$(arg world)"/>
+    <rosparam param="robots" subst_value="true">$(arg robots)</rosparam>
+    <param name="real_time_factor" value="$(arg real_time_factor)"/>
+    <param name="seed" value="$(arg seed)"/>
+  </node>
+</launch>

@@ -1,0 +1,36 @@
+<?xml version="1.0"?>
+<package format="2">
+  <name>fleet_mapping</name>
+  <version>0.1.0</version>
+  <description>
+    Mapping, recognition, planning and map merging for a small fleet of tracked RGB-D robots,
+    with a deterministic simulator that stands in for the robots.
+  </description>
+  <maintainer email="fleet-mapping@example.org">fleet_mapping developers</maintainer>
+  <license>BSD-3-Clause</license>
+
+  <buildtool_depend>catkin</buildtool_depend>
+
+  <depend>roscpp</depend>
+  <depend>rosgraph_msgs</depend>
+  <depend>std_msgs</depend>
+  <depend>geometry_msgs</depend>
+  <depend>sensor_msgs</depend>
+  <depend>nav_msgs</depend>
+  <depend>visualization_msgs</depend>
+  <depend>tf2</depend>
+  <depend>tf2_ros</depend>
+  <depend>tf2_geometry_msgs</depend>
+  <depend>tf2_eigen</depend>
+  <depend>rosbag</depend>
+  <depend>urdfdom</depend>
+  <depend>yaml-cpp</depend>
+  <depend>eigen</depend>
+  <depend>libopencv-dev</depend>
+
+  <exec_depend>robot_state_publisher</exec_depend>
+  <exec_depend>rviz</exec_depend>
+
+  <test_depend>rostest</test_depend>
+  <test_depend>gtest</test_depend>
+</package>

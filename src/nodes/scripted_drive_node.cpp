@@ -1,0 +1,92 @@
+// Drives a robot along a scripted route of track speeds, logs ground truth against odometry, writes the
+// run (trajectory.csv, drive_summary.txt, topdown.png) to ~results_dir, then exits.
+#include <geometry_msgs/PoseStamped.h>
+#include <nav_msgs/Odometry.h>
+#include <ros/ros.h>
+#include <std_msgs/Float32.h>
+
+#include <fstream>
+
+#include "fleet_mapping/common/depth_colormap.h"
+#include "fleet_mapping/robot/robot_model.h"
+#include "fleet_mapping/ros/conversions.h"
+#include "fleet_mapping/ros/params.h"
+#include "fleet_mapping/sim/sim_params.h"
+#include "fleet_mapping/sim/trajectory_log.h"
+#include "fleet_mapping/sim/world_loader.h"
+#include "fleet_mapping/sim/world_raster.h"
+
+namespace fm = fleet_mapping;
+
+namespace {
+
+// Ground truth for the picture: everything the robot's body could touch, floor to its height (URDF).
+void writeResults(const std::string& dir, const std::string& world_path, double robot_height,
+                  const fm::sim::TrajectoryLog& log) {
+  log.writeCsv(dir + "/trajectory.csv");
+  std::ofstream(dir + "/drive_summary.txt") << log.summary();
+  if (world_path.empty()) return;
+  const auto raster = fm::sim::rasterizeWorld(fm::sim::loadWorldFile(world_path), 0.02, 0.02, robot_height);
+  cv::Mat picture = fm::sim::drawRaster(raster);
+  fm::sim::drawTrajectory(picture, raster, log.truth(), cv::Scalar(0, 160, 0));        // truth: green
+  fm::sim::drawTrajectory(picture, raster, log.odomInWorld(), cv::Scalar(0, 0, 220));  // odometry: red
+  fm::writeImageAtomically(dir + "/topdown.png", picture);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "scripted_drive");
+  ros::NodeHandle nh, pnh("~");
+  fm::sim::Route route;
+  try {
+    route = fm::sim::readRoute(fm::ros_conv::RosParamSource(pnh));
+  } catch (const std::exception& e) {
+    ROS_FATAL("scripted_drive: %s", e.what());
+    return 1;
+  }
+  const double start_delay = pnh.param("start_delay", 1.0), rate = pnh.param("rate_hz", 20.0);
+  const std::string results_dir = pnh.param<std::string>("results_dir", ""), world = pnh.param<std::string>("world", "");
+  ros::Publisher left = nh.advertise<std_msgs::Float32>("robot/motor/left/speed", 5);
+  ros::Publisher right = nh.advertise<std_msgs::Float32>("robot/motor/right/speed", 5);
+  fm::sim::TrajectoryLog log;
+  nav_msgs::Odometry::ConstPtr odom;
+  auto onOdom = [&](const nav_msgs::Odometry::ConstPtr& m) { odom = m; };
+  auto onTruth = [&](const geometry_msgs::PoseStamped::ConstPtr& m) {
+    if (odom) log.add({m->header.stamp.toSec(), fm::ros_conv::toPose2D(m->pose), fm::ros_conv::toPose2D(odom->pose.pose)});
+  };
+  ros::Subscriber s1 = nh.subscribe<nav_msgs::Odometry>("odom", 20, onOdom);
+  ros::Subscriber s2 = nh.subscribe<geometry_msgs::PoseStamped>("ground_truth/pose", 20, onTruth);
+  while (ros::ok() && (ros::Time::now().isZero() || log.empty())) {  // wait for the clock and the robot
+    ros::spinOnce();
+    ros::WallDuration(0.01).sleep();
+  }
+  const ros::Time start = ros::Time::now() + ros::Duration(start_delay);
+  ROS_INFO("scripted_drive: %zu segments, %.1f s", route.segments().size(), route.duration());
+  for (ros::Rate r(rate); ros::ok(); r.sleep()) {
+    ros::spinOnce();
+    std_msgs::Float32 l, rr;
+    double lv, rv;
+    const bool going = route.commandAt((ros::Time::now() - start).toSec(), lv, rv);
+    l.data = static_cast<float>(lv);
+    rr.data = static_cast<float>(rv);
+    left.publish(l);
+    right.publish(rr);
+    if (!going) break;
+  }
+  ros::Duration(0.5).sleep();  // let the robot come to rest, and the last poses arrive
+  ros::spinOnce();
+  ROS_INFO_STREAM("scripted_drive: done\n" << log.summary());
+  if (results_dir.empty()) return 0;
+  std::string urdf;
+  fm::robot::RobotModelOptions opts;
+  opts.prefix = fm::ros_conv::tfPrefixForNamespace(nh.getNamespace());
+  try {
+    const double height = nh.getParam("robot_description", urdf) ? fm::robot::parseRobotModel(urdf, opts).height : 0.5;
+    writeResults(results_dir, world, height, log);
+  } catch (const std::exception& e) {
+    ROS_ERROR("scripted_drive: cannot write results: %s", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,115 @@
+#include "fleet_mapping/ros/conversions.h"
+
+#include <sensor_msgs/point_cloud2_iterator.h>
+
+#include <cmath>
+#include <cstring>
+
+namespace fleet_mapping {
+namespace ros_conv {
+
+sensor_msgs::PointCloud2 toPointCloud2(const DepthImage& image, const sim::PinholeIntrinsics& k,
+                                       const std::string& frame, const ros::Time& stamp) {
+  sensor_msgs::PointCloud2 msg;
+  msg.header.frame_id = frame;
+  msg.header.stamp = stamp;
+  sensor_msgs::PointCloud2Modifier mod(msg);
+  mod.setPointCloud2FieldsByString(1, "xyz");
+  mod.resize(static_cast<size_t>(image.width) * image.height);
+  msg.width = image.width;
+  msg.height = image.height;
+  msg.row_step = msg.width * msg.point_step;
+  msg.is_dense = false;
+  sensor_msgs::PointCloud2Iterator<float> x(msg, "x"), y(msg, "y"), z(msg, "z");
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  for (int v = 0; v < image.height; ++v) {
+    for (int u = 0; u < image.width; ++u, ++x, ++y, ++z) {
+      const float d = image.at(u, v);
+      const bool ok = std::isfinite(d);
+      *x = ok ? static_cast<float>((u - k.cx) / k.fx * d) : nan;
+      *y = ok ? static_cast<float>((v - k.cy) / k.fy * d) : nan;
+      *z = ok ? d : nan;
+    }
+  }
+  return msg;
+}
+
+bool depthFromPointCloud2(const sensor_msgs::PointCloud2& cloud, DepthImage& out, std::string& why) {
+  if (cloud.height <= 1) return why = "cloud is not organised (height " + std::to_string(cloud.height) + ")", false;
+  const sensor_msgs::PointField* zf = nullptr;
+  for (const auto& f : cloud.fields)
+    if (f.name == "z") zf = &f;
+  if (!zf || zf->datatype != sensor_msgs::PointField::FLOAT32) return why = "cloud has no float32 z field", false;
+  const size_t need = static_cast<size_t>(cloud.row_step) * cloud.height;
+  if (cloud.data.size() < need || cloud.row_step < cloud.width * cloud.point_step ||
+      zf->offset + 4 > cloud.point_step)
+    return why = "cloud data is shorter than width * height * point_step", false;
+  out = DepthImage(cloud.width, cloud.height);
+  for (uint32_t v = 0; v < cloud.height; ++v) {
+    for (uint32_t u = 0; u < cloud.width; ++u) {
+      float z;
+      std::memcpy(&z, &cloud.data[v * cloud.row_step + u * cloud.point_step + zf->offset], 4);
+      out.at(u, v) = z;
+    }
+  }
+  return true;
+}
+
+sensor_msgs::Image toDepthImageMsg(const DepthImage& image, const std::string& frame, const ros::Time& stamp) {
+  sensor_msgs::Image msg;
+  msg.header.frame_id = frame;
+  msg.header.stamp = stamp;
+  msg.width = image.width;
+  msg.height = image.height;
+  msg.encoding = "32FC1";
+  msg.step = image.width * 4;
+  msg.data.resize(image.depth.size() * 4);
+  std::memcpy(msg.data.data(), image.depth.data(), msg.data.size());
+  return msg;
+}
+
+sensor_msgs::CameraInfo toCameraInfo(const sim::PinholeIntrinsics& k, const std::string& frame,
+                                     const ros::Time& stamp) {
+  sensor_msgs::CameraInfo info;
+  info.header.frame_id = frame;
+  info.header.stamp = stamp;
+  info.width = k.width;
+  info.height = k.height;
+  info.distortion_model = "plumb_bob";
+  info.D.assign(5, 0.0);
+  info.K = {k.fx, 0, k.cx, 0, k.fy, k.cy, 0, 0, 1};
+  info.R = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+  info.P = {k.fx, 0, k.cx, 0, 0, k.fy, k.cy, 0, 0, 0, 1, 0};
+  return info;
+}
+
+geometry_msgs::Pose toPose(const Pose2D& p) {
+  geometry_msgs::Pose out;
+  out.position.x = p.x;
+  out.position.y = p.y;
+  out.orientation.z = std::sin(0.5 * p.yaw);
+  out.orientation.w = std::cos(0.5 * p.yaw);
+  return out;
+}
+
+Pose2D toPose2D(const geometry_msgs::Pose& p) {
+  const auto& q = p.orientation;
+  const double yaw = std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
+  return {p.position.x, p.position.y, yaw};
+}
+
+geometry_msgs::TransformStamped toTransform(const Pose2D& p, const std::string& parent, const std::string& child,
+                                            const ros::Time& stamp) {
+  geometry_msgs::TransformStamped t;
+  t.header.frame_id = parent;
+  t.header.stamp = stamp;
+  t.child_frame_id = child;
+  const geometry_msgs::Pose pose = toPose(p);
+  t.transform.translation.x = pose.position.x;
+  t.transform.translation.y = pose.position.y;
+  t.transform.rotation = pose.orientation;
+  return t;
+}
+
+}  // namespace ros_conv
+}  // namespace fleet_mapping

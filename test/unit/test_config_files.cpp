@@ -1,0 +1,59 @@
+// Every shipped config file loads and validates, without a roscore: the same readers the nodes use.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "fleet_mapping/common/param_source.h"
+#include "fleet_mapping/common/settings_error.h"
+#include "fleet_mapping/sim/sim_params.h"
+#include "fleet_mapping/sim/world_loader.h"
+#include "helpers/sim_helpers.h"
+
+namespace fs = fleet_mapping::sim;
+using fleet_mapping::YamlParamSource;
+
+TEST(ConfigFiles, EveryNodeConfigHasAReaderAndValidates) {
+  const std::map<std::string, std::function<void(const YamlParamSource&)>> readers = {
+      {"sim.yaml", [](const YamlParamSource& p) { fs::readSimSettings(p); }},
+      {"sim_bag.yaml", [](const YamlParamSource& p) { fs::readSimSettings(p); }},
+      {"demo_route.yaml", [](const YamlParamSource& p) { EXPECT_GT(fs::readRoute(p).duration(), 0.0); }},
+  };
+  size_t checked = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(fm_test::sourcePath("config"))) {
+    if (entry.path().extension() != ".yaml") continue;
+    const std::string name = entry.path().filename().string();
+    ASSERT_TRUE(readers.count(name)) << "config/" << name << " has no reader in this test";
+    EXPECT_NO_THROW(readers.at(name)(YamlParamSource::fromFile(entry.path().string()))) << name;
+    ++checked;
+  }
+  EXPECT_GE(checked, 1u);
+}
+
+TEST(ConfigFiles, EveryWorldLoads) {
+  size_t checked = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(fm_test::sourcePath("config/worlds"))) {
+    EXPECT_NO_THROW(fs::loadWorldFile(entry.path().string())) << entry.path();
+    ++checked;
+  }
+  EXPECT_GE(checked, 1u);
+}
+
+TEST(ConfigFiles, BadValuesAreRefusedWithTheirName) {
+  try {
+    fs::readSimSettings(YamlParamSource::fromText("camera: {width: 0}\n"));
+    FAIL() << "expected an error";
+  } catch (const fleet_mapping::SettingsError& e) {
+    EXPECT_NE(std::string(e.what()).find("width"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(fs::readSimSettings(YamlParamSource::fromText("base: {turn_slip: 0.5}\n")), fleet_mapping::SettingsError);
+  EXPECT_THROW(fs::readSimSettings(YamlParamSource::fromText("camera: {hfov_deg: wide}\n")),
+               fleet_mapping::SettingsError);
+}
+
+TEST(ConfigFiles, ValuesInTheFileReachTheSettings) {
+  const fs::SimSettings s = fs::readSimSettings(YamlParamSource::fromText("seed: 9\ncamera: {width: 160, height: 120}\n"));
+  EXPECT_EQ(s.seed, 9u);
+  EXPECT_EQ(s.camera.width, 160);
+  EXPECT_EQ(s.camera.height, 120);
+  EXPECT_DOUBLE_EQ(s.camera.hfov_deg, 57.0);  // default kept
+}

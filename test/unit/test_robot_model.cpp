@@ -1,0 +1,52 @@
+#include <gtest/gtest.h>
+
+#include <regex>
+
+#include "fleet_mapping/robot/robot_model.h"
+#include "helpers/sim_helpers.h"
+
+namespace fr = fleet_mapping::robot;
+
+namespace {
+std::string urdf() { return fm_test::readFile(fm_test::sourcePath("urdf/tracked_robot.urdf")); }
+}  // namespace
+
+TEST(RobotModel, CameraSitsWhereTheThesisPutIt) {
+  const fr::RobotModel m = fr::parseRobotModel(urdf());
+  EXPECT_NEAR((m.base_T_camera.translation() - Eigen::Vector3d(0.4, 0.0, 0.2)).norm(), 0.0, 1e-12);
+  // REP 103 optical frame: z forward (base x), x right (base -y), y down (base -z)
+  EXPECT_NEAR((m.base_T_camera.linear().col(2) - Eigen::Vector3d(1, 0, 0)).norm(), 0.0, 1e-9);
+  EXPECT_NEAR((m.base_T_camera.linear().col(0) - Eigen::Vector3d(0, -1, 0)).norm(), 0.0, 1e-9);
+  EXPECT_NEAR((m.base_T_camera.linear().col(1) - Eigen::Vector3d(0, 0, -1)).norm(), 0.0, 1e-9);
+}
+
+TEST(RobotModel, FootprintHeightAndTrackWidth) {
+  const fr::RobotModel m = fr::parseRobotModel(urdf());
+  ASSERT_EQ(m.footprint.size(), 4u);
+  EXPECT_NEAR(m.footprint[0].x(), -0.31, 1e-9);  // rear of the tracks
+  EXPECT_NEAR(m.footprint[2].x(), 0.425, 1e-9);  // front of the camera
+  EXPECT_NEAR(m.footprint[2].y(), 0.25, 1e-9);   // outer edge of a track
+  EXPECT_NEAR(m.height, 0.34, 1e-9);             // top of the laptop deck
+  EXPECT_NEAR(m.track_width, 0.40, 1e-9);
+}
+
+TEST(RobotModel, PrefixedLinksAsScriptsPrefixUrdfWritesThem) {
+  const std::string prefixed =
+      std::regex_replace(urdf(), std::regex("(<link name=\"|<parent link=\"|<child link=\")"), "$1robot2/");
+  fr::RobotModelOptions o;
+  o.prefix = "robot2/";
+  EXPECT_NEAR(fr::parseRobotModel(prefixed, o).height, 0.34, 1e-9);
+  EXPECT_THROW(fr::parseRobotModel(prefixed), fr::RobotModelError);  // no unprefixed base_link
+}
+
+TEST(RobotModel, BadDescriptionsGiveClearErrors) {
+  EXPECT_THROW(fr::parseRobotModel("<robot>not urdf"), fr::RobotModelError);
+  fr::RobotModelOptions o;
+  o.camera_frame = "kinect_link";
+  try {
+    fr::parseRobotModel(urdf(), o);
+    FAIL() << "expected an error";
+  } catch (const fr::RobotModelError& e) {
+    EXPECT_NE(std::string(e.what()).find("kinect_link"), std::string::npos);
+  }
+}

@@ -1,0 +1,99 @@
+#include <gtest/gtest.h>
+
+#include "fleet_mapping/sim/world_loader.h"
+#include "helpers/sim_helpers.h"
+
+namespace fs = fleet_mapping::sim;
+
+namespace {
+// The message a malformed world produces (empty when it parses).
+std::string errorOf(const std::string& yaml) {
+  try {
+    fs::parseWorld(yaml, "w.yaml", ".");
+  } catch (const fs::WorldError& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST(WorldLoader, ShippedOfficeWorldHasEverything) {
+  const fs::World w = fs::loadWorldFile(fm_test::sourcePath("config/worlds/office.yaml"));
+  EXPECT_EQ(w.name, "office");
+  EXPECT_EQ(w.robots.size(), 2u);
+  EXPECT_EQ(w.objects.size(), 3u);
+  size_t legs = 0, walls = 0;
+  for (const auto& p : w.prisms) {
+    legs += p.label.find("/leg") != std::string::npos;
+    walls += p.label == "wall";
+  }
+  EXPECT_EQ(legs, 8u);  // two tables
+  EXPECT_EQ(walls, 7u);
+}
+
+TEST(WorldLoader, TableIsATopOnFourLegs) {
+  const fs::World w = fm_test::worldFromYaml("tables: [{name: t, center: [1, 2], size: [1.2, 0.8], height: 0.7}]\n");
+  ASSERT_EQ(w.prisms.size(), 5u);
+  EXPECT_NEAR(w.prisms[0].zmin, 0.66, 1e-12);
+  EXPECT_NEAR(w.prisms[1].zmax, 0.66, 1e-12);
+  EXPECT_NEAR(std::abs(w.prisms[1].center.x() - 1.0), 0.575, 1e-12);
+}
+
+TEST(WorldLoader, MissingFieldIsNamedWithItsLine) {
+  const std::string e = errorOf("name: x\nwalls:\n  - {from: [0, 0], to: [1, 0]}\n  - {from: [0, 0]}\n");
+  EXPECT_NE(e.find("w.yaml:4:"), std::string::npos) << e;
+  EXPECT_NE(e.find("walls[1].to"), std::string::npos) << e;
+  EXPECT_NE(e.find("missing"), std::string::npos) << e;
+}
+
+TEST(WorldLoader, WrongTypesAreNamed) {
+  EXPECT_NE(errorOf("walls: [{from: [0, a], to: [1, 0]}]").find("walls[0].from[1]: expected a finite number"),
+            std::string::npos);
+  EXPECT_NE(errorOf("walls: [{from: [0, 0, 0], to: [1, 0]}]").find("expected a list of 2 numbers"),
+            std::string::npos);
+  EXPECT_NE(errorOf("walls: {from: 1}").find("walls: expected a list"), std::string::npos);
+  EXPECT_NE(errorOf("cylinders: [{center: [0, 0], radius: -1, height: 1}]").find("cylinders[0].radius: must be > 0"),
+            std::string::npos);
+}
+
+TEST(WorldLoader, TyposAndUnknownShapesAreRefused) {
+  const std::string typo = errorOf("name: x\nboxes:\n  - {center: [0, 0], size: [1, 1, 1], yaww: 3}\n");
+  EXPECT_NE(typo.find("w.yaml:3: boxes[0].yaww: unknown field"), std::string::npos) << typo;
+  EXPECT_NE(errorOf("objects: [{name: a, shape: sphere, center: [0, 0]}]").find("unknown shape 'sphere'"),
+            std::string::npos);
+  EXPECT_NE(errorOf("wals: []").find("wals: unknown field"), std::string::npos);
+}
+
+TEST(WorldLoader, RobotsNeedUniqueValidNames) {
+  EXPECT_NE(errorOf("robots: [{name: r1, pose: [0, 0, 0]}, {name: r1, pose: [1, 0, 0]}]").find("duplicate robot"),
+            std::string::npos);
+  EXPECT_NE(errorOf("robots: [{name: 1robot, pose: [0, 0, 0]}]").find("not a valid ROS name"), std::string::npos);
+}
+
+TEST(WorldLoader, InvalidYamlReportsItsLine) {
+  const std::string e = errorOf("name: x\nwalls: [\n  {from: [0, 0], to: [1, 0]\n");
+  EXPECT_NE(e.find("not valid YAML"), std::string::npos) << e;
+  EXPECT_NE(errorOf("name: x\nmap_image: {image: nothing_here.pgm}\n").find("cannot read image"), std::string::npos);
+  EXPECT_THROW(fs::loadWorldFile("/nonexistent/world.yaml"), fs::WorldError);
+}
+
+TEST(WorldLoader, InfrastructureCamerasAreRead) {
+  const fs::World w = fm_test::worldFromYaml("cameras: [{name: cam1, position: [1, 2, 3], rpy: [0, 0.5, 0]}]\n");
+  ASSERT_EQ(w.cameras.size(), 1u);
+  EXPECT_DOUBLE_EQ(w.cameras[0].position.z(), 3.0);
+  EXPECT_DOUBLE_EQ(w.cameras[0].rpy.y(), 0.5);
+}
+
+TEST(WorldLoader, MapImageWallsFromRealWillowMap) {
+  const std::string map = fm_test::sourcePath("../shared/data/maps/willow/navigation_stage_willow-full-0.05.pgm");
+  if (fm_test::readFile(map).empty()) GTEST_SKIP() << "../shared/data not present: " << map;
+  const fs::World w =
+      fm_test::worldFromYaml("map_image: {image: " + map + ", resolution: 0.05, origin: [0, 0], height: 2.0}\n");
+  EXPECT_EQ(w.grid_walls.width(), 1165);
+  EXPECT_EQ(w.grid_walls.height(), 945);
+  size_t occupied = 0;
+  for (int y = 0; y < w.grid_walls.height(); ++y)
+    for (int x = 0; x < w.grid_walls.width(); ++x) occupied += w.grid_walls.occupiedCell(x, y);
+  EXPECT_GT(occupied, 10000u);  // a building's walls, not an empty or all-black image
+  EXPECT_LT(occupied, 1165u * 945u / 4);
+}
