@@ -6,6 +6,7 @@
   <arg name="config" default="$(find fleet_mapping)/config/sim.yaml"/>
   <arg name="real_time_factor" default="1.0"/>
   <arg name="seed" default="1"/>
+  <arg name="publish_world_tf" default="false"/>
   <param name="/use_sim_time" value="true"/>
   <node pkg="fleet_mapping" type="sim_node" name="sim" output="screen" required="true">
     <rosparam command="load" file="$(arg config)"/>
@@ -13,5 +14,6 @@
     <rosparam param="robots" subst_value="true">$(arg robots)</rosparam>
     <param name="real_time_factor" value="$(arg real_time_factor)"/>
     <param name="seed" value="$(arg seed)"/>
+    <param name="publish_world_tf" value="$(arg publish_world_tf)"/>
   </node>
 </launch>

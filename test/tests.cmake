@@ -12,3 +12,16 @@ fm_unit_test(test_world_loader)
 fm_unit_test(test_robot_model)
 fm_unit_test(test_config_files)
 fm_unit_test(test_simulation)
+
+# rostests: few, short, each launching the real launch files.
+function(fm_rostest name)
+  add_rostest_gtest(${name}_test test/rostest/${name}.test test/rostest/${name}_test.cpp)
+  target_link_libraries(${name}_test ${catkin_LIBRARIES} GTest::gtest)
+  target_include_directories(${name}_test PRIVATE ${catkin_INCLUDE_DIRS})
+endfunction()
+
+fm_rostest(sim)
+fm_rostest(bag_replay)
+
+find_package(roslaunch REQUIRED)
+roslaunch_add_file_check(launch)

@@ -14,7 +14,9 @@ sensor_msgs::PointCloud2 toPointCloud2(const DepthImage& image, const sim::Pinho
   msg.header.frame_id = frame;
   msg.header.stamp = stamp;
   sensor_msgs::PointCloud2Modifier mod(msg);
-  mod.setPointCloud2FieldsByString(1, "xyz");
+  // x, y, z float32 with no padding: 12 bytes a point (a 640x480 frame is 3.7 MB, not 4.9 MB)
+  mod.setPointCloud2Fields(3, "x", 1, sensor_msgs::PointField::FLOAT32, "y", 1, sensor_msgs::PointField::FLOAT32,
+                           "z", 1, sensor_msgs::PointField::FLOAT32);
   mod.resize(static_cast<size_t>(image.width) * image.height);
   msg.width = image.width;
   msg.height = image.height;

@@ -27,6 +27,7 @@ SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {
   params.read("clock_start", clock_start_);
   params.read("publish_depth_image", publish_depth_image_);
   params.read("world_frame", world_frame_);
+  params.read("publish_world_tf", publish_world_tf_);
   require(real_time_factor_ >= 0.0, "~real_time_factor", "must be >= 0 (0 = as fast as possible)");
   require(odom_rate_hz_ > 0.0, "~odom_rate_hz", "must be > 0");
   std::vector<std::string> names;
@@ -35,6 +36,7 @@ SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {
   sim_ = std::make_unique<sim::Simulation>(std::move(world), sim::readSimSettings(params));
   clock_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
   for (const auto& n : names) addRobot(n);
+  if (publish_world_tf_) publishWorldTf();
   ROS_INFO("sim: world '%s', %zu robot(s), camera %dx%d at %.1f Hz, real-time factor %.2f",
            sim_->world().name.c_str(), io_.size(), sim_->camera().intrinsics().width,
            sim_->camera().intrinsics().height, sim_->camera().settings().rate_hz, real_time_factor_);
@@ -83,6 +85,14 @@ void SimNode::onTwist(size_t i, const geometry_msgs::Twist::ConstPtr& msg) {
     return;
   }
   sim_->commandTwist(i, msg->linear.x, msg->angular.z);
+}
+
+// Odometry starts at the origin where the robot spawned, so world -> odom is the (fixed) spawn pose.
+void SimNode::publishWorldTf() {
+  std::vector<geometry_msgs::TransformStamped> all;
+  for (size_t i = 0; i < io_.size(); ++i)
+    all.push_back(ros_conv::toTransform(sim_->robot(i).base.pose(), world_frame_, io_[i].prefix + "odom", stamp()));
+  static_tf_.sendTransform(all);
 }
 
 ros::Time SimNode::stamp() const { return ros::Time(clock_start_ + sim_->time()); }

@@ -4,6 +4,7 @@
 #include <ros/ros.h>
 #include <std_msgs/Float32.h>
 #include <geometry_msgs/Twist.h>
+#include <tf2_ros/static_transform_broadcaster.h>
 #include <tf2_ros/transform_broadcaster.h>
 
 #include <memory>
@@ -32,6 +33,7 @@ class SimNode {
   void publishCamera(size_t i, const ros::Time& stamp);
   void onTrack(size_t i, bool left, const std_msgs::Float32::ConstPtr& msg);
   void onTwist(size_t i, const geometry_msgs::Twist::ConstPtr& msg);
+  void publishWorldTf();
   ros::Time stamp() const;
 
   ros::NodeHandle nh_, pnh_;
@@ -39,8 +41,10 @@ class SimNode {
   std::vector<RobotIo> io_;
   ros::Publisher clock_;
   tf2_ros::TransformBroadcaster tf_;
+  tf2_ros::StaticTransformBroadcaster static_tf_;
   double real_time_factor_ = 1.0, odom_rate_hz_ = 50.0, clock_start_ = 1.0;
   bool publish_depth_image_ = false;
+  bool publish_world_tf_ = false;  // world -> <robot>/odom from ground truth (no mapper running)
   std::string world_frame_ = "world";
 };
 
