@@ -13,19 +13,42 @@
 using fm_rostest::collect;
 using fm_rostest::waitFor;
 
-TEST(Sim, CloudArrivesAtTheConfiguredRateInTheOpticalFrame) {
+class SimCloud : public testing::TestWithParam<std::string> {};
+
+TEST_P(SimCloud, ArrivesAtTheConfiguredRateInTheOpticalFrame) {
   ros::NodeHandle nh;
+  const std::string robot = GetParam();
   double rate = 0.0;
   ASSERT_TRUE(nh.getParam("/sim/camera/rate_hz", rate));
-  const auto clouds = collect<sensor_msgs::PointCloud2>(nh, "/robot1/camera/depth/points", 16, 30.0);
+  const auto clouds = collect<sensor_msgs::PointCloud2>(nh, "/" + robot + "/camera/depth/points", 16, 30.0);
   ASSERT_GE(clouds.size(), 16u);
   const double span = (clouds.back()->header.stamp - clouds.front()->header.stamp).toSec();
   EXPECT_NEAR((clouds.size() - 1) / span, rate, 0.05 * rate);  // sim-time stamps: no jitter
   const auto& c = *clouds.back();
-  EXPECT_EQ(c.header.frame_id, "robot1/camera_depth_optical_frame");
+  EXPECT_EQ(c.header.frame_id, robot + "/camera_depth_optical_frame");
   EXPECT_EQ(c.width, 640u);
   EXPECT_EQ(c.height, 480u);
   EXPECT_EQ(c.data.size(), static_cast<size_t>(c.row_step) * c.height);
+}
+
+INSTANTIATE_TEST_SUITE_P(BothRobots, SimCloud, testing::Values("robot1", "robot2"));
+
+TEST(Sim, BothRobotsLiveInOneTfTree) {
+  ros::NodeHandle nh;
+  tf2_ros::Buffer buffer;
+  tf2_ros::TransformListener listener(buffer);
+  const auto p1 = waitFor<geometry_msgs::PoseStamped>(nh, "/robot1/ground_truth/pose", 20.0);
+  const auto p2 = waitFor<geometry_msgs::PoseStamped>(nh, "/robot2/ground_truth/pose", 20.0);
+  ASSERT_TRUE(p1 && p2);
+  std::string err;
+  ASSERT_TRUE(fm_rostest::spinUntil(
+      [&] { return buffer.canTransform("robot1/base_link", "robot2/base_link", ros::Time(0), &err); }, 10.0))
+      << err;
+  // Both robots stand still: robot2 seen from robot1 through world is the ground-truth difference.
+  const auto t = buffer.lookupTransform("world", "robot2/base_link", ros::Time(0));
+  EXPECT_NEAR(t.transform.translation.x, p2->pose.position.x, 0.01);
+  EXPECT_NEAR(t.transform.translation.y, p2->pose.position.y, 0.01);
+  EXPECT_GT(std::hypot(p2->pose.position.x - p1->pose.position.x, p2->pose.position.y - p1->pose.position.y), 1.0);
 }
 
 TEST(Sim, TfChainFromOdomToTheCameraMatchesTheUrdf) {
