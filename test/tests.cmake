@@ -13,6 +13,10 @@ fm_unit_test(test_robot_model)
 fm_unit_test(test_config_files)
 fm_unit_test(test_simulation)
 
+# Conversions and params: the ROS layer without a roscore.
+catkin_add_gtest(test_conversions test/unit/test_conversions.cpp)
+target_link_libraries(test_conversions fleet_mapping_ros GTest::gtest_main)
+
 # rostests: few, short, each launching the real launch files.
 function(fm_rostest name)
   add_rostest_gtest(${name}_test test/rostest/${name}.test test/rostest/${name}_test.cpp)

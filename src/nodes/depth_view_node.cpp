@@ -24,14 +24,7 @@ int main(int argc, char** argv) {
       return;
     }
     const cv::Mat picture = fleet_mapping::colorizeDepth(depth, min_depth, max_depth);
-    sensor_msgs::Image img;
-    img.header = msg->header;
-    img.width = picture.cols;
-    img.height = picture.rows;
-    img.encoding = "bgr8";
-    img.step = picture.cols * 3;
-    img.data.assign(picture.data, picture.data + picture.total() * 3);
-    pub.publish(img);
+    pub.publish(fleet_mapping::ros_conv::toBgrImageMsg(picture, msg->header));
     ++frames;
     last = picture;
     const ros::WallTime now = ros::WallTime::now();

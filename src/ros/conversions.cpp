@@ -8,11 +8,17 @@
 namespace fleet_mapping {
 namespace ros_conv {
 
+std_msgs::Header header(const std::string& frame, const ros::Time& stamp) {
+  std_msgs::Header h;
+  h.frame_id = frame;
+  h.stamp = stamp;
+  return h;
+}
+
 sensor_msgs::PointCloud2 toPointCloud2(const DepthImage& image, const sim::PinholeIntrinsics& k,
                                        const std::string& frame, const ros::Time& stamp) {
   sensor_msgs::PointCloud2 msg;
-  msg.header.frame_id = frame;
-  msg.header.stamp = stamp;
+  msg.header = header(frame, stamp);
   sensor_msgs::PointCloud2Modifier mod(msg);
   // x, y, z float32 with no padding: 12 bytes a point (a 640x480 frame is 3.7 MB, not 4.9 MB)
   mod.setPointCloud2Fields(3, "x", 1, sensor_msgs::PointField::FLOAT32, "y", 1, sensor_msgs::PointField::FLOAT32,
@@ -59,8 +65,7 @@ bool depthFromPointCloud2(const sensor_msgs::PointCloud2& cloud, DepthImage& out
 
 sensor_msgs::Image toDepthImageMsg(const DepthImage& image, const std::string& frame, const ros::Time& stamp) {
   sensor_msgs::Image msg;
-  msg.header.frame_id = frame;
-  msg.header.stamp = stamp;
+  msg.header = header(frame, stamp);
   msg.width = image.width;
   msg.height = image.height;
   msg.encoding = "32FC1";
@@ -73,8 +78,7 @@ sensor_msgs::Image toDepthImageMsg(const DepthImage& image, const std::string& f
 sensor_msgs::CameraInfo toCameraInfo(const sim::PinholeIntrinsics& k, const std::string& frame,
                                      const ros::Time& stamp) {
   sensor_msgs::CameraInfo info;
-  info.header.frame_id = frame;
-  info.header.stamp = stamp;
+  info.header = header(frame, stamp);
   info.width = k.width;
   info.height = k.height;
   info.distortion_model = "plumb_bob";
@@ -83,6 +87,18 @@ sensor_msgs::CameraInfo toCameraInfo(const sim::PinholeIntrinsics& k, const std:
   info.R = {1, 0, 0, 0, 1, 0, 0, 0, 1};
   info.P = {k.fx, 0, k.cx, 0, 0, k.fy, k.cy, 0, 0, 0, 1, 0};
   return info;
+}
+
+sensor_msgs::Image toBgrImageMsg(const cv::Mat& bgr, const std_msgs::Header& h) {
+  sensor_msgs::Image img;
+  img.header = h;
+  img.width = bgr.cols;
+  img.height = bgr.rows;
+  img.encoding = "bgr8";
+  img.step = bgr.cols * 3;
+  const cv::Mat dense = bgr.isContinuous() ? bgr : bgr.clone();
+  img.data.assign(dense.data, dense.data + dense.total() * 3);
+  return img;
 }
 
 geometry_msgs::Pose toPose(const Pose2D& p) {
@@ -103,8 +119,7 @@ Pose2D toPose2D(const geometry_msgs::Pose& p) {
 geometry_msgs::TransformStamped toTransform(const Pose2D& p, const std::string& parent, const std::string& child,
                                             const ros::Time& stamp) {
   geometry_msgs::TransformStamped t;
-  t.header.frame_id = parent;
-  t.header.stamp = stamp;
+  t.header = header(parent, stamp);
   t.child_frame_id = child;
   const geometry_msgs::Pose pose = toPose(p);
   t.transform.translation.x = pose.position.x;

@@ -7,6 +7,7 @@
 #include <sensor_msgs/PointCloud2.h>
 
 #include <Eigen/Geometry>
+#include <opencv2/core.hpp>
 #include <string>
 
 #include "fleet_mapping/common/depth_image.h"
@@ -26,6 +27,10 @@ bool depthFromPointCloud2(const sensor_msgs::PointCloud2& cloud, DepthImage& out
 sensor_msgs::Image toDepthImageMsg(const DepthImage& image, const std::string& frame, const ros::Time& stamp);
 sensor_msgs::CameraInfo toCameraInfo(const sim::PinholeIntrinsics& k, const std::string& frame,
                                      const ros::Time& stamp);
+
+// A BGR picture (8UC3) as a bgr8 Image.
+sensor_msgs::Image toBgrImageMsg(const cv::Mat& bgr, const std_msgs::Header& header);
+std_msgs::Header header(const std::string& frame, const ros::Time& stamp);
 
 geometry_msgs::Pose toPose(const Pose2D& p);
 Pose2D toPose2D(const geometry_msgs::Pose& p);
