@@ -43,3 +43,11 @@ fm_source_devel() {
   source "$FM_BUILD/devel/setup.bash"
   set -u
 }
+
+# ROS settings for runs on this machine only: logs under build/, and a hostname that always resolves
+# (ROS otherwise advertises the machine's hostname, which a fresh or containerised machine may not resolve).
+fm_local_ros_env() {
+  export ROS_HOME="${ROS_HOME:-$FM_BUILD/ros_home}"
+  export ROS_LOG_DIR="${ROS_LOG_DIR:-$FM_BUILD/ros_log}"
+  [ -n "${ROS_IP:-}" ] || export ROS_HOSTNAME="${ROS_HOSTNAME:-localhost}"
+}
