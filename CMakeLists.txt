@@ -17,17 +17,20 @@ find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(urdfdom REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(PCL REQUIRED COMPONENTS common io)
+find_package(octomap QUIET)  # optional: bench_mapper compares against it when present
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES fleet_mapping_common fleet_mapping_robot fleet_mapping_sim fleet_mapping_ros
+  LIBRARIES fleet_mapping_common fleet_mapping_robot fleet_mapping_sim fleet_mapping_mapping fleet_mapping_ros
   CATKIN_DEPENDS roscpp std_msgs geometry_msgs sensor_msgs nav_msgs tf2_ros)
 
 # ---- ROS-free core libraries (one per subsystem) ----
 add_library(fleet_mapping_common
   src/common/depth_colormap.cpp
   src/common/depth_image.cpp
-  src/common/param_source.cpp)
+  src/common/param_source.cpp
+  src/common/pinhole.cpp)
 target_include_directories(fleet_mapping_common PUBLIC include ${EIGEN3_INCLUDE_DIR} ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(fleet_mapping_common PUBLIC ${OpenCV_LIBS} yaml-cpp)
 
@@ -53,6 +56,26 @@ add_library(fleet_mapping_sim
   src/sim/trajectory_log.cpp)
 target_link_libraries(fleet_mapping_sim PUBLIC fleet_mapping_common fleet_mapping_robot)
 
+add_library(fleet_mapping_mapping
+  src/mapping/mapper_settings.cpp
+  src/mapping/tiled_grid.cpp
+  src/mapping/band_scan.cpp
+  src/mapping/grid_inserter.cpp
+  src/mapping/scan_matcher.cpp
+  src/mapping/mapper.cpp
+  src/mapping/map_accuracy.cpp)
+target_link_libraries(fleet_mapping_mapping PUBLIC fleet_mapping_common)
+
+# Offline evaluation: the simulator driving the mapper, scored against ground truth (ROS-free).
+add_library(fleet_mapping_eval src/eval/mapping_run.cpp)
+target_link_libraries(fleet_mapping_eval PUBLIC fleet_mapping_sim fleet_mapping_mapping)
+
+# PCD reading: the one place PCL's io is compiled in.
+add_library(fleet_mapping_pcd_io src/io/pcd_file.cpp)
+target_include_directories(fleet_mapping_pcd_io PUBLIC include ${EIGEN3_INCLUDE_DIR} PRIVATE ${PCL_INCLUDE_DIRS})
+target_compile_definitions(fleet_mapping_pcd_io PRIVATE ${PCL_DEFINITIONS})
+target_link_libraries(fleet_mapping_pcd_io PRIVATE ${PCL_LIBRARIES})
+
 # ---- ROS layer: conversions, params, node classes ----
 add_library(fleet_mapping_ros
   src/ros/conversions.cpp
@@ -72,6 +95,11 @@ endforeach()
 add_executable(bench_sim_camera src/bench/bench_sim_camera.cpp)
 target_link_libraries(bench_sim_camera fleet_mapping_sim)
 target_compile_definitions(bench_sim_camera PRIVATE FM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# ---- evaluation programs ----
+add_executable(eval_mapping src/eval/eval_mapping.cpp)
+target_link_libraries(eval_mapping fleet_mapping_eval)
+target_compile_definitions(eval_mapping PRIVATE FM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # ---- tests ----
 if(CATKIN_ENABLE_TESTING)

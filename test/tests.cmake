@@ -13,6 +13,13 @@ fm_unit_test(test_robot_model)
 fm_unit_test(test_config_files)
 fm_unit_test(test_simulation)
 
+# The mapping core on its own.
+catkin_add_gtest(test_mapping_grid test/unit/test_mapping_grid.cpp)
+target_link_libraries(test_mapping_grid fleet_mapping_mapping GTest::gtest_main)
+catkin_add_gtest(test_mapping_sim test/unit/test_mapping_sim.cpp)
+target_link_libraries(test_mapping_sim fleet_mapping_eval GTest::gtest_main)
+target_include_directories(test_mapping_sim PRIVATE test)
+
 # Conversions and params: the ROS layer without a roscore.
 catkin_add_gtest(test_conversions test/unit/test_conversions.cpp)
 target_link_libraries(test_conversions fleet_mapping_ros GTest::gtest_main)

@@ -15,7 +15,7 @@ std_msgs::Header header(const std::string& frame, const ros::Time& stamp) {
   return h;
 }
 
-sensor_msgs::PointCloud2 toPointCloud2(const DepthImage& image, const sim::PinholeIntrinsics& k,
+sensor_msgs::PointCloud2 toPointCloud2(const DepthImage& image, const PinholeIntrinsics& k,
                                        const std::string& frame, const ros::Time& stamp) {
   sensor_msgs::PointCloud2 msg;
   msg.header = header(frame, stamp);
@@ -75,7 +75,7 @@ sensor_msgs::Image toDepthImageMsg(const DepthImage& image, const std::string& f
   return msg;
 }
 
-sensor_msgs::CameraInfo toCameraInfo(const sim::PinholeIntrinsics& k, const std::string& frame,
+sensor_msgs::CameraInfo toCameraInfo(const PinholeIntrinsics& k, const std::string& frame,
                                      const ros::Time& stamp) {
   sensor_msgs::CameraInfo info;
   info.header = header(frame, stamp);

@@ -32,17 +32,6 @@ PinholeIntrinsics intrinsicsFor(const DepthCameraSettings& s) {
   return k;
 }
 
-bool PinholeIntrinsics::project(const Eigen::Vector3d& p, Eigen::Vector2d& uv, double& depth) const {
-  if (p.z() <= 0.0) return false;
-  uv = Eigen::Vector2d(fx * p.x() / p.z() + cx, fy * p.y() / p.z() + cy);
-  depth = p.z();
-  return uv.x() > -0.5 && uv.y() > -0.5 && uv.x() < width - 0.5 && uv.y() < height - 0.5;
-}
-
-Eigen::Vector3d PinholeIntrinsics::backProject(double u, double v, double depth) const {
-  return Eigen::Vector3d((u - cx) / fx * depth, (v - cy) / fy * depth, depth);
-}
-
 DepthCamera::DepthCamera(const DepthCameraSettings& settings) : s_(settings) {
   s_.validate();
   k_ = intrinsicsFor(s_);

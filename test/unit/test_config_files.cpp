@@ -17,6 +17,7 @@ TEST(ConfigFiles, EveryNodeConfigHasAReaderAndValidates) {
       {"sim.yaml", [](const YamlParamSource& p) { fs::readSimSettings(p); }},
       {"sim_bag.yaml", [](const YamlParamSource& p) { fs::readSimSettings(p); }},
       {"demo_route.yaml", [](const YamlParamSource& p) { EXPECT_GT(fs::readRoute(p).duration(), 0.0); }},
+      {"eval_route.yaml", [](const YamlParamSource& p) { EXPECT_GT(fs::readRoute(p).duration(), 0.0); }},
   };
   size_t checked = 0;
   for (const auto& entry : std::filesystem::directory_iterator(fm_test::sourcePath("config"))) {

@@ -18,14 +18,14 @@ namespace fleet_mapping {
 namespace ros_conv {
 
 // Organised x/y/z float32 cloud in the optical frame; NaN points where the camera saw nothing.
-sensor_msgs::PointCloud2 toPointCloud2(const DepthImage& image, const sim::PinholeIntrinsics& k,
+sensor_msgs::PointCloud2 toPointCloud2(const DepthImage& image, const PinholeIntrinsics& k,
                                        const std::string& frame, const ros::Time& stamp);
 // The z field of an organised cloud as a depth image; false (with why) when the cloud is not organised
 // or has no float32 z field.
 bool depthFromPointCloud2(const sensor_msgs::PointCloud2& cloud, DepthImage& out, std::string& why);
 // 32FC1 depth image in metres (REP 118) and its CameraInfo.
 sensor_msgs::Image toDepthImageMsg(const DepthImage& image, const std::string& frame, const ros::Time& stamp);
-sensor_msgs::CameraInfo toCameraInfo(const sim::PinholeIntrinsics& k, const std::string& frame,
+sensor_msgs::CameraInfo toCameraInfo(const PinholeIntrinsics& k, const std::string& frame,
                                      const ros::Time& stamp);
 
 // A BGR picture (8UC3) as a bgr8 Image.

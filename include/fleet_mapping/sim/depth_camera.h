@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "fleet_mapping/common/depth_image.h"
+#include "fleet_mapping/common/pinhole.h"
 #include "fleet_mapping/sim/ray_caster.h"
 
 namespace fleet_mapping {
@@ -26,15 +27,6 @@ struct DepthCameraSettings {
   double disparity_subpixel = 8.0;  // disparity resolution: 1/8 pixel
 
   void validate() const;  // throws SettingsError naming the field
-};
-
-struct PinholeIntrinsics {
-  int width = 0, height = 0;
-  double fx = 0, fy = 0, cx = 0, cy = 0;
-
-  // Pixel (u, v) and depth of a point in the optical frame; false when behind the camera or off-image.
-  bool project(const Eigen::Vector3d& p, Eigen::Vector2d& uv, double& depth) const;
-  Eigen::Vector3d backProject(double u, double v, double depth) const;
 };
 
 PinholeIntrinsics intrinsicsFor(const DepthCameraSettings& s);

@@ -1,0 +1,94 @@
+#include "fleet_mapping/eval/mapping_run.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+
+#include "fleet_mapping/common/settings_error.h"
+#include "fleet_mapping/robot/robot_model.h"
+#include "fleet_mapping/sim/world_raster.h"
+
+namespace fleet_mapping {
+namespace eval {
+
+OccupancyGridData groundTruthGrid(const sim::World& world, double resolution, double zmin, double zmax,
+                                  const Pose2D& start) {
+  const sim::OccupancyRaster r = sim::rasterizeWorld(world, resolution, zmin, zmax);
+  cv::Mat img(r.height, r.width, CV_8U);
+  for (int y = 0; y < r.height; ++y)
+    for (int x = 0; x < r.width; ++x) img.at<uint8_t>(y, x) = r.at(x, y) ? 255 : 0;
+  cv::Mat mask = cv::Mat::zeros(r.height + 2, r.width + 2, CV_8U);
+  const cv::Point seed(static_cast<int>((start.x - r.origin.x()) / resolution),
+                       static_cast<int>((start.y - r.origin.y()) / resolution));
+  cv::floodFill(img, mask, seed, cv::Scalar(128), nullptr, cv::Scalar(0), cv::Scalar(0), 4);
+  OccupancyGridData g;
+  g.width = r.width;
+  g.height = r.height;
+  g.resolution = resolution;
+  g.origin = r.origin;
+  g.data.resize(static_cast<size_t>(r.width) * r.height);
+  for (int y = 0; y < r.height; ++y)
+    for (int x = 0; x < r.width; ++x) {
+      const uint8_t v = img.at<uint8_t>(y, x);
+      g.data[static_cast<size_t>(y) * r.width + x] = v == 255 ? 100 : (v == 128 ? 0 : -1);
+    }
+  return g;
+}
+
+namespace {
+Eigen::Isometry3d lift(const Pose2D& p) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.translation() = Eigen::Vector3d(p.x, p.y, 0.0);
+  t.linear() = Eigen::AngleAxisd(p.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  return t;
+}
+}  // namespace
+
+MappingRunResult runMappingInSim(const sim::World& world, const MappingRunOptions& o) {
+  const sim::RobotSpawn* spawn = world.findRobot(o.robot);
+  require(spawn != nullptr, "robot", "'" + o.robot + "' is not in the world file");
+  const robot::RobotModel model = robot::parseRobotModel(o.urdf_xml);
+  mapping::MapperSettings ms = o.mapper;
+  ms.robot_height = model.height;
+  MappingRunResult res{mapping::Mapper(ms, o.matcher), {}, {}, 0, 0, 0, 0, 0, 0, {}};
+  res.mapper.setMapToOdom(spawn->pose);  // known initial pose: the map frame is the world frame
+  sim::Simulation sim(world, o.sim);
+  const size_t r = sim.addRobot(o.robot, model, spawn->pose);
+  const double period = 1.0 / o.sim.camera.rate_hz;
+  double next_frame = 0.0, l = 0, rr = 0;
+  std::vector<double> ms_per_frame;
+  size_t camera_frames = 0;
+  for (double t = 0.0; o.route.commandAt(t, l, rr); t = sim.time()) {
+    sim.commandTracks(r, l, rr);
+    sim.step();
+    if (sim.time() + 1e-9 < next_frame) continue;
+    next_frame += period;
+    if (camera_frames++ % o.frame_stride != 0) continue;
+    const DepthImage img = sim.renderCamera(r);
+    const std::vector<Eigen::Vector3f> pts = depthToPoints(img, sim.camera().intrinsics());
+    const Eigen::Isometry3d odom_T_sensor = lift(sim.robot(r).odometry.pose()) * model.base_T_camera;
+    const auto t0 = std::chrono::steady_clock::now();
+    const mapping::InsertReport rep = res.mapper.insert(PointView::of(pts), odom_T_sensor);
+    ms_per_frame.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    res.frames += rep.inserted;
+    res.matches += rep.match.ok;
+    if (!rep.match.ok && !rep.match.why.empty()) ++res.match_refusals[rep.match.why];
+  }
+  const Pose2D truth = sim.robot(r).base.pose();
+  const Pose2D estimate = compose(res.mapper.mapToOdom(), sim.robot(r).odometry.pose());
+  const Pose2D raw = compose(spawn->pose, sim.robot(r).odometry.pose());
+  res.final_position_error = std::hypot(estimate.x - truth.x, estimate.y - truth.y);
+  res.final_yaw_error = std::abs(wrapAngle(estimate.yaw - truth.yaw));
+  res.odom_position_error = std::hypot(raw.x - truth.x, raw.y - truth.y);
+  if (!ms_per_frame.empty()) {
+    std::nth_element(ms_per_frame.begin(), ms_per_frame.begin() + ms_per_frame.size() / 2, ms_per_frame.end());
+    res.insert_ms_median = ms_per_frame[ms_per_frame.size() / 2];
+  }
+  res.truth = groundTruthGrid(world, ms.resolution, ms.floor_clearance, ms.robot_height, spawn->pose);
+  res.accuracy = mapping::evaluateMap(res.mapper.occupancy(), res.truth);
+  return res;
+}
+
+}  // namespace eval
+}  // namespace fleet_mapping

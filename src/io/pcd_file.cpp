@@ -1,0 +1,29 @@
+#include "fleet_mapping/io/pcd_file.h"
+
+#include <pcl/PCLPointCloud2.h>
+#include <pcl/conversions.h>
+#include <pcl/io/pcd_io.h>
+#include <pcl/point_types.h>
+
+namespace fleet_mapping {
+namespace io {
+
+bool loadPcdXyz(const std::string& path, XyzCloud& out, std::string& why) {
+  pcl::PCLPointCloud2 blob;
+  pcl::PCDReader reader;
+  if (reader.read(path, blob) < 0) return why = "cannot read PCD file '" + path + "'", false;
+  bool has_xyz[3] = {false, false, false};
+  for (const auto& f : blob.fields)
+    for (int i = 0; i < 3; ++i) has_xyz[i] |= f.name == std::string(1, static_cast<char>('x' + i));
+  if (!(has_xyz[0] && has_xyz[1] && has_xyz[2])) return why = "'" + path + "' has no x/y/z fields", false;
+  pcl::PointCloud<pcl::PointXYZ> cloud;
+  pcl::fromPCLPointCloud2(blob, cloud);
+  out.width = static_cast<int>(cloud.width);
+  out.height = static_cast<int>(cloud.height);
+  out.points.resize(cloud.size());
+  for (size_t i = 0; i < cloud.size(); ++i) out.points[i] = cloud[i].getVector3fMap();
+  return true;
+}
+
+}  // namespace io
+}  // namespace fleet_mapping

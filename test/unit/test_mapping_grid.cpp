@@ -1,0 +1,127 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "fleet_mapping/mapping/band_scan.h"
+#include "fleet_mapping/mapping/grid_inserter.h"
+#include "fleet_mapping/mapping/tiled_grid.h"
+
+namespace fm = fleet_mapping::mapping;
+
+namespace {
+
+fm::MapperSettings settings() {
+  fm::MapperSettings s;
+  s.robot_height = 0.4;
+  return s;
+}
+
+// A level sensor at (0, 0, 0.2) looking along +x: identity rotation in a z-up frame.
+Eigen::Isometry3d sensorAtOrigin() {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.translation() = Eigen::Vector3d(0, 0, 0.2);
+  return t;
+}
+
+// A wall of points at x = d (sensor frame, z up), y in [-w, w], heights between z0 and z1 world.
+std::vector<Eigen::Vector3f> wall(double d, double w, double z0, double z1) {
+  std::vector<Eigen::Vector3f> pts;
+  for (double y = -w; y <= w; y += 0.005)
+    for (double z = z0; z <= z1; z += 0.05) pts.emplace_back(d, y, z - 0.2);
+  return pts;
+}
+
+}  // namespace
+
+TEST(TiledGrid, GrowsByTilesAndClampsLogOdds) {
+  fm::TiledGrid g(0.01);
+  EXPECT_EQ(g.value(5, 5), fm::TiledGrid::kUnknown);
+  g.update(5, 5, 27, -64, 112);
+  g.update(-1000, 3000, -13, -64, 112);
+  EXPECT_EQ(g.tileCount(), 2u);
+  EXPECT_EQ(g.value(5, 5), 27);
+  for (int i = 0; i < 10; ++i) g.update(5, 5, 27, -64, 112);
+  EXPECT_EQ(g.value(5, 5), 112);  // clamped
+  EXPECT_EQ(g.value(-1000, 3000), -13);
+  EXPECT_EQ(g.cellOf(-0.001), -1);
+}
+
+TEST(TiledGrid, ExportsOccupancyValuesAndUnknown) {
+  fm::TiledGrid g(0.05);
+  g.update(0, 0, 112, -64, 112);
+  g.update(1, 0, -64, -64, 112);
+  const auto occ = g.toOccupancy(0.35, 0.65);
+  EXPECT_EQ(occ.width, fm::TiledGrid::kTileSize);
+  EXPECT_EQ(occ.at(0, 0), 100);
+  EXPECT_EQ(occ.at(1, 0), 0);
+  EXPECT_EQ(occ.at(2, 0), -1);
+  EXPECT_DOUBLE_EQ(occ.origin.x(), 0.0);
+  fm::TiledGrid back(0.05);
+  back.fromOccupancy(occ, -64, 112);
+  EXPECT_GT(back.value(0, 0), 0);
+  EXPECT_LT(back.value(1, 0), 0);
+  EXPECT_EQ(back.value(2, 0), fm::TiledGrid::kUnknown);
+}
+
+TEST(TiledGrid, MemoryFollowsTheExploredArea) {
+  fm::TiledGrid g(0.01);
+  for (int y = 0; y < 500; ++y)
+    for (int x = 0; x < 500; ++x) g.update(x, y, -13, -64, 112);  // 5 m x 5 m
+  const size_t small = g.memoryBytes();
+  for (int y = 0; y < 1000; ++y)
+    for (int x = 0; x < 1000; ++x) g.update(x, y, -13, -64, 112);  // 10 m x 10 m
+  EXPECT_NEAR(static_cast<double>(g.memoryBytes()) / small, 4.0, 0.3);
+  EXPECT_LT(g.memoryBytes(), 1.2 * 1000 * 1000 + 100000);  // about one byte per cell
+}
+
+TEST(BandScan, KeepsTheBandAndTheNearestPointPerBearing) {
+  auto pts = wall(2.0, 0.5, 0.1, 0.35);
+  const auto behind = wall(3.0, 0.5, 0.1, 0.35);
+  pts.insert(pts.end(), behind.begin(), behind.end());
+  const auto high = wall(1.0, 0.5, 0.6, 1.0);  // above the robot: passable
+  pts.insert(pts.end(), high.begin(), high.end());
+  pts.emplace_back(NAN, 0, 0);
+  const auto scan = fm::buildBandScan(fleet_mapping::PointView::of(pts), sensorAtOrigin(), settings());
+  const size_t ahead = static_cast<size_t>(M_PI / scan.step);  // bearing 0
+  EXPECT_NEAR(scan.hit[ahead], 2.0, 0.01);
+  EXPECT_EQ(scan.invalid_points, 1u);
+  EXPECT_GT(scan.obstacle_points, 0u);
+  EXPECT_TRUE(std::isinf(scan.hit[ahead + static_cast<size_t>(M_PI / 2 / scan.step)]));  // nothing to the left
+}
+
+TEST(BandScan, FloorPointsGiveFreeRangeNotObstacles) {
+  std::vector<Eigen::Vector3f> pts;
+  for (double x = 0.5; x <= 3.0; x += 0.01) pts.emplace_back(x, 0.0, -0.2 + 0.01);  // floor at 1 cm
+  const auto scan = fm::buildBandScan(fleet_mapping::PointView::of(pts), sensorAtOrigin(), settings());
+  const size_t ahead = static_cast<size_t>(M_PI / scan.step);
+  EXPECT_TRUE(std::isinf(scan.hit[ahead]));
+  EXPECT_NEAR(scan.floor[ahead], 3.0, 0.011);
+}
+
+TEST(GridInserter, MarksTheWallAndClearsTheWayToIt) {
+  fm::TiledGrid g(0.01);
+  fm::GridInserter ins(settings());
+  const auto pts = wall(2.005, 0.5, 0.1, 0.35);  // the middle of cell column 200
+  const auto scan = fm::buildBandScan(fleet_mapping::PointView::of(pts), sensorAtOrigin(), settings());
+  ins.insert(scan, g);
+  EXPECT_GT(g.value(200, 0), 0);     // the wall cells
+  EXPECT_GT(g.value(200, 30), 0);
+  EXPECT_LT(g.value(100, 0), 0);     // free on the way
+  EXPECT_LT(g.value(199, 10), 0);
+  EXPECT_EQ(g.value(250, 0), fm::TiledGrid::kUnknown);  // behind the wall: never seen
+  EXPECT_EQ(g.value(-50, 0), fm::TiledGrid::kUnknown);  // behind the sensor
+}
+
+TEST(GridInserter, EachCellOnceAScanAndMovedObstaclesFade) {
+  fm::TiledGrid g(0.01);
+  fm::GridInserter ins(settings());
+  const auto near = fm::buildBandScan(fleet_mapping::PointView::of(wall(1.0, 0.3, 0.1, 0.35)), sensorAtOrigin(), settings());
+  const auto far = fm::buildBandScan(fleet_mapping::PointView::of(wall(2.0, 0.3, 0.1, 0.35)), sensorAtOrigin(), settings());
+  ins.insert(near, g);
+  EXPECT_EQ(g.value(50, 0), -13);  // one miss, although many rays of the scan cross this cell
+  for (int i = 0; i < 3; ++i) ins.insert(near, g);
+  EXPECT_GT(g.value(100, 0), 0);
+  for (int i = 0; i < 20; ++i) ins.insert(far, g);  // the obstacle moved away
+  EXPECT_LT(g.value(100, 0), 0);
+  EXPECT_EQ(g.value(50, 0), -64);  // clamped at log_odds_min
+}
