@@ -21,7 +21,7 @@ InsertReport Mapper::insert(const PointView& cloud, const Eigen::Isometry3d& odo
   if (m_.enabled && inserted_ > 0) {
     const int occupied_above = static_cast<int>(std::lround(std::log(s_.occupied_threshold / (1 - s_.occupied_threshold)) *
                                                             TiledGrid::kScale));
-    r.match = matcher_.match(scan.hitPoints(s_.max_range), scan.origin, grid_, occupied_above);
+    r.match = matcher_.match(scan.hitPoints(m_.max_range), scan.origin, grid_, occupied_above);
     if (r.match.ok) {
       const Pose2D& c = r.match.correction;
       map_T_odom_ = compose(c, map_T_odom_);

@@ -18,6 +18,7 @@ void MatcherSettings::validate() const {
   require(min_points > 0 && max_points >= min_points, "max_points", "must be >= min_points > 0");
   require(prior_weight >= 0.0, "prior_weight", "must be >= 0");
   require(ambiguity > 0.0, "ambiguity", "must be > 0 m");
+  require(max_range > 0.0, "max_range", "must be > 0 m");
 }
 
 ScanMatcher::ScanMatcher(const MatcherSettings& s) : s_(s) { s_.validate(); }
@@ -28,7 +29,12 @@ namespace {
 struct ScoreField {
   int x0 = 0, y0 = 0, w = 0, h = 0;
   cv::Mat score;  // CV_32F
+  cv::Mat known;  // CV_8U: 1 where the map has seen the cell (within reach of the point)
   size_t occupied = 0;
+  bool isKnown(int ix, int iy) const {
+    const int lx = ix - x0, ly = iy - y0;
+    return lx >= 0 && ly >= 0 && lx < w && ly < h && known.at<uint8_t>(ly, lx);
+  }
   float at(int ix, int iy) const {
     const int lx = ix - x0, ly = iy - y0;
     return (lx < 0 || ly < 0 || lx >= w || ly >= h) ? 0.0f : score.at<float>(ly, lx);
@@ -39,19 +45,37 @@ ScoreField buildField(const TiledGrid& grid, int x0, int y0, int x1, int y1, int
   ScoreField f;
   f.x0 = x0, f.y0 = y0, f.w = x1 - x0, f.h = y1 - y0;
   cv::Mat free_mask(f.h, f.w, CV_8U, cv::Scalar(255));
+  f.known = cv::Mat::zeros(f.h, f.w, CV_8U);
   for (int y = 0; y < f.h; ++y) {
     uint8_t* row = free_mask.ptr<uint8_t>(y);
+    uint8_t* known = f.known.ptr<uint8_t>(y);
     for (int x = 0; x < f.w; ++x) {
       const int8_t v = grid.value(x0 + x, y0 + y);
-      if (v != TiledGrid::kUnknown && v > occupied_above) row[x] = 0, ++f.occupied;
+      known[x] = v != TiledGrid::kUnknown;
+      if (known[x] && v > occupied_above) row[x] = 0, ++f.occupied;
     }
   }
+  // A point in unknown space says nothing: "known" reaches a few sigma past the mapped cells.
+  const int grow = static_cast<int>(std::ceil(3.0 * sigma / grid.resolution()));
+  cv::dilate(f.known, f.known, cv::Mat::ones(2 * grow + 1, 2 * grow + 1, CV_8U));
   cv::Mat dist;
   cv::distanceTransform(free_mask, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE);
   const double k = -0.5 * grid.resolution() * grid.resolution() / (sigma * sigma);
   f.score = dist.mul(dist) * k;
   cv::exp(f.score, f.score);
   return f;
+}
+
+// Candidates are stored angle-major, then ty, then tx: the same translation at the neighbouring angles is
+// one block of side*side away. A parabola through the three scores gives the angle between the steps.
+template <class C>
+double subStepAngleImpl(const std::vector<C>& cands, const C& best, int side, double step) {
+  const size_t block = static_cast<size_t>(side) * side;
+  const size_t i = static_cast<size_t>(&best - cands.data());
+  if (i < block || i + block >= cands.size()) return 0.0;
+  const double a = cands[i - block].score, b = best.score, c = cands[i + block].score;
+  const double denom = a - 2.0 * b + c;
+  return denom < -1e-12 ? 0.5 * (a - c) / denom * step : 0.0;
 }
 
 }  // namespace
@@ -80,6 +104,9 @@ MatchResult ScanMatcher::match(const std::vector<Eigen::Vector2d>& all, const Ei
   };
   std::vector<Candidate> cands;
   std::vector<int> ix(pts.size()), iy(pts.size());
+  size_t known_points = 0;  // scores are means over the points that land where the map knows something
+  for (const auto& p : pts) known_points += field.isKnown(grid.cellOf(p.x()), grid.cellOf(p.y()));
+  if (static_cast<int>(known_points) < s_.min_points) return res.why = "too few scan points on mapped ground", res;
   for (int a = -ang; a <= ang; ++a) {
     const double th = a * s_.angular_step, c = std::cos(th), s = std::sin(th);
     for (size_t i = 0; i < pts.size(); ++i) {  // rotate about the sensor, then index
@@ -91,17 +118,21 @@ MatchResult ScanMatcher::match(const std::vector<Eigen::Vector2d>& all, const Ei
       for (int tx = -lin; tx <= lin; ++tx) {
         double sum = 0.0;
         for (size_t i = 0; i < pts.size(); ++i) sum += field.at(ix[i] + tx, iy[i] + ty);
-        const double mean = sum / pts.size();
+        const double mean = sum / known_points;
         const double dev = std::hypot(tx * res_m, ty * res_m) / std::max(s_.linear_window, res_m) +
                            std::abs(th) / std::max(s_.angular_window, s_.angular_step);
         cands.push_back({mean - s_.prior_weight * dev, tx * res_m, ty * res_m, th});
       }
     }
   }
-  const Candidate best = *std::max_element(cands.begin(), cands.end(),
-                                           [](const Candidate& a, const Candidate& b) { return a.score < b.score; });
+  const Candidate& best = *std::max_element(cands.begin(), cands.end(),
+                                            [](const Candidate& a, const Candidate& b) { return a.score < b.score; });
+  auto subStepAngle = [&](const std::vector<Candidate>& cs, const Candidate& b, int side) {
+    return subStepAngleImpl(cs, b, side, s_.angular_step);
+  };
   res.score = best.score;
   if (best.score < s_.min_score) return res.why = "best score below min_score", res;
+  const double th = best.th + subStepAngle(cands, best, 2 * lin + 1);
   // Spread of near-best translations: large along a direction = that direction is not pinned down.
   Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
   double wsum = 0.0;
@@ -128,9 +159,9 @@ MatchResult ScanMatcher::match(const std::vector<Eigen::Vector2d>& all, const Ei
     }
   }
   // p' = centre + R (p - centre) + kept  =>  t = centre - R centre + kept
-  const double c = std::cos(best.th), s = std::sin(best.th);
+  const double c = std::cos(th), s = std::sin(th);
   res.correction = {centre.x() - (c * centre.x() - s * centre.y()) + kept.x(),
-                    centre.y() - (s * centre.x() + c * centre.y()) + kept.y(), best.th};
+                    centre.y() - (s * centre.x() + c * centre.y()) + kept.y(), th};
   res.ok = true;
   return res;
 }

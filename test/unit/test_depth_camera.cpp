@@ -25,7 +25,7 @@ const char* kWall = "walls: [{from: [3, -5], to: [3, 1]}]\n";
 }  // namespace
 
 TEST(DepthCamera, IntrinsicsFollowTheFieldOfView) {
-  const fs::PinholeIntrinsics k = fs::intrinsicsFor(fs::DepthCameraSettings{});
+  const fleet_mapping::PinholeIntrinsics k = fs::intrinsicsFor(fs::DepthCameraSettings{});
   EXPECT_NEAR(k.fx, 320.0 / std::tan(28.5 * M_PI / 180.0), 1e-9);
   EXPECT_DOUBLE_EQ(k.cx, 319.5);
   EXPECT_DOUBLE_EQ(k.cy, 239.5);

@@ -19,13 +19,14 @@ struct MatcherSettings {
   double linear_window = 0.08;    // m, each way
   double angular_window = 2.0 * M_PI / 180.0;  // rad, each way
   double angular_step = 0.1 * M_PI / 180.0;
-  double sigma = 0.03;            // m: width of the score around an occupied cell
+  double sigma = 0.015;           // m: width of the score around an occupied cell
   double min_score = 0.35;        // mean point score (0..1) below which the match is refused
   int min_points = 30;            // fewer scan points: no match
   int max_points = 400;           // the scan is subsampled to at most this
   double prior_weight = 0.05;     // score lost per window of deviation from odometry (keeps it when flat)
   double ambiguity = 0.02;        // m: spread of near-best candidates above which a direction is unpinned
   int min_map_cells = 50;         // occupied cells needed near the scan before matching
+  double max_range = 6.0;         // scan points this far are matched (noisier than the 4 m that is mapped)
   void validate() const;
 };
 
