@@ -96,6 +96,15 @@ add_executable(bench_sim_camera src/bench/bench_sim_camera.cpp)
 target_link_libraries(bench_sim_camera fleet_mapping_sim)
 target_compile_definitions(bench_sim_camera PRIVATE FM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+add_executable(bench_mapper src/bench/bench_mapper.cpp)
+target_link_libraries(bench_mapper fleet_mapping_eval fleet_mapping_pcd_io)
+target_compile_definitions(bench_mapper PRIVATE FM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+if(octomap_FOUND)
+  target_include_directories(bench_mapper PRIVATE ${OCTOMAP_INCLUDE_DIRS})
+  target_link_libraries(bench_mapper ${OCTOMAP_LIBRARIES})
+  target_compile_definitions(bench_mapper PRIVATE FM_HAVE_OCTOMAP)
+endif()
+
 # ---- evaluation programs ----
 add_executable(eval_mapping src/eval/eval_mapping.cpp)
 target_link_libraries(eval_mapping fleet_mapping_eval)
