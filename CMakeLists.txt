@@ -30,7 +30,8 @@ add_library(fleet_mapping_common
   src/common/depth_colormap.cpp
   src/common/depth_image.cpp
   src/common/param_source.cpp
-  src/common/pinhole.cpp)
+  src/common/pinhole.cpp
+  src/common/map_file.cpp)
 target_include_directories(fleet_mapping_common PUBLIC include ${EIGEN3_INCLUDE_DIR} ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(fleet_mapping_common PUBLIC ${OpenCV_LIBS} yaml-cpp)
 

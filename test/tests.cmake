@@ -13,9 +13,15 @@ fm_unit_test(test_robot_model)
 fm_unit_test(test_config_files)
 fm_unit_test(test_simulation)
 
+catkin_add_gtest(test_map_file test/unit/test_map_file.cpp)
+target_link_libraries(test_map_file fleet_mapping_common GTest::gtest_main)
+target_include_directories(test_map_file PRIVATE test)
+
 # The mapping core on its own.
 catkin_add_gtest(test_mapping_grid test/unit/test_mapping_grid.cpp)
 target_link_libraries(test_mapping_grid fleet_mapping_mapping GTest::gtest_main)
+catkin_add_gtest(test_mapping_real_data test/unit/test_mapping_real_data.cpp)
+target_link_libraries(test_mapping_real_data fleet_mapping_mapping fleet_mapping_pcd_io GTest::gtest_main)
 catkin_add_gtest(test_mapping_sim test/unit/test_mapping_sim.cpp)
 target_link_libraries(test_mapping_sim fleet_mapping_eval GTest::gtest_main)
 target_include_directories(test_mapping_sim PRIVATE test)

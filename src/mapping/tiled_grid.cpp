@@ -13,7 +13,7 @@ int TiledGrid::cellOf(double metres) const { return static_cast<int>(std::floor(
 
 TiledGrid::Tile* TiledGrid::tile(int ix, int iy, bool create) {
   const uint64_t k = key(ix >> kTileBits, iy >> kTileBits);
-  if (k == last_key_) return last_tile_;
+  if (last_tile_ && k == last_key_) return last_tile_;  // (tile -1,-1 has the initial key)
   auto it = tiles_.find(k);
   if (it == tiles_.end()) {
     if (!create) return nullptr;

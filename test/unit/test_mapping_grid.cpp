@@ -125,3 +125,14 @@ TEST(GridInserter, EachCellOnceAScanAndMovedObstaclesFade) {
   EXPECT_LT(g.value(100, 0), 0);
   EXPECT_EQ(g.value(50, 0), -64);  // clamped at log_odds_min
 }
+
+TEST(TiledGrid, NegativeCellsAroundTheOriginWork) {
+  fm::TiledGrid g(0.01);
+  g.update(-1, -1, 27, -64, 112);  // tile (-1, -1): its key is all ones
+  g.update(-64, -64, 27, -64, 112);
+  g.update(0, 0, -13, -64, 112);
+  EXPECT_EQ(g.value(-1, -1), 27);
+  EXPECT_EQ(g.value(-64, -64), 27);
+  EXPECT_EQ(g.value(0, 0), -13);
+  EXPECT_EQ(g.tileCount(), 2u);
+}
