@@ -12,7 +12,7 @@ add_compile_options(-Wall -Wextra)
 
 find_package(catkin REQUIRED COMPONENTS
   roscpp rosgraph_msgs std_msgs geometry_msgs sensor_msgs nav_msgs visualization_msgs
-  tf2 tf2_ros tf2_geometry_msgs tf2_eigen rosbag)
+  tf2 tf2_ros tf2_geometry_msgs tf2_eigen rosbag message_generation)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(urdfdom REQUIRED)
@@ -20,10 +20,13 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(PCL REQUIRED COMPONENTS common io)
 find_package(octomap QUIET)  # optional: bench_mapper compares against it when present
 
+add_service_files(FILES SaveMap.srv)
+generate_messages(DEPENDENCIES std_msgs)
+
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES fleet_mapping_common fleet_mapping_robot fleet_mapping_sim fleet_mapping_mapping fleet_mapping_ros
-  CATKIN_DEPENDS roscpp std_msgs geometry_msgs sensor_msgs nav_msgs tf2_ros)
+  CATKIN_DEPENDS roscpp std_msgs geometry_msgs sensor_msgs nav_msgs tf2_ros message_runtime)
 
 # ---- ROS-free core libraries (one per subsystem) ----
 add_library(fleet_mapping_common
@@ -64,7 +67,8 @@ add_library(fleet_mapping_mapping
   src/mapping/grid_inserter.cpp
   src/mapping/scan_matcher.cpp
   src/mapping/mapper.cpp
-  src/mapping/map_accuracy.cpp)
+  src/mapping/map_accuracy.cpp
+  src/mapping/mapper_params.cpp)
 target_link_libraries(fleet_mapping_mapping PUBLIC fleet_mapping_common)
 
 # Offline evaluation: the simulator driving the mapper, scored against ground truth (ROS-free).
@@ -81,13 +85,14 @@ target_link_libraries(fleet_mapping_pcd_io PRIVATE ${PCL_LIBRARIES})
 add_library(fleet_mapping_ros
   src/ros/conversions.cpp
   src/ros/params.cpp
-  src/ros/sim_node.cpp)
-target_include_directories(fleet_mapping_ros PUBLIC ${catkin_INCLUDE_DIRS})
-target_link_libraries(fleet_mapping_ros PUBLIC fleet_mapping_sim ${catkin_LIBRARIES})
-add_dependencies(fleet_mapping_ros ${catkin_EXPORTED_TARGETS})
+  src/ros/sim_node.cpp
+  src/ros/mapper_node.cpp)
+target_include_directories(fleet_mapping_ros PUBLIC ${catkin_INCLUDE_DIRS} ${CATKIN_DEVEL_PREFIX}/include)
+target_link_libraries(fleet_mapping_ros PUBLIC fleet_mapping_sim fleet_mapping_mapping ${catkin_LIBRARIES})
+add_dependencies(fleet_mapping_ros ${catkin_EXPORTED_TARGETS} ${PROJECT_NAME}_generate_messages_cpp)
 
 # ---- nodes ----
-foreach(node sim_node depth_view_node scripted_drive_node)
+foreach(node sim_node depth_view_node scripted_drive_node mapper_node)
   add_executable(${node} src/nodes/${node}.cpp)
   target_link_libraries(${node} fleet_mapping_ros)
 endforeach()
@@ -110,6 +115,9 @@ endif()
 add_executable(eval_mapping src/eval/eval_mapping.cpp)
 target_link_libraries(eval_mapping fleet_mapping_eval)
 target_compile_definitions(eval_mapping PRIVATE FM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(map_accuracy src/eval/map_accuracy_tool.cpp)
+target_link_libraries(map_accuracy fleet_mapping_eval)
 
 # ---- tests ----
 if(CATKIN_ENABLE_TESTING)

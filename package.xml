@@ -10,6 +10,8 @@
   <license>BSD-3-Clause</license>
 
   <buildtool_depend>catkin</buildtool_depend>
+  <build_depend>message_generation</build_depend>
+  <exec_depend>message_runtime</exec_depend>
 
   <depend>roscpp</depend>
   <depend>rosgraph_msgs</depend>
@@ -27,6 +29,7 @@
   <depend>yaml-cpp</depend>
   <depend>eigen</depend>
   <depend>libopencv-dev</depend>
+  <depend>libpcl-all-dev</depend>
 
   <exec_depend>robot_state_publisher</exec_depend>
   <exec_depend>rviz</exec_depend>

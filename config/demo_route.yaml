@@ -1,9 +1,11 @@
 # The demo drive for robot1 in the office world: [left track m/s, right track m/s, seconds] per segment.
-# Forward past the pillar, left, under the desk (0.75 m high, the robot is 0.34 m), right, forward.
+# Down room 1 past the pillar, left, forward, right, through the door into room 2, turn round, back.
 start_delay: 1.0
 rate_hz: 20.0
-route: [0.4, 0.4, 4.0,
+route: [0.4, 0.4, 9.0,
         -0.2, 0.2, 2.0,
-        0.3, 0.3, 6.0,
+        0.3, 0.3, 3.0,
         0.2, -0.2, 2.0,
-        0.4, 0.4, 4.0]
+        0.4, 0.4, 6.0,
+        -0.2, 0.2, 4.0,
+        0.4, 0.4, 7.0]

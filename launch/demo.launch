@@ -1,5 +1,7 @@
-<!-- The foundation demo: robot1 drives a scripted route through the office world; the run is written
-     to results_dir. With rviz:=true it opens config/demo.rviz and keeps running after the route. -->
+<!-- The demo: robot1 drives a scripted route through the office world while its band mapper builds a
+     1 cm map; the run and the map are written to results_dir. The mapper starts at robot1's spawn pose
+     from the world file (initial_pose), so its map frame is the world frame. With rviz:=true it opens
+     config/demo.rviz and keeps running after the route. -->
 <launch>
   <arg name="rviz" default="false"/>
   <arg name="results_dir" default="$(find fleet_mapping)/results"/>
@@ -12,6 +14,7 @@
   </include>
   <include file="$(find fleet_mapping)/launch/robot.launch">
     <arg name="ns" value="robot1"/>
+    <arg name="initial_pose" value="[1.5, 3.0, 0.0]"/>
   </include>
   <include file="$(find fleet_mapping)/launch/depth_view.launch">
     <arg name="ns" value="robot1"/>
@@ -22,6 +25,7 @@
     <rosparam command="load" file="$(find fleet_mapping)/config/demo_route.yaml"/>
     <param name="results_dir" value="$(arg results_dir)"/>
     <param name="world" value="$(arg world)"/>
+    <param name="save_map_service" value="/robot1/mapper/save_map"/>
   </node>
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find fleet_mapping)/config/demo.rviz"/>
 </launch>

@@ -1,12 +1,23 @@
-<!-- One robot's description and state publisher, in its own namespace with TF-prefixed links
-     ("robot1/base_link"), so several robots share one TF tree. Later issues add the robot's nodes here. -->
+<!-- One robot, in its own namespace with TF-prefixed links ("robot1/base_link") so several robots share
+     one TF tree: description, state publisher and (mapping:=true) the RGB-D band mapper publishing
+     <ns>/map and <ns>/map -> <ns>/odom. -->
 <launch>
   <arg name="ns" default="robot1"/>
   <arg name="urdf" default="$(find fleet_mapping)/urdf/tracked_robot.urdf"/>
+  <arg name="mapping" default="true"/>
+  <arg name="mapper_config" default="$(find fleet_mapping)/config/mapper.yaml"/>
+  <arg name="initial_pose" default="[0.0, 0.0, 0.0]"/>
+  <arg name="drift_correction" default="true"/>
   <group ns="$(arg ns)">
     <param name="robot_description" command="$(find fleet_mapping)/scripts/prefix_urdf $(arg urdf) $(arg ns)"/>
     <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher">
       <param name="publish_frequency" value="20.0"/>
     </node>
   </group>
+  <include if="$(arg mapping)" file="$(find fleet_mapping)/launch/mapper.launch">
+    <arg name="ns" value="$(arg ns)"/>
+    <arg name="config" value="$(arg mapper_config)"/>
+    <arg name="initial_pose" value="$(arg initial_pose)"/>
+    <arg name="drift_correction" value="$(arg drift_correction)"/>
+  </include>
 </launch>

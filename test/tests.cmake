@@ -1,7 +1,7 @@
 # Included from CMakeLists.txt when CATKIN_ENABLE_TESTING. Unit tests link the cores only.
 function(fm_unit_test name)
   catkin_add_gtest(${name} test/unit/${name}.cpp ${ARGN})
-  target_link_libraries(${name} fleet_mapping_sim GTest::gtest_main)
+  target_link_libraries(${name} fleet_mapping_sim fleet_mapping_mapping GTest::gtest_main)
   target_include_directories(${name} PRIVATE test)
 endfunction()
 
@@ -34,11 +34,15 @@ target_link_libraries(test_conversions fleet_mapping_ros GTest::gtest_main)
 function(fm_rostest name)
   add_rostest_gtest(${name}_test test/rostest/${name}.test test/rostest/${name}_test.cpp)
   target_link_libraries(${name}_test ${catkin_LIBRARIES} GTest::gtest)
-  target_include_directories(${name}_test PRIVATE ${catkin_INCLUDE_DIRS})
+  target_include_directories(${name}_test PRIVATE ${catkin_INCLUDE_DIRS} ${CATKIN_DEVEL_PREFIX}/include include)
 endfunction()
 
 fm_rostest(sim)
 fm_rostest(bag_replay)
+fm_rostest(mapper)
+target_link_libraries(mapper_test fleet_mapping_ros fleet_mapping_eval)
+add_dependencies(mapper_test ${PROJECT_NAME}_generate_messages_cpp)
+fm_rostest(mapper_jsk)
 
 find_package(roslaunch REQUIRED)
 roslaunch_add_file_check(launch)

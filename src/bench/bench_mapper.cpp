@@ -122,7 +122,7 @@ void benchMemory(const std::string& root) {
   fm::eval::MappingRunOptions o;
   o.urdf_xml = readFile(root + "/urdf/tracked_robot.urdf");
   o.sim = fm::sim::readSimSettings(fm::YamlParamSource::fromFile(root + "/config/sim.yaml"));
-  o.route = fm::sim::readRoute(fm::YamlParamSource::fromFile(root + "/config/eval_route.yaml"));
+  o.route = fm::sim::readRoute(fm::YamlParamSource::fromFile(root + "/config/demo_route.yaml"));
   o.frame_stride = 3;
   const auto run = fm::eval::runMappingInSim(world, o);
   const auto& g = run.mapper.grid();

@@ -1,5 +1,5 @@
 // Map accuracy in the simulator against the ground-truth world, with and without drift correction.
-// Drives robot1 along config/eval_route.yaml through config/worlds/office.yaml with the drift of
+// Drives robot1 along config/demo_route.yaml (the demo drive) through config/worlds/office.yaml with the drift of
 // config/sim.yaml, maps at 1 cm, and prints precision / recall (within 2 cells) / coverage per case.
 // Usage: eval_mapping [results_dir]   (writes eval_<case>.png maps there when given)
 #include <cstdio>
@@ -57,7 +57,7 @@ int main(int argc, char** argv) {
     fm::eval::MappingRunOptions o;
     o.urdf_xml = readFile(root + "/urdf/tracked_robot.urdf");
     o.sim = fm::sim::readSimSettings(fm::YamlParamSource::fromFile(root + "/config/sim.yaml"));
-    o.route = fm::sim::readRoute(fm::YamlParamSource::fromFile(root + "/config/eval_route.yaml"));
+    o.route = fm::sim::readRoute(fm::YamlParamSource::fromFile(root + "/config/demo_route.yaml"));
     std::printf("route_duration: %.1f s\n", o.route.duration());
     struct Case {
       const char* name;

@@ -7,6 +7,8 @@
 
 #include <fstream>
 
+#include "fleet_mapping/SaveMap.h"
+
 #include "fleet_mapping/common/depth_colormap.h"
 #include "fleet_mapping/robot/robot_model.h"
 #include "fleet_mapping/ros/conversions.h"
@@ -78,6 +80,14 @@ int main(int argc, char** argv) {
   ros::spinOnce();
   ROS_INFO_STREAM("scripted_drive: done\n" << log.summary());
   if (results_dir.empty()) return 0;
+  const std::string save_service = pnh.param<std::string>("save_map_service", "");
+  if (!save_service.empty()) {  // the mapper's map of this drive
+    fleet_mapping::SaveMap save;
+    save.request.path = results_dir + "/map";
+    if (!ros::service::waitForService(save_service, ros::Duration(5.0)) || !ros::service::call(save_service, save) ||
+        !save.response.success)
+      ROS_ERROR("scripted_drive: could not save the map via %s: %s", save_service.c_str(), save.response.message.c_str());
+  }
   std::string urdf;
   fm::robot::RobotModelOptions opts;
   opts.prefix = fm::ros_conv::tfPrefixForNamespace(nh.getNamespace());

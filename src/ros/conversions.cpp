@@ -42,6 +42,19 @@ sensor_msgs::PointCloud2 toPointCloud2(const DepthImage& image, const PinholeInt
   return msg;
 }
 
+sensor_msgs::PointCloud2 toPointCloud2(const std::vector<Eigen::Vector3f>& points, const std::string& frame,
+                                       const ros::Time& stamp) {
+  sensor_msgs::PointCloud2 msg;
+  msg.header = header(frame, stamp);
+  sensor_msgs::PointCloud2Modifier mod(msg);
+  mod.setPointCloud2Fields(3, "x", 1, sensor_msgs::PointField::FLOAT32, "y", 1, sensor_msgs::PointField::FLOAT32,
+                           "z", 1, sensor_msgs::PointField::FLOAT32);
+  mod.resize(points.size());
+  std::memcpy(msg.data.data(), points.data(), points.size() * 12);
+  msg.is_dense = true;
+  return msg;
+}
+
 bool depthFromPointCloud2(const sensor_msgs::PointCloud2& cloud, DepthImage& out, std::string& why) {
   if (cloud.height <= 1) return why = "cloud is not organised (height " + std::to_string(cloud.height) + ")", false;
   const sensor_msgs::PointField* zf = nullptr;
@@ -60,6 +73,56 @@ bool depthFromPointCloud2(const sensor_msgs::PointCloud2& cloud, DepthImage& out
       out.at(u, v) = z;
     }
   }
+  return true;
+}
+
+bool pointViewOf(const sensor_msgs::PointCloud2& cloud, PointView& view, std::string& why) {
+  const sensor_msgs::PointField* f[3] = {nullptr, nullptr, nullptr};
+  for (const auto& field : cloud.fields)
+    for (int i = 0; i < 3; ++i)
+      if (field.name == std::string(1, static_cast<char>('x' + i))) f[i] = &field;
+  for (int i = 0; i < 3; ++i) {
+    if (!f[i]) return why = "cloud has no '" + std::string(1, static_cast<char>('x' + i)) + "' field", false;
+    if (f[i]->datatype != sensor_msgs::PointField::FLOAT32 || f[i]->offset + 4 > cloud.point_step)
+      return why = "cloud field '" + f[i]->name + "' is not float32 inside point_step", false;
+  }
+  if (cloud.is_bigendian) return why = "big-endian clouds are not supported", false;
+  const size_t n = static_cast<size_t>(cloud.width) * cloud.height;
+  if (cloud.row_step != cloud.width * cloud.point_step || cloud.data.size() < n * cloud.point_step)
+    return why = "cloud data does not match width * height * point_step", false;
+  view.data = cloud.data.data();
+  view.count = n;
+  view.stride = cloud.point_step;
+  view.x_offset = f[0]->offset, view.y_offset = f[1]->offset, view.z_offset = f[2]->offset;
+  return true;
+}
+
+nav_msgs::OccupancyGrid toOccupancyGridMsg(const OccupancyGridData& g, const std::string& frame,
+                                           const ros::Time& stamp) {
+  nav_msgs::OccupancyGrid msg;
+  msg.header = header(frame, stamp);
+  msg.info.map_load_time = stamp;
+  msg.info.resolution = static_cast<float>(g.resolution);
+  msg.info.width = g.width;
+  msg.info.height = g.height;
+  msg.info.origin.position.x = g.origin.x();
+  msg.info.origin.position.y = g.origin.y();
+  msg.info.origin.orientation.w = 1.0;
+  msg.data = g.data;
+  return msg;
+}
+
+bool fromOccupancyGridMsg(const nav_msgs::OccupancyGrid& msg, OccupancyGridData& g, std::string& why) {
+  if (!(msg.info.resolution > 0.0f)) return why = "resolution is not > 0", false;
+  if (msg.data.size() != static_cast<size_t>(msg.info.width) * msg.info.height)
+    return why = "data.size() != width * height", false;
+  const Pose2D o = toPose2D(msg.info.origin);
+  if (std::abs(o.yaw) > 1e-6) return why = "rotated map origins are not supported", false;
+  g.width = msg.info.width;
+  g.height = msg.info.height;
+  g.resolution = msg.info.resolution;
+  g.origin = Eigen::Vector2d(o.x, o.y);
+  g.data = msg.data;
   return true;
 }
 

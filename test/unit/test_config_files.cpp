@@ -5,6 +5,7 @@
 
 #include "fleet_mapping/common/param_source.h"
 #include "fleet_mapping/common/settings_error.h"
+#include "fleet_mapping/mapping/mapper_params.h"
 #include "fleet_mapping/sim/sim_params.h"
 #include "fleet_mapping/sim/world_loader.h"
 #include "helpers/sim_helpers.h"
@@ -17,7 +18,11 @@ TEST(ConfigFiles, EveryNodeConfigHasAReaderAndValidates) {
       {"sim.yaml", [](const YamlParamSource& p) { fs::readSimSettings(p); }},
       {"sim_bag.yaml", [](const YamlParamSource& p) { fs::readSimSettings(p); }},
       {"demo_route.yaml", [](const YamlParamSource& p) { EXPECT_GT(fs::readRoute(p).duration(), 0.0); }},
-      {"eval_route.yaml", [](const YamlParamSource& p) { EXPECT_GT(fs::readRoute(p).duration(), 0.0); }},
+      {"mapper.yaml",
+       [](const YamlParamSource& p) {
+         fleet_mapping::mapping::readMapperSettings(p);
+         fleet_mapping::mapping::readMatcherSettings(p);
+       }},
   };
   size_t checked = 0;
   for (const auto& entry : std::filesystem::directory_iterator(fm_test::sourcePath("config"))) {

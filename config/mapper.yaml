@@ -1,0 +1,40 @@
+# RGB-D band mapper (private params of mapper_node). Metres, degrees where named _deg, log-odds.
+resolution: 0.01            # m per cell
+floor_clearance: 0.05       # points lower than this above the floor are floor (free space)
+robot_height: 0.40          # used only without robot_description; the URDF's height wins
+min_range: 0.3              # nearer points (horizontal) are the robot or noise
+max_range: 4.0              # hits farther are not marked; clearing stops here
+bearing_step_deg: 0.1       # angular bins of the band scan
+log_odds_hit: 0.85
+log_odds_miss: -0.4
+log_odds_min: -2.0          # clamps: moved objects and noise fade
+log_odds_max: 3.5
+occupied_threshold: 0.65    # exported as 100 above, 0 below free_threshold, scaled between
+free_threshold: 0.35
+clear_along_floor: true     # the floor seen out to r clears that bearing out to r
+range_noise_base: 0.0012    # sensor depth noise model sigma(r) = base + quadratic (r - 0.4)^2
+range_noise_quadratic: 0.0019
+matcher:                    # drift correction: scan-to-map matching, publishes map -> odom
+  enabled: true
+  linear_window: 0.08       # m each way around odometry
+  angular_window_deg: 2.0
+  angular_step_deg: 0.1
+  sigma: 0.015              # m
+  min_score: 0.35
+  min_points: 30
+  max_points: 400
+  prior_weight: 0.05
+  ambiguity: 0.02           # m: a direction whose near-best candidates spread more is left to odometry
+  min_map_cells: 50
+  max_range: 6.0            # m: scan points matched (mapping stops at max_range)
+# node
+publish_rate: 1.0           # Hz, /map and /map_metadata (when changed)
+tf_rate: 20.0               # Hz, map -> odom
+transform_tolerance: 0.1    # s the map -> odom stamp is post-dated
+tf_timeout: 0.2             # s to wait for odom -> sensor at a cloud's stamp
+max_cloud_age: 1.0          # s: older clouds are skipped
+future_tolerance: 0.05      # s: clouds stamped later than now by more are skipped
+initial_pose: [0.0, 0.0, 0.0]  # map -> odom at start: where odom starts in the map (x, y, yaw rad)
+initial_map: ""             # a map_server yaml to start from
+publish_band_scan: true
+tf_fallback_latest: false   # no transform at the cloud's stamp: use the latest one instead of skipping

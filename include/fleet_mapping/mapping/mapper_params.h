@@ -1,0 +1,15 @@
+#pragma once
+// Reads the mapper's settings from any ParamSource (config/mapper.yaml holds the defaults users edit).
+#include "fleet_mapping/common/param_source.h"
+#include "fleet_mapping/mapping/mapper_settings.h"
+#include "fleet_mapping/mapping/scan_matcher.h"
+
+namespace fleet_mapping {
+namespace mapping {
+
+// Both validate; they throw SettingsError naming the field.
+MapperSettings readMapperSettings(const ParamSource& p);
+MatcherSettings readMatcherSettings(const ParamSource& p, const std::string& ns = "matcher/");
+
+}  // namespace mapping
+}  // namespace fleet_mapping

@@ -1,0 +1,53 @@
+#pragma once
+// ROS face of the band mapper: clouds + TF odometry in; /map, /map_metadata, map -> odom and the band
+// scan out; save and load services. Frames carry the robot's TF prefix (its namespace).
+#include <nav_msgs/GetMap.h>
+#include <nav_msgs/LoadMap.h>
+#include <ros/ros.h>
+#include <sensor_msgs/PointCloud2.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_broadcaster.h>
+#include <tf2_ros/transform_listener.h>
+
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include "fleet_mapping/SaveMap.h"
+#include "fleet_mapping/mapping/mapper.h"
+
+namespace fleet_mapping {
+
+class MapperNode {
+ public:
+  MapperNode(ros::NodeHandle nh, ros::NodeHandle pnh);  // throws SettingsError on bad params
+
+ private:
+  void onCloud(const sensor_msgs::PointCloud2::ConstPtr& msg);
+  bool lookupSensor(const sensor_msgs::PointCloud2& msg, Eigen::Isometry3d& odom_T_sensor);
+  void publishMap(bool force);
+  void publishTf();
+  void publishBandScan(const ros::Time& stamp);
+  bool onSave(SaveMap::Request& req, SaveMap::Response& res);
+  bool onLoad(nav_msgs::LoadMap::Request& req, nav_msgs::LoadMap::Response& res);
+  bool onGetMap(nav_msgs::GetMap::Request& req, nav_msgs::GetMap::Response& res);
+  double robotHeight(double fallback) const;
+
+  ros::NodeHandle nh_, pnh_;
+  std::unique_ptr<mapping::Mapper> mapper_;
+  std::mutex mutex_;  // the mapper, between the cloud callback, timers and services
+  std::string map_frame_, odom_frame_;
+  double tf_timeout_ = 0.2, transform_tolerance_ = 0.1, max_cloud_age_ = 1.0, future_tolerance_ = 0.05;
+  bool publish_band_scan_ = true, dirty_ = true, tf_fallback_latest_ = false;
+  size_t clouds_ = 0, skipped_ = 0;
+  ros::Time last_tf_stamp_;
+  tf2_ros::Buffer tf_buffer_;
+  tf2_ros::TransformListener tf_listener_;
+  tf2_ros::TransformBroadcaster tf_broadcaster_;
+  ros::Subscriber cloud_sub_;
+  ros::Publisher map_pub_, meta_pub_, scan_pub_;
+  ros::ServiceServer save_srv_, load_srv_, get_srv_;
+  ros::Timer map_timer_, tf_timer_;
+};
+
+}  // namespace fleet_mapping

@@ -1,0 +1,51 @@
+#include "fleet_mapping/mapping/mapper_params.h"
+
+namespace fleet_mapping {
+namespace mapping {
+
+MapperSettings readMapperSettings(const ParamSource& p) {
+  MapperSettings s;
+  p.read("resolution", s.resolution);
+  p.read("floor_clearance", s.floor_clearance);
+  p.read("robot_height", s.robot_height);
+  p.read("min_range", s.min_range);
+  p.read("max_range", s.max_range);
+  double bearing_step_deg = s.bearing_step * 180.0 / M_PI;
+  p.read("bearing_step_deg", bearing_step_deg);
+  s.bearing_step = bearing_step_deg * M_PI / 180.0;
+  p.read("log_odds_hit", s.log_odds_hit);
+  p.read("log_odds_miss", s.log_odds_miss);
+  p.read("log_odds_min", s.log_odds_min);
+  p.read("log_odds_max", s.log_odds_max);
+  p.read("occupied_threshold", s.occupied_threshold);
+  p.read("free_threshold", s.free_threshold);
+  p.read("clear_along_floor", s.clear_along_floor);
+  p.read("range_noise_base", s.range_noise_base);
+  p.read("range_noise_quadratic", s.range_noise_quadratic);
+  s.validate();
+  return s;
+}
+
+MatcherSettings readMatcherSettings(const ParamSource& p, const std::string& ns) {
+  MatcherSettings m;
+  p.read(ns + "enabled", m.enabled);
+  p.read(ns + "linear_window", m.linear_window);
+  double angular_window_deg = m.angular_window * 180.0 / M_PI, angular_step_deg = m.angular_step * 180.0 / M_PI;
+  p.read(ns + "angular_window_deg", angular_window_deg);
+  p.read(ns + "angular_step_deg", angular_step_deg);
+  m.angular_window = angular_window_deg * M_PI / 180.0;
+  m.angular_step = angular_step_deg * M_PI / 180.0;
+  p.read(ns + "sigma", m.sigma);
+  p.read(ns + "min_score", m.min_score);
+  p.read(ns + "min_points", m.min_points);
+  p.read(ns + "max_points", m.max_points);
+  p.read(ns + "prior_weight", m.prior_weight);
+  p.read(ns + "ambiguity", m.ambiguity);
+  p.read(ns + "min_map_cells", m.min_map_cells);
+  p.read(ns + "max_range", m.max_range);
+  m.validate();
+  return m;
+}
+
+}  // namespace mapping
+}  // namespace fleet_mapping

@@ -1,0 +1,184 @@
+#include "fleet_mapping/ros/mapper_node.h"
+
+#include <nav_msgs/MapMetaData.h>
+#include <tf2_eigen/tf2_eigen.h>
+
+#include "fleet_mapping/common/map_file.h"
+#include "fleet_mapping/common/settings_error.h"
+#include "fleet_mapping/mapping/mapper_params.h"
+#include "fleet_mapping/robot/robot_model.h"
+#include "fleet_mapping/ros/conversions.h"
+#include "fleet_mapping/ros/params.h"
+
+namespace fleet_mapping {
+
+MapperNode::MapperNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh), tf_listener_(tf_buffer_) {
+  const ros_conv::RosParamSource params(pnh_);
+  mapping::MapperSettings ms = mapping::readMapperSettings(params);
+  ms.robot_height = robotHeight(ms.robot_height);
+  mapper_ = std::make_unique<mapping::Mapper>(ms, mapping::readMatcherSettings(params));
+  std::string prefix = ros_conv::tfPrefixForNamespace(nh_.getNamespace());
+  params.read("tf_prefix", prefix);
+  map_frame_ = prefix + "map", odom_frame_ = prefix + "odom";
+  params.read("map_frame", map_frame_);
+  params.read("odom_frame", odom_frame_);
+  params.read("tf_timeout", tf_timeout_);
+  params.read("transform_tolerance", transform_tolerance_);
+  params.read("max_cloud_age", max_cloud_age_);
+  params.read("future_tolerance", future_tolerance_);
+  params.read("publish_band_scan", publish_band_scan_);
+  params.read("tf_fallback_latest", tf_fallback_latest_);
+  std::vector<double> initial{0.0, 0.0, 0.0};
+  params.read("initial_pose", initial);
+  require(initial.size() == 3, "~initial_pose", "expected [x, y, yaw]");
+  mapper_->setMapToOdom({initial[0], initial[1], initial[2]});
+  std::string initial_map;
+  params.read("initial_map", initial_map);
+  if (!initial_map.empty()) mapper_->loadMap(loadMapFile(initial_map));
+  double publish_rate = 1.0, tf_rate = 20.0;
+  params.read("publish_rate", publish_rate);
+  params.read("tf_rate", tf_rate);
+  require(publish_rate > 0.0 && tf_rate > 0.0, "~publish_rate/~tf_rate", "must be > 0 Hz");
+  map_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>("map", 1, true);
+  meta_pub_ = nh_.advertise<nav_msgs::MapMetaData>("map_metadata", 1, true);
+  scan_pub_ = nh_.advertise<sensor_msgs::PointCloud2>("band_scan", 2);
+  cloud_sub_ = nh_.subscribe("cloud", 1, &MapperNode::onCloud, this);
+  save_srv_ = pnh_.advertiseService("save_map", &MapperNode::onSave, this);
+  load_srv_ = pnh_.advertiseService("load_map", &MapperNode::onLoad, this);
+  get_srv_ = nh_.advertiseService("dynamic_map", &MapperNode::onGetMap, this);
+  map_timer_ = nh_.createTimer(ros::Duration(1.0 / publish_rate), [this](const ros::TimerEvent&) { publishMap(false); });
+  tf_timer_ = nh_.createTimer(ros::Duration(1.0 / tf_rate), [this](const ros::TimerEvent&) { publishTf(); });
+  ROS_INFO("mapper: %.3f m cells, band %.2f..%.2f m, frames %s -> %s, drift correction %s", ms.resolution,
+           ms.floor_clearance, ms.robot_height, map_frame_.c_str(), odom_frame_.c_str(),
+           mapping::readMatcherSettings(params).enabled ? "on" : "off");
+}
+
+// The robot's height from its URDF (robot_description in this namespace) when there is one.
+double MapperNode::robotHeight(double fallback) const {
+  std::string urdf;
+  if (!nh_.getParam("robot_description", urdf)) {
+    ROS_WARN("mapper: no robot_description; using robot_height %.2f m", fallback);
+    return fallback;
+  }
+  robot::RobotModelOptions o;
+  o.prefix = ros_conv::tfPrefixForNamespace(nh_.getNamespace());
+  return robot::parseRobotModel(urdf, o).height;
+}
+
+bool MapperNode::lookupSensor(const sensor_msgs::PointCloud2& msg, Eigen::Isometry3d& odom_T_sensor) {
+  const ros::Time now = ros::Time::now();
+  if (msg.header.stamp > now + ros::Duration(future_tolerance_)) {
+    ROS_WARN_THROTTLE(5.0, "mapper: cloud stamped %.3f s in the future; skipped", (msg.header.stamp - now).toSec());
+    return false;
+  }
+  if (now - msg.header.stamp > ros::Duration(max_cloud_age_)) {
+    ROS_WARN_THROTTLE(5.0, "mapper: cloud %.3f s old; skipped", (now - msg.header.stamp).toSec());
+    return false;
+  }
+  std::string frame = msg.header.frame_id;
+  if (!frame.empty() && frame[0] == '/') frame.erase(0, 1);  // tf1-style names: tf2 takes them without '/'
+  try {
+    odom_T_sensor = tf2::transformToEigen(
+        tf_buffer_.lookupTransform(odom_frame_, frame, msg.header.stamp, ros::Duration(tf_timeout_)));
+    return true;
+  } catch (const tf2::TransformException& e) {
+    if (tf_fallback_latest_ && tf_buffer_.canTransform(odom_frame_, frame, ros::Time(0))) {
+      ROS_WARN_THROTTLE(5.0, "mapper: no transform at the cloud's stamp (%s); using the latest", e.what());
+      odom_T_sensor = tf2::transformToEigen(tf_buffer_.lookupTransform(odom_frame_, frame, ros::Time(0)));
+      return true;
+    }
+    ROS_WARN_THROTTLE(5.0, "mapper: no transform %s -> %s at the cloud's stamp: %s; skipped", odom_frame_.c_str(),
+                      frame.c_str(), e.what());
+    return false;
+  }
+}
+
+void MapperNode::onCloud(const sensor_msgs::PointCloud2::ConstPtr& msg) {
+  PointView view;
+  std::string why;
+  Eigen::Isometry3d odom_T_sensor;
+  if (!ros_conv::pointViewOf(*msg, view, why) || view.count == 0) {
+    ROS_WARN_THROTTLE(5.0, "mapper: skipping cloud: %s", view.count == 0 && why.empty() ? "empty" : why.c_str());
+    ++skipped_;
+    return;
+  }
+  if (!lookupSensor(*msg, odom_T_sensor)) return void(++skipped_);
+  std::lock_guard<std::mutex> lock(mutex_);
+  const mapping::InsertReport rep = mapper_->insert(view, odom_T_sensor);
+  if (!rep.inserted) {
+    ROS_WARN_THROTTLE(5.0, "mapper: cloud not inserted: %s", rep.why.c_str());
+    return void(++skipped_);
+  }
+  ++clouds_;
+  dirty_ = true;
+  if (publish_band_scan_) publishBandScan(msg->header.stamp);
+}
+
+void MapperNode::publishMap(bool force) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!dirty_ && !force) return;
+  const auto msg = ros_conv::toOccupancyGridMsg(mapper_->occupancy(), map_frame_, ros::Time::now());
+  if (msg.data.empty()) return;
+  map_pub_.publish(msg);
+  meta_pub_.publish(msg.info);
+  dirty_ = false;
+}
+
+void MapperNode::publishTf() {
+  const ros::Time stamp = ros::Time::now() + ros::Duration(transform_tolerance_);
+  if (stamp <= last_tf_stamp_) return;  // sim time may not have moved since the last tick
+  last_tf_stamp_ = stamp;
+  Pose2D c;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    c = mapper_->mapToOdom();
+  }
+  tf_broadcaster_.sendTransform(ros_conv::toTransform(c, map_frame_, odom_frame_, stamp));
+}
+
+void MapperNode::publishBandScan(const ros::Time& stamp) {
+  if (scan_pub_.getNumSubscribers() == 0) return;
+  const auto pts = mapper_->lastScan().hitPoints(mapper_->settings().max_range);
+  std::vector<Eigen::Vector3f> xyz;
+  for (const auto& p : pts) xyz.emplace_back(static_cast<float>(p.x()), static_cast<float>(p.y()), 0.05f);
+  scan_pub_.publish(ros_conv::toPointCloud2(xyz, map_frame_, stamp));
+}
+
+bool MapperNode::onSave(SaveMap::Request& req, SaveMap::Response& res) {
+  try {
+    std::lock_guard<std::mutex> lock(mutex_);
+    res.message = saveMapFile(mapper_->occupancy(), req.path);
+    res.success = true;
+  } catch (const std::exception& e) {
+    res.success = false;
+    res.message = e.what();
+  }
+  ROS_INFO("mapper: save_map %s: %s", req.path.c_str(), res.message.c_str());
+  return true;
+}
+
+bool MapperNode::onLoad(nav_msgs::LoadMap::Request& req, nav_msgs::LoadMap::Response& res) {
+  try {
+    const OccupancyGridData map = loadMapFile(req.map_url);
+    std::lock_guard<std::mutex> lock(mutex_);
+    mapper_->loadMap(map);
+    dirty_ = true;
+    res.map = ros_conv::toOccupancyGridMsg(map, map_frame_, ros::Time::now());
+    res.result = nav_msgs::LoadMap::Response::RESULT_SUCCESS;
+  } catch (const MapFileError& e) {
+    ROS_ERROR("mapper: load_map: %s", e.what());
+    res.result = nav_msgs::LoadMap::Response::RESULT_MAP_DOES_NOT_EXIST;
+  } catch (const std::exception& e) {
+    ROS_ERROR("mapper: load_map: %s", e.what());
+    res.result = nav_msgs::LoadMap::Response::RESULT_INVALID_MAP_DATA;
+  }
+  return true;
+}
+
+bool MapperNode::onGetMap(nav_msgs::GetMap::Request&, nav_msgs::GetMap::Response& res) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  res.map = ros_conv::toOccupancyGridMsg(mapper_->occupancy(), map_frame_, ros::Time::now());
+  return true;
+}
+
+}  // namespace fleet_mapping

@@ -1,0 +1,88 @@
+#include <gtest/gtest.h>
+#include <nav_msgs/LoadMap.h>
+#include <nav_msgs/OccupancyGrid.h>
+#include <rosgraph_msgs/Clock.h>
+#include <sensor_msgs/PointCloud2.h>
+
+#include <cmath>
+#include <fstream>
+
+#include "fleet_mapping/SaveMap.h"
+#include "fleet_mapping/eval/mapping_run.h"
+#include "fleet_mapping/ros/conversions.h"
+#include "fleet_mapping/sim/world_loader.h"
+#include "rostest_helpers.h"
+
+namespace fm = fleet_mapping;
+
+namespace {
+
+// The last /robot1/map once the bag's clock has stopped for 2 s (the replay is over).
+nav_msgs::OccupancyGrid::ConstPtr finalMap(ros::NodeHandle& nh) {
+  nav_msgs::OccupancyGrid::ConstPtr map;
+  ros::Time clock;
+  ros::WallTime clock_moved = ros::WallTime::now();
+  auto s1 = nh.subscribe<nav_msgs::OccupancyGrid>("/robot1/map", 1, [&](const auto& m) { map = m; });
+  auto s2 = nh.subscribe<rosgraph_msgs::Clock>("/clock", 10, [&](const auto& c) {
+    if (c->clock > clock) clock = c->clock, clock_moved = ros::WallTime::now();
+  });
+  fm_rostest::spinUntil([&] { return map && !clock.isZero() && (ros::WallTime::now() - clock_moved).toSec() > 2.0; },
+                        60.0);
+  ros::WallDuration(1.5).sleep();  // the map timer's last tick after the final cloud
+  ros::spinOnce();
+  return map;
+}
+
+fm::mapping::MapAccuracy accuracyOf(const nav_msgs::OccupancyGrid& msg) {
+  std::string world_path, why;
+  ros::NodeHandle("~").getParam("world", world_path);
+  const fm::sim::World world = fm::sim::loadWorldFile(world_path);
+  fm::OccupancyGridData map;
+  EXPECT_TRUE(fm::ros_conv::fromOccupancyGridMsg(msg, map, why)) << why;
+  const fm::OccupancyGridData truth = fm::eval::groundTruthGrid(world, map.resolution, 0.05, 0.34, world.findRobot("robot1")->pose);
+  return fm::mapping::evaluateMap(map, truth);
+}
+
+}  // namespace
+
+TEST(Mapper, RecordedDriveBecomesAMapThatMatchesTheWorld) {
+  ros::NodeHandle nh;
+  const auto map = finalMap(nh);
+  ASSERT_TRUE(map) << "no /robot1/map published";
+  EXPECT_EQ(map->header.frame_id, "robot1/map");
+  EXPECT_FLOAT_EQ(map->info.resolution, 0.01f);
+  const auto a = accuracyOf(*map);
+  std::printf("replayed drive: precision %.3f recall %.3f occupied IoU %.3f coverage %.3f\n", a.precision, a.recall,
+              a.iou, a.coverage);
+  EXPECT_GT(a.mapped_occupied, 500u);
+  EXPECT_GT(a.precision, 0.75);
+  EXPECT_GT(a.iou, 0.35);
+
+  // Bad input: a cloud without z, an all-NaN cloud, a bad map file. The node answers and keeps its map.
+  ros::Publisher pub = nh.advertise<sensor_msgs::PointCloud2>("/robot1/camera/depth/points", 2);
+  fm_rostest::spinUntil([&] { return pub.getNumSubscribers() > 0; }, 5.0);
+  sensor_msgs::PointCloud2 no_z = fm::ros_conv::toPointCloud2(std::vector<Eigen::Vector3f>(10), "robot1/camera_depth_optical_frame", ros::Time::now());
+  no_z.fields.pop_back();
+  pub.publish(no_z);
+  const std::vector<Eigen::Vector3f> nans(100, Eigen::Vector3f::Constant(NAN));
+  pub.publish(fm::ros_conv::toPointCloud2(nans, "robot1/camera_depth_optical_frame", ros::Time::now()));
+  nav_msgs::LoadMap load;
+  load.request.map_url = "/nonexistent/map.yaml";
+  ASSERT_TRUE(ros::service::call("/robot1/mapper/load_map", load));
+  EXPECT_EQ(load.response.result, nav_msgs::LoadMap::Response::RESULT_MAP_DOES_NOT_EXIST);
+  fm::SaveMap save;
+  save.request.path = ::testing::TempDir() + "/replayed";
+  ASSERT_TRUE(ros::service::call("/robot1/mapper/save_map", save)) << "the mapper died";
+  EXPECT_TRUE(save.response.success) << save.response.message;
+  EXPECT_TRUE(std::ifstream(save.request.path + ".pgm").good());
+  const auto after = fm_rostest::waitFor<nav_msgs::OccupancyGrid>(nh, "/robot1/map", 5.0);  // latched
+  ASSERT_TRUE(after);
+  EXPECT_EQ(after->data, map->data) << "bad input changed the map";
+}
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "mapper_test");
+  ros::NodeHandle nh;
+  return RUN_ALL_TESTS();
+}
