@@ -20,8 +20,9 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(PCL REQUIRED COMPONENTS common io)
 find_package(octomap QUIET)  # optional: bench_mapper compares against it when present
 
+add_message_files(FILES MapObject.msg)
 add_service_files(FILES SaveMap.srv)
-generate_messages(DEPENDENCIES std_msgs)
+generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 
 catkin_package(
   INCLUDE_DIRS include
@@ -68,7 +69,8 @@ add_library(fleet_mapping_mapping
   src/mapping/scan_matcher.cpp
   src/mapping/mapper.cpp
   src/mapping/map_accuracy.cpp
-  src/mapping/mapper_params.cpp)
+  src/mapping/mapper_params.cpp
+  src/mapping/voxel_point_map.cpp)
 target_link_libraries(fleet_mapping_mapping PUBLIC fleet_mapping_common)
 
 # Offline evaluation: the simulator driving the mapper, scored against ground truth (ROS-free).

@@ -37,4 +37,7 @@ future_tolerance: 0.05      # s: clouds stamped later than now by more are skipp
 initial_pose: [0.0, 0.0, 0.0]  # map -> odom at start: where odom starts in the map (x, y, yaw rad)
 initial_map: ""             # a map_server yaml to start from
 publish_band_scan: true
+publish_point_map: false    # also a voxel-downsampled 3D point map on point_map
+point_map_voxel: 0.05       # m
+point_map_stride: 4         # every n-th point of a cloud
 tf_fallback_latest: false   # no transform at the cloud's stamp: use the latest one instead of skipping

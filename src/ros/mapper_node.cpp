@@ -2,6 +2,8 @@
 
 #include <nav_msgs/MapMetaData.h>
 #include <tf2_eigen/tf2_eigen.h>
+#include <tf2_geometry_msgs/tf2_geometry_msgs.h>
+#include <visualization_msgs/MarkerArray.h>
 
 #include "fleet_mapping/common/map_file.h"
 #include "fleet_mapping/common/settings_error.h"
@@ -35,6 +37,13 @@ MapperNode::MapperNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(
   std::string initial_map;
   params.read("initial_map", initial_map);
   if (!initial_map.empty()) mapper_->loadMap(loadMapFile(initial_map));
+  bool point_map = false;
+  double voxel = 0.05;
+  int stride = 4;
+  params.read("publish_point_map", point_map);
+  params.read("point_map_voxel", voxel);
+  params.read("point_map_stride", stride);
+  if (point_map) point_map_ = std::make_unique<mapping::VoxelPointMap>(voxel, stride, ms.max_range);
   double publish_rate = 1.0, tf_rate = 20.0;
   params.read("publish_rate", publish_rate);
   params.read("tf_rate", tf_rate);
@@ -42,11 +51,17 @@ MapperNode::MapperNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(
   map_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>("map", 1, true);
   meta_pub_ = nh_.advertise<nav_msgs::MapMetaData>("map_metadata", 1, true);
   scan_pub_ = nh_.advertise<sensor_msgs::PointCloud2>("band_scan", 2);
+  objects_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("map_objects", 1, true);
+  if (point_map_) points_pub_ = nh_.advertise<sensor_msgs::PointCloud2>("point_map", 1, true);
   cloud_sub_ = nh_.subscribe("cloud", 1, &MapperNode::onCloud, this);
+  object_sub_ = nh_.subscribe("objects_in", 10, &MapperNode::onObject, this);
   save_srv_ = pnh_.advertiseService("save_map", &MapperNode::onSave, this);
   load_srv_ = pnh_.advertiseService("load_map", &MapperNode::onLoad, this);
   get_srv_ = nh_.advertiseService("dynamic_map", &MapperNode::onGetMap, this);
-  map_timer_ = nh_.createTimer(ros::Duration(1.0 / publish_rate), [this](const ros::TimerEvent&) { publishMap(false); });
+  map_timer_ = nh_.createTimer(ros::Duration(1.0 / publish_rate), [this](const ros::TimerEvent&) {
+    publishMap(false);
+    publishObjectsAndPoints();
+  });
   tf_timer_ = nh_.createTimer(ros::Duration(1.0 / tf_rate), [this](const ros::TimerEvent&) { publishTf(); });
   ROS_INFO("mapper: %.3f m cells, band %.2f..%.2f m, frames %s -> %s, drift correction %s", ms.resolution,
            ms.floor_clearance, ms.robot_height, map_frame_.c_str(), odom_frame_.c_str(),
@@ -111,6 +126,13 @@ void MapperNode::onCloud(const sensor_msgs::PointCloud2::ConstPtr& msg) {
   }
   ++clouds_;
   dirty_ = true;
+  if (point_map_) {
+    const Pose2D c = mapper_->mapToOdom();
+    Eigen::Isometry3d map_T_odom = Eigen::Isometry3d::Identity();
+    map_T_odom.translation() = Eigen::Vector3d(c.x, c.y, 0.0);
+    map_T_odom.linear() = Eigen::AngleAxisd(c.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    point_map_->insert(view, map_T_odom * odom_T_sensor);
+  }
   if (publish_band_scan_) publishBandScan(msg->header.stamp);
 }
 
@@ -142,6 +164,53 @@ void MapperNode::publishBandScan(const ros::Time& stamp) {
   std::vector<Eigen::Vector3f> xyz;
   for (const auto& p : pts) xyz.emplace_back(static_cast<float>(p.x()), static_cast<float>(p.y()), 0.05f);
   scan_pub_.publish(ros_conv::toPointCloud2(xyz, map_frame_, stamp));
+}
+
+// A recognised object: into the map frame (through odom and the current correction), then kept.
+void MapperNode::onObject(const MapObject::ConstPtr& msg) {
+  if (msg->name.empty() || !std::isfinite(msg->belief)) {
+    ROS_WARN_THROTTLE(5.0, "mapper: ignoring an object without a name or with a non-finite belief");
+    return;
+  }
+  geometry_msgs::PoseStamped in_odom;
+  try {
+    in_odom = tf_buffer_.transform(msg->pose, odom_frame_, ros::Duration(tf_timeout_));
+  } catch (const tf2::TransformException& e) {
+    ROS_WARN_THROTTLE(5.0, "mapper: object '%s' not placed: %s", msg->name.c_str(), e.what());
+    return;
+  }
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const Pose2D c = mapper_->mapToOdom();
+    const auto& p = in_odom.pose.position;
+    const double x = std::cos(c.yaw) * p.x - std::sin(c.yaw) * p.y + c.x;
+    const double y = std::sin(c.yaw) * p.x + std::cos(c.yaw) * p.y + c.y;
+    mapper_->placeObject({msg->name, Eigen::Vector3d(x, y, p.z), msg->belief});
+  }
+  publishObjectsAndPoints();  // at once: with a stopped clock (a finished bag) the timer would not tick
+}
+
+// Objects as markers (green = high belief, red = low, as in the thesis) and the 3D point map.
+void MapperNode::publishObjectsAndPoints() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  visualization_msgs::MarkerArray markers;
+  for (size_t i = 0; i < mapper_->objects().size(); ++i) {
+    const mapping::MapObject& o = mapper_->objects()[i];
+    visualization_msgs::Marker m;
+    m.header = ros_conv::header(map_frame_, ros::Time::now());
+    m.ns = o.name;
+    m.id = static_cast<int>(i);
+    m.type = visualization_msgs::Marker::CYLINDER;
+    m.pose.position.x = o.position.x(), m.pose.position.y = o.position.y(), m.pose.position.z = o.position.z();
+    m.pose.orientation.w = 1.0;
+    m.scale.x = m.scale.y = 0.2, m.scale.z = 0.1;
+    const double b = std::max(0.0, std::min(1.0, o.belief));
+    m.color.r = static_cast<float>(1.0 - b), m.color.g = static_cast<float>(b), m.color.a = 0.8f;
+    markers.markers.push_back(m);
+  }
+  if (!markers.markers.empty()) objects_pub_.publish(markers);
+  if (point_map_ && points_pub_.getNumSubscribers() > 0)
+    points_pub_.publish(ros_conv::toPointCloud2(point_map_->centres(), map_frame_, ros::Time::now()));
 }
 
 bool MapperNode::onSave(SaveMap::Request& req, SaveMap::Response& res) {

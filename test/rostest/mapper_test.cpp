@@ -7,6 +7,9 @@
 #include <cmath>
 #include <fstream>
 
+#include <visualization_msgs/MarkerArray.h>
+
+#include "fleet_mapping/MapObject.h"
 #include "fleet_mapping/SaveMap.h"
 #include "fleet_mapping/eval/mapping_run.h"
 #include "fleet_mapping/ros/conversions.h"
@@ -78,6 +81,29 @@ TEST(Mapper, RecordedDriveBecomesAMapThatMatchesTheWorld) {
   const auto after = fm_rostest::waitFor<nav_msgs::OccupancyGrid>(nh, "/robot1/map", 5.0);  // latched
   ASSERT_TRUE(after);
   EXPECT_EQ(after->data, map->data) << "bad input changed the map";
+}
+
+TEST(Mapper, RecognisedObjectsAreKeptInTheMapFrame) {
+  ros::NodeHandle nh;
+  ros::Publisher pub = nh.advertise<fm::MapObject>("/robot1/objects_in", 2, true);
+  fm::MapObject obj;
+  obj.name = "watering_can";
+  obj.belief = 0.9f;
+  obj.pose.header.frame_id = "robot1/odom";  // 1 m ahead of where odometry started
+  obj.pose.pose.position.x = 1.0;
+  obj.pose.pose.position.z = 0.3;
+  obj.pose.pose.orientation.w = 1.0;
+  pub.publish(obj);
+  visualization_msgs::MarkerArray::ConstPtr got;
+  auto sub = nh.subscribe<visualization_msgs::MarkerArray>("/robot1/map_objects", 1, [&](const auto& m) { got = m; });
+  fm_rostest::spinUntil([&] { return got && !got->markers.empty(); }, 15.0);
+  ASSERT_TRUE(got && !got->markers.empty()) << "no object markers";
+  const auto& m = got->markers.front();
+  EXPECT_EQ(m.ns, "watering_can");
+  EXPECT_EQ(m.header.frame_id, "robot1/map");
+  EXPECT_NEAR(m.pose.position.x, 2.5, 0.2);  // the map frame is the world: odom starts at (1.5, 3.0)
+  EXPECT_NEAR(m.pose.position.y, 3.0, 0.2);
+  EXPECT_GT(m.color.g, m.color.r);  // high belief: green
 }
 
 int main(int argc, char** argv) {

@@ -4,6 +4,8 @@
 
 #include "fleet_mapping/mapping/band_scan.h"
 #include "fleet_mapping/mapping/grid_inserter.h"
+#include "fleet_mapping/mapping/mapper.h"
+#include "fleet_mapping/mapping/voxel_point_map.h"
 #include "fleet_mapping/mapping/tiled_grid.h"
 
 namespace fm = fleet_mapping::mapping;
@@ -135,4 +137,31 @@ TEST(TiledGrid, NegativeCellsAroundTheOriginWork) {
   EXPECT_EQ(g.value(-64, -64), 27);
   EXPECT_EQ(g.value(0, 0), -13);
   EXPECT_EQ(g.tileCount(), 2u);
+}
+
+TEST(VoxelPointMap, KeepsOnePointPerVoxelInTheMapFrame) {
+  fm::VoxelPointMap vox(0.05, 1, 4.0);
+  std::vector<Eigen::Vector3f> pts = {{1.0f, 0.0f, 0.0f}, {1.01f, 0.01f, 0.01f}, {2.0f, 0.0f, 0.0f}, {NAN, 0, 0},
+                                      {5.0f, 0.0f, 0.0f}};  // the last is beyond max_range
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.translation() = Eigen::Vector3d(-3.0, 0.0, 1.0);
+  EXPECT_EQ(vox.insert(fleet_mapping::PointView::of(pts), T), 2u);
+  EXPECT_EQ(vox.insert(fleet_mapping::PointView::of(pts), T), 0u);  // nothing new the second time
+  const auto c = vox.centres();
+  ASSERT_EQ(c.size(), 2u);
+  for (const auto& p : c) {
+    EXPECT_NEAR(p.z(), 1.025f, 1e-5);
+    EXPECT_TRUE(std::abs(p.x() - (-1.975f)) < 1e-4 || std::abs(p.x() - (-0.975f)) < 1e-4) << p.x();
+  }
+}
+
+TEST(Mapper, ObjectsSeenAgainNearbyAreTheSameObject) {
+  fm::Mapper m(settings(), fm::MatcherSettings{});
+  m.placeObject({"mug", {1.0, 2.0, 0.7}, 0.3});
+  m.placeObject({"mug", {1.1, 2.05, 0.7}, 0.6});  // same mug, seen again
+  m.placeObject({"mug", {4.0, 2.0, 0.7}, 0.5});   // another mug
+  m.placeObject({"box", {1.0, 2.0, 0.0}, 0.9});   // another object at the same place
+  ASSERT_EQ(m.objects().size(), 3u);
+  EXPECT_DOUBLE_EQ(m.objects()[0].belief, 0.6);
+  EXPECT_NEAR(m.objects()[0].position.x(), 1.1, 1e-12);
 }

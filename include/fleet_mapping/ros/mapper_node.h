@@ -13,8 +13,10 @@
 #include <mutex>
 #include <string>
 
+#include "fleet_mapping/MapObject.h"
 #include "fleet_mapping/SaveMap.h"
 #include "fleet_mapping/mapping/mapper.h"
+#include "fleet_mapping/mapping/voxel_point_map.h"
 
 namespace fleet_mapping {
 
@@ -28,6 +30,8 @@ class MapperNode {
   void publishMap(bool force);
   void publishTf();
   void publishBandScan(const ros::Time& stamp);
+  void publishObjectsAndPoints();
+  void onObject(const MapObject::ConstPtr& msg);
   bool onSave(SaveMap::Request& req, SaveMap::Response& res);
   bool onLoad(nav_msgs::LoadMap::Request& req, nav_msgs::LoadMap::Response& res);
   bool onGetMap(nav_msgs::GetMap::Request& req, nav_msgs::GetMap::Response& res);
@@ -35,6 +39,7 @@ class MapperNode {
 
   ros::NodeHandle nh_, pnh_;
   std::unique_ptr<mapping::Mapper> mapper_;
+  std::unique_ptr<mapping::VoxelPointMap> point_map_;  // when ~publish_point_map
   std::mutex mutex_;  // the mapper, between the cloud callback, timers and services
   std::string map_frame_, odom_frame_;
   double tf_timeout_ = 0.2, transform_tolerance_ = 0.1, max_cloud_age_ = 1.0, future_tolerance_ = 0.05;
@@ -44,8 +49,8 @@ class MapperNode {
   tf2_ros::Buffer tf_buffer_;
   tf2_ros::TransformListener tf_listener_;
   tf2_ros::TransformBroadcaster tf_broadcaster_;
-  ros::Subscriber cloud_sub_;
-  ros::Publisher map_pub_, meta_pub_, scan_pub_;
+  ros::Subscriber cloud_sub_, object_sub_;
+  ros::Publisher map_pub_, meta_pub_, scan_pub_, objects_pub_, points_pub_;
   ros::ServiceServer save_srv_, load_srv_, get_srv_;
   ros::Timer map_timer_, tf_timer_;
 };
