@@ -55,6 +55,7 @@ TEST(Sim, TfChainFromOdomToTheCameraMatchesTheUrdf) {
   ros::NodeHandle nh;
   tf2_ros::Buffer buffer;
   tf2_ros::TransformListener listener(buffer);
+  fm_rostest::spinUntil([] { return false; }, 1.0);  // let the buffer fill first: older clouds predate it
   const auto cloud = waitFor<sensor_msgs::PointCloud2>(nh, "/robot1/camera/depth/points", 20.0);
   ASSERT_TRUE(cloud);
   std::string err;
