@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "fleet_mapping/common/param_source.h"
+#include "fleet_mapping/common/text_file.h"
 #include "fleet_mapping/eval/mapping_run.h"
 #include "fleet_mapping/io/pcd_file.h"
 #include "fleet_mapping/sim/sim_params.h"
@@ -28,13 +29,6 @@ double msSince(Clock::time_point t0) { return std::chrono::duration<double, std:
 double median(std::vector<double> v) {
   std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
   return v[v.size() / 2];
-}
-
-std::string readFile(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
 }
 
 // A level optical frame at height h above the floor (map: z up; optical: z forward, y down).
@@ -120,7 +114,7 @@ void benchOffice(const std::string& path) {
 void benchMemory(const std::string& root) {
   const fm::sim::World world = fm::sim::loadWorldFile(root + "/config/worlds/office.yaml");
   fm::eval::MappingRunOptions o;
-  o.urdf_xml = readFile(root + "/urdf/tracked_robot.urdf");
+  o.urdf_xml = fm::readTextFile(root + "/urdf/tracked_robot.urdf");
   o.sim = fm::sim::readSimSettings(fm::YamlParamSource::fromFile(root + "/config/sim.yaml"));
   o.route = fm::sim::readRoute(fm::YamlParamSource::fromFile(root + "/config/demo_route.yaml"));
   o.frame_stride = 3;

@@ -6,6 +6,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "fleet_mapping/common/param_source.h"
+#include "fleet_mapping/common/text_file.h"
 #include "fleet_mapping/eval/mapping_run.h"
 #include "fleet_mapping/sim/sim_params.h"
 #include "fleet_mapping/sim/world_loader.h"
@@ -13,16 +14,6 @@
 namespace fm = fleet_mapping;
 
 namespace {
-
-std::string readFile(const std::string& path) {
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  std::string s;
-  if (!f) return s;
-  char buf[4096];
-  for (size_t n; (n = std::fread(buf, 1, sizeof buf, f)) > 0;) s.append(buf, n);
-  std::fclose(f);
-  return s;
-}
 
 void savePicture(const fm::OccupancyGridData& g, const std::string& path) {
   cv::Mat img(g.height, g.width, CV_8U);
@@ -55,7 +46,7 @@ int main(int argc, char** argv) {
   try {
     const fm::sim::World world = fm::sim::loadWorldFile(root + "/config/worlds/office.yaml");
     fm::eval::MappingRunOptions o;
-    o.urdf_xml = readFile(root + "/urdf/tracked_robot.urdf");
+    o.urdf_xml = fm::readTextFile(root + "/urdf/tracked_robot.urdf");
     o.sim = fm::sim::readSimSettings(fm::YamlParamSource::fromFile(root + "/config/sim.yaml"));
     o.route = fm::sim::readRoute(fm::YamlParamSource::fromFile(root + "/config/demo_route.yaml"));
     std::printf("route_duration: %.1f s\n", o.route.duration());

@@ -5,18 +5,14 @@
 #include <sstream>
 #include <string>
 
+#include "fleet_mapping/common/text_file.h"
 #include "fleet_mapping/sim/world_loader.h"
 
 namespace fm_test {
 
 inline std::string sourcePath(const std::string& rel) { return std::string(FM_SOURCE_DIR) + "/" + rel; }
 
-inline std::string readFile(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+inline std::string readFile(const std::string& path) { return fleet_mapping::readTextFile(path); }
 
 inline fleet_mapping::sim::World worldFromYaml(const std::string& yaml) {
   return fleet_mapping::sim::parseWorld(yaml, "test.yaml", ".");

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "fleet_mapping/common/pinhole.h"
+#include "fleet_mapping/common/text_file.h"
 #include "fleet_mapping/io/pcd_file.h"
 #include "fleet_mapping/mapping/mapper.h"
 
@@ -16,13 +17,6 @@ namespace fm = fleet_mapping;
 namespace {
 
 std::string data(const std::string& rel) { return std::string(FM_SOURCE_DIR) + "/../shared/data/" + rel; }
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 #define REQUIRE_DATA(path)                                                                   \
   if (!std::ifstream(path)) GTEST_SKIP() << "../shared/data not present (" << path << ")"
@@ -42,7 +36,7 @@ TEST(RealData, GrabberDepthImageBackProjectsToTheRecordedCloud) {
   REQUIRE_DATA(base + "_depth.tiff");
   const cv::Mat raw = cv::imread(base + "_depth.tiff", cv::IMREAD_ANYDEPTH);
   ASSERT_EQ(raw.type(), CV_16U);
-  const std::string xml = slurp(base + "_intrinsics.xml");
+  const std::string xml = fm::readTextFile(base + "_intrinsics.xml");
   fm::PinholeIntrinsics k;
   k.width = raw.cols, k.height = raw.rows;
   k.fx = depthIntrinsic(xml, "focal_length_x"), k.fy = depthIntrinsic(xml, "focal_length_y");
@@ -76,7 +70,7 @@ TEST(RealData, GrabberDepthImageBackProjectsToTheRecordedCloud) {
 namespace {
 // 4x4 row-major pose text (the MRPT keyframes' .txt): the camera in the dataset frame (z up, floor ~0).
 Eigen::Isometry3d readPose(const std::string& path) {
-  std::istringstream in(slurp(path));
+  std::istringstream in(fm::readTextFile(path));
   std::string line;
   Eigen::Matrix4d m;
   int row = 0;
