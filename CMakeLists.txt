@@ -26,7 +26,7 @@ generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES fleet_mapping_common fleet_mapping_robot fleet_mapping_sim fleet_mapping_mapping fleet_mapping_ros
+  LIBRARIES fleet_mapping_common fleet_mapping_robot fleet_mapping_sim fleet_mapping_mapping fleet_mapping_planning fleet_mapping_ros
   CATKIN_DEPENDS roscpp std_msgs geometry_msgs sensor_msgs nav_msgs tf2_ros message_runtime)
 
 # ---- ROS-free core libraries (one per subsystem) ----
@@ -73,6 +73,14 @@ add_library(fleet_mapping_mapping
   src/mapping/voxel_point_map.cpp)
 target_link_libraries(fleet_mapping_mapping PUBLIC fleet_mapping_common)
 
+add_library(fleet_mapping_planning
+  src/planning/planner_settings.cpp
+  src/planning/plan.cpp
+  src/planning/cost_window.cpp
+  src/planning/wavefront_planner.cpp
+  src/planning/grid_search.cpp)
+target_link_libraries(fleet_mapping_planning PUBLIC fleet_mapping_common)
+
 # Offline evaluation: the simulator driving the mapper, scored against ground truth (ROS-free).
 add_library(fleet_mapping_eval src/eval/mapping_run.cpp)
 target_link_libraries(fleet_mapping_eval PUBLIC fleet_mapping_sim fleet_mapping_mapping)
@@ -112,6 +120,10 @@ if(octomap_FOUND)
   target_link_libraries(bench_mapper ${OCTOMAP_LIBRARIES})
   target_compile_definitions(bench_mapper PRIVATE FM_HAVE_OCTOMAP)
 endif()
+
+add_executable(bench_planner src/bench/bench_planner.cpp)
+target_link_libraries(bench_planner fleet_mapping_planning)
+target_compile_definitions(bench_planner PRIVATE FM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # ---- evaluation programs ----
 add_executable(eval_mapping src/eval/eval_mapping.cpp)

@@ -1,0 +1,25 @@
+#pragma once
+// Settings of the grid planners, with defaults and validation. Metres, map frame.
+#include <string>
+
+namespace fleet_mapping {
+namespace planning {
+
+struct PlannerSettings {
+  std::string backend = "wavefront";  // wavefront | ompl_rrtconnect | ompl_rrtstar
+  int occupied_threshold = 50;        // cells at or above are obstacles
+  bool unknown_traversable = true;    // "plan as if there were no walls until seen"
+  double robot_radius = 0.25;         // m: cells nearer an obstacle are blocked (the node reads the URDF)
+  double clearance = 0.20;            // m beyond robot_radius over which a cost keeps paths off walls
+  int clearance_cost = 40;            // extra cost at the inflation edge, falling to 0 at the clearance
+  double initial_window = 1.0;        // m around start and goal
+  double window_growth = 1.0;         // m added per retry
+  bool goal_directed = true;          // order the flood fill by cost + distance-to-start (A*): same paths, fewer cells
+  bool smooth = true;                 // line-of-sight shortcuts that never cross blocked cells
+  double ompl_time_limit = 1.0;       // s, the OMPL backends
+
+  void validate() const;  // throws SettingsError naming the field
+};
+
+}  // namespace planning
+}  // namespace fleet_mapping

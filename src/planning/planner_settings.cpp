@@ -1,0 +1,21 @@
+#include "fleet_mapping/planning/planner_settings.h"
+
+#include "fleet_mapping/common/settings_error.h"
+
+namespace fleet_mapping {
+namespace planning {
+
+void PlannerSettings::validate() const {
+  require(backend == "wavefront" || backend == "ompl_rrtconnect" || backend == "ompl_rrtstar", "backend",
+          "must be wavefront, ompl_rrtconnect or ompl_rrtstar, not '" + backend + "'");
+  require(occupied_threshold >= 1 && occupied_threshold <= 100, "occupied_threshold", "must be in 1..100");
+  require(robot_radius >= 0.0 && robot_radius < 5.0, "robot_radius", "must be in [0, 5) m");
+  require(clearance >= 0.0, "clearance", "must be >= 0 m");
+  require(clearance_cost >= 0 && clearance_cost <= 200, "clearance_cost", "must be in 0..200");
+  require(initial_window > 0.0, "initial_window", "must be > 0 m");
+  require(window_growth > 0.0, "window_growth", "must be > 0 m");
+  require(ompl_time_limit > 0.0, "ompl_time_limit", "must be > 0 s");
+}
+
+}  // namespace planning
+}  // namespace fleet_mapping

@@ -1,0 +1,122 @@
+#include <gtest/gtest.h>
+
+#include "fleet_mapping/planning/grid_search.h"
+#include "fleet_mapping/planning/wavefront_planner.h"
+
+namespace fm = fleet_mapping;
+namespace fp = fleet_mapping::planning;
+
+namespace {
+
+// An empty grid (free, 5 cm cells) of w x h cells at the origin.
+fm::OccupancyGridData grid(int w, int h, int8_t fill = 0) {
+  fm::OccupancyGridData g;
+  g.width = w, g.height = h, g.resolution = 0.05;
+  g.data.assign(static_cast<size_t>(w) * h, fill);
+  return g;
+}
+
+void wallX(fm::OccupancyGridData& g, int x, int y0, int y1, int8_t v = 100) {
+  for (int y = y0; y < y1; ++y) g.data[static_cast<size_t>(y) * g.width + x] = v;
+}
+
+fp::PlannerSettings settings() {
+  fp::PlannerSettings s;
+  s.robot_radius = 0.1;  // two cells
+  s.clearance = 0.1;
+  return s;
+}
+
+// No point of the path is nearer an obstacle than the robot's radius (sampled every 1 cm).
+bool keepsClear(const fm::OccupancyGridData& g, const std::vector<Eigen::Vector2d>& path, double r) {
+  for (size_t i = 1; i < path.size(); ++i)
+    for (double t = 0; t <= 1.0; t += 0.01 / std::max(0.01, (path[i] - path[i - 1]).norm())) {
+      const Eigen::Vector2d p = path[i - 1] + t * (path[i] - path[i - 1]);
+      for (int y = 0; y < g.height; ++y)
+        for (int x = 0; x < g.width; ++x)
+          if (g.at(x, y) >= 50 && (p - g.resolution * Eigen::Vector2d(x + 0.5, y + 0.5)).norm() < r) return false;
+    }
+  return true;
+}
+
+}  // namespace
+
+TEST(Wavefront, GoesAroundAWallAndKeepsClearOfIt) {
+  auto g = grid(60, 40);
+  wallX(g, 30, 0, 32);  // gap at the top
+  fp::WavefrontPlanner p(settings());
+  const fp::Plan plan = p.plan(g, {0.5, 0.5}, {2.5, 0.5});
+  ASSERT_TRUE(plan.ok()) << plan.message;
+  EXPECT_TRUE(keepsClear(g, plan.path, 0.1 - 0.025));  // within half a cell of the radius
+  EXPECT_GT(plan.length, 2.0 * 1.5);                     // it had to go up and round
+  EXPECT_NEAR(plan.path.front().x(), 0.5, 1e-9);
+  EXPECT_NEAR(plan.path.back().x(), 2.5, 1e-9);
+}
+
+TEST(Wavefront, UnreachableGoalSaysNoPath) {
+  auto g = grid(60, 40);
+  wallX(g, 30, 0, 40);
+  fp::WavefrontPlanner p(settings());
+  const fp::Plan plan = p.plan(g, {0.5, 0.5}, {2.5, 0.5});
+  EXPECT_EQ(plan.status, fp::PlanStatus::NoPath);
+  EXPECT_TRUE(plan.path.empty());
+  EXPECT_GT(plan.windows, 1);  // it grew the window to the whole map before giving up
+}
+
+TEST(Wavefront, GoalInOrNextToAnObstacleIsRefused) {
+  auto g = grid(60, 40);
+  wallX(g, 30, 0, 20);
+  fp::WavefrontPlanner p(settings());
+  EXPECT_EQ(p.plan(g, {0.5, 0.5}, {30 * 0.05 + 0.02, 0.5}).status, fp::PlanStatus::GoalInObstacle);
+  EXPECT_EQ(p.plan(g, {0.5, 0.5}, {31 * 0.05 + 0.02, 0.5}).status, fp::PlanStatus::GoalInObstacle);  // 1 cell off
+  EXPECT_EQ(p.plan(g, {0.5, 0.5}, {9.0, 0.5}).status, fp::PlanStatus::GoalOutsideMap);
+  EXPECT_EQ(p.plan(g, {-1.0, 0.5}, {0.5, 0.5}).status, fp::PlanStatus::StartOutsideMap);
+  EXPECT_EQ(p.plan(fm::OccupancyGridData{}, {0, 0}, {1, 1}).status, fp::PlanStatus::NoMap);
+}
+
+TEST(Wavefront, StartInsideTheInflatedZoneMayEscape) {
+  auto g = grid(60, 40);
+  wallX(g, 30, 0, 40);
+  fp::WavefrontPlanner p(settings());
+  // One cell from the wall: inside the robot's radius, but free; the goal is on the same side.
+  const fp::Plan plan = p.plan(g, {29 * 0.05 + 0.025, 1.0}, {0.5, 1.0});
+  ASSERT_TRUE(plan.ok()) << plan.message;
+  EXPECT_LT(plan.path[1].x(), plan.path[0].x());  // it leaves the wall first
+}
+
+TEST(Wavefront, UnknownSpacePolicy) {
+  auto g = grid(60, 40);
+  wallX(g, 30, 0, 40, -1);  // a band of unknown cells between start and goal
+  fp::PlannerSettings s = settings();
+  EXPECT_TRUE(fp::WavefrontPlanner(s).plan(g, {0.5, 0.5}, {2.5, 0.5}).ok());
+  s.unknown_traversable = false;
+  EXPECT_EQ(fp::WavefrontPlanner(s).plan(g, {0.5, 0.5}, {2.5, 0.5}).status, fp::PlanStatus::NoPath);
+}
+
+TEST(Wavefront, WindowGrowsUntilThePathOutsideTheFirstWindowIsFound) {
+  auto g = grid(200, 200);
+  wallX(g, 100, 0, 180);  // the only way round is 4.5 m up, far outside a 1 m window
+  fp::WavefrontPlanner p(settings());
+  const fp::Plan plan = p.plan(g, {4.0, 1.0}, {6.0, 1.0});
+  ASSERT_TRUE(plan.ok()) << plan.message;
+  EXPECT_GE(plan.windows, 5);
+  double top = 0.0;
+  for (const auto& q : plan.path) top = std::max(top, q.y());
+  EXPECT_GT(top, 9.0);
+}
+
+TEST(Wavefront, SmoothedPathIsNoLongerThanTheOptimal8ConnectedOne) {
+  auto g = grid(120, 80);
+  wallX(g, 40, 0, 60);
+  wallX(g, 80, 20, 80);
+  fp::PlannerSettings s = settings();
+  s.clearance = 0.0;  // pure length, as the reference measures it
+  fp::WavefrontPlanner p(s);
+  const fp::Plan plan = p.plan(g, {0.5, 0.5}, {5.5, 3.5});
+  ASSERT_TRUE(plan.ok()) << plan.message;
+  const fp::CostWindow w(g, 0, 0, g.width, g.height, s);
+  const double optimal = fp::dijkstra8Length(w, plan.cells.front(), plan.cells.back()) * g.resolution;
+  EXPECT_LE(plan.length, optimal * 1.0 + 0.05);
+  EXPECT_GT(fp::bfs4Steps(w, plan.cells.front(), plan.cells.back()) * g.resolution, optimal);  // 4-connected is longer
+  EXPECT_TRUE(keepsClear(g, plan.path, 0.1 - 0.025));
+}
