@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <opencv2/core/utility.hpp>
 #include <opencv2/imgcodecs.hpp>
 
 #include "fleet_mapping/planning/grid_search.h"
@@ -83,16 +84,19 @@ void bench(const char* name, const fm::OccupancyGridData& grid) {
   fp::PlannerSettings s;
   fp::WavefrontPlanner planner(s);
   const fp::CostWindow whole(grid, 0, 0, grid.width, grid.height, s);
-  std::vector<double> ours, floor, ratio;
+  std::vector<double> ours, warm, floor, ratio;
   int pair = 0;
   for (const auto& [a, b] : farPairs(whole)) {
-    std::vector<double> t_ours, t_bfs;
+    std::vector<double> t_ours, t_warm, t_bfs;
     fp::Plan plan;
     int steps = -1;
     for (int rep = 0; rep < 5; ++rep) {
       auto t0 = Clock::now();
-      plan = planner.plan(grid, centre(grid, a), centre(grid, b));
+      plan = planner.plan(grid, centre(grid, a), centre(grid, b));  // a new map: inflate the windows
       t_ours.push_back(msSince(t0));
+      t0 = Clock::now();
+      plan = planner.plan(centre(grid, a), centre(grid, b));  // the same map again: windows reused
+      t_warm.push_back(msSince(t0));
       t0 = Clock::now();
       steps = fp::bfs4Steps(whole, a, b);
       t_bfs.push_back(msSince(t0));
@@ -103,34 +107,43 @@ void bench(const char* name, const fm::OccupancyGridData& grid) {
       std::printf("# %s pair %d: %s (bfs steps %d)\n", name, pair, plan.message.c_str(), steps);
       continue;
     }
-    ours.push_back(median(t_ours)), floor.push_back(median(t_bfs)), ratio.push_back(plan.length / optimal);
-    std::printf("# %s pair %d: %.1f m, %d windows, %.2f ms (bfs floor %.2f ms), length / optimal %.3f\n", name, pair,
-                plan.length, plan.windows, ours.back(), floor.back(), ratio.back());
+    ours.push_back(median(t_ours)), warm.push_back(median(t_warm)), floor.push_back(median(t_bfs));
+    ratio.push_back(plan.length / optimal);
+    std::printf("# %s pair %d: %.1f m, %d windows, %.2f ms new map, %.2f ms same map (bfs floor %.2f ms), "
+                "length / optimal %.3f\n", name, pair, plan.length, plan.windows, ours.back(), warm.back(),
+                floor.back(), ratio.back());
   }
   if (ours.empty()) return;
-  std::printf("%s_plan_ms_median: %.2f ms\n", name, median(ours));
+  std::printf("%s_plan_new_map_ms_median: %.2f ms\n", name, median(ours));
+  std::printf("%s_plan_same_map_ms_median: %.2f ms\n", name, median(warm));
   std::printf("%s_bfs4_floor_ms_median: %.2f ms\n", name, median(floor));
-  std::printf("%s_plan_over_bfs_floor: %.2f x\n", name, median(ours) / median(floor));
+  std::printf("%s_plan_new_map_over_bfs_floor: %.2f x\n", name, median(ours) / median(floor));
+  std::printf("%s_plan_same_map_over_bfs_floor: %.2f x\n", name, median(warm) / median(floor));
   std::printf("%s_length_over_optimal_max: %.3f ratio\n", name, *std::max_element(ratio.begin(), ratio.end()));
   std::printf("%s_length_over_optimal_median: %.3f ratio\n", name, median(ratio));
 }
 
 void benchShort(const fm::OccupancyGridData& grid) {
   fp::WavefrontPlanner planner{fp::PlannerSettings{}};
-  std::vector<double> t;
+  std::vector<double> t, t_warm;
   fp::Plan plan;
   for (int rep = 0; rep < 50; ++rep) {
-    const auto t0 = Clock::now();
+    auto t0 = Clock::now();
     plan = planner.plan(grid, {3.0, 3.3}, {4.7, 4.4});  // 2.0 m apart, inside one room
     t.push_back(msSince(t0));
+    t0 = Clock::now();
+    plan = planner.plan({3.0, 3.3}, {4.7, 4.4});
+    t_warm.push_back(msSince(t0));
   }
-  std::printf("short_2m_plan_ms_median: %.3f ms\n", median(t));
+  std::printf("short_2m_plan_new_map_ms_median: %.3f ms\n", median(t));
+  std::printf("short_2m_plan_same_map_ms_median: %.3f ms\n", median(t_warm));
   std::printf("short_2m_plan_status: %s\n", plan.message.c_str());
 }
 
 }  // namespace
 
 int main() {
+  cv::setNumThreads(1);  // one core, like the BFS floor
   const std::string map = std::string(FM_SOURCE_DIR) + "/../shared/data/maps/willow/navigation_stage_willow-full-0.05.pgm";
   const cv::Mat img = cv::imread(map, cv::IMREAD_GRAYSCALE);
   if (img.empty()) std::printf("willow: skipped (no ../shared/data)\n");

@@ -83,7 +83,25 @@ bool WavefrontPlanner::search(const CostWindow& w, const Eigen::Vector2i& start,
   return true;
 }
 
+void WavefrontPlanner::setMap(const OccupancyGridData& grid) {
+  grid_ = grid;
+  cached_.reset();
+}
+
 Plan WavefrontPlanner::plan(const OccupancyGridData& grid, const Eigen::Vector2d& start, const Eigen::Vector2d& goal) {
+  setMap(grid);
+  return plan(start, goal);
+}
+
+const CostWindow& WavefrontPlanner::window(int x0, int y0, int x1, int y1) {
+  x0 = std::max(0, x0), y0 = std::max(0, y0), x1 = std::min(grid_.width, x1), y1 = std::min(grid_.height, y1);
+  const bool covered = cached_ && cached_->contains(x0, y0) && cached_->contains(x1 - 1, y1 - 1);
+  if (!covered) cached_ = std::make_unique<CostWindow>(grid_, x0, y0, x1, y1, s_);
+  return *cached_;
+}
+
+Plan WavefrontPlanner::plan(const Eigen::Vector2d& start, const Eigen::Vector2d& goal) {
+  const OccupancyGridData& grid = grid_;
   Plan plan;
   if (grid.width <= 0 || grid.height <= 0 || grid.data.size() != static_cast<size_t>(grid.width) * grid.height) {
     plan.status = PlanStatus::NoMap;
@@ -104,10 +122,15 @@ Plan WavefrontPlanner::plan(const OccupancyGridData& grid, const Eigen::Vector2d
     const int m = static_cast<int>(std::ceil(margin / grid.resolution));
     const int x0 = std::min(sc.x(), gc.x()) - m, y0 = std::min(sc.y(), gc.y()) - m;
     const int x1 = std::max(sc.x(), gc.x()) + m + 1, y1 = std::max(sc.y(), gc.y()) + m + 1;
-    CostWindow w(grid, x0, y0, x1, y1, s_);
+    const CostWindow& base = window(x0, y0, x1, y1);
     ++plan.windows;
-    if (CostWindow::blocked(w.cost(gc.x(), gc.y()))) return fail(PlanStatus::GoalInObstacle);
-    w.allowEscapeFrom(sc.x(), sc.y(), static_cast<uint8_t>(std::min(200, s_.clearance_cost + 1)));
+    if (CostWindow::blocked(base.cost(gc.x(), gc.y()))) return fail(PlanStatus::GoalInObstacle);
+    std::unique_ptr<CostWindow> escaped;  // a start in the inflated zone: this plan's own copy, opened up
+    if (base.cost(sc.x(), sc.y()) == CostWindow::kInflated) {
+      escaped = std::make_unique<CostWindow>(base);
+      escaped->allowEscapeFrom(sc.x(), sc.y(), static_cast<uint8_t>(std::min(200, s_.clearance_cost + 1)));
+    }
+    const CostWindow& w = escaped ? *escaped : base;
     if (search(w, sc, gc, plan)) {
       const std::vector<Eigen::Vector2i> cells = s_.smooth ? shortcut(plan.cells, w) : plan.cells;
       plan.path.clear();

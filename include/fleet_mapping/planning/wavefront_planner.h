@@ -4,6 +4,7 @@
 // window around start and goal that grows until a path appears or the window is the whole map; the path
 // runs from the start down the wavefront to the goal, then line-of-sight shortcuts straighten it.
 #include <Eigen/Core>
+#include <memory>
 #include <vector>
 
 #include "fleet_mapping/common/occupancy_grid.h"
@@ -17,14 +18,22 @@ namespace planning {
 class WavefrontPlanner {
  public:
   explicit WavefrontPlanner(const PlannerSettings& s);
+  // The map to plan on; inflated windows are kept and reused until the next setMap.
+  void setMap(const OccupancyGridData& grid);
   // start and goal in metres, map frame.
+  Plan plan(const Eigen::Vector2d& start, const Eigen::Vector2d& goal);
+  // setMap + plan: for a map that changes every time.
   Plan plan(const OccupancyGridData& grid, const Eigen::Vector2d& start, const Eigen::Vector2d& goal);
 
  private:
+  // The inflated window [x0, x1) x [y0, y1): the cached one when it covers it, else a new one (then cached).
+  const CostWindow& window(int x0, int y0, int x1, int y1);
   // One flood fill inside the window; true when it reached the start. Fills cells (start -> goal).
   bool search(const CostWindow& w, const Eigen::Vector2i& start, const Eigen::Vector2i& goal, Plan& plan);
 
   PlannerSettings s_;
+  OccupancyGridData grid_;
+  std::unique_ptr<CostWindow> cached_;
   std::vector<int32_t> g_, parent_;  // reused between plans
   std::vector<std::vector<int32_t>> buckets_;
 };
