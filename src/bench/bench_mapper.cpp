@@ -5,6 +5,8 @@
 //  - grid memory after the demo drive through the office world, and for a 50 m x 50 m explored area.
 #include <algorithm>
 #include <chrono>
+
+#include "bench_util.h"
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -20,16 +22,12 @@
 #endif
 
 namespace fm = fleet_mapping;
-using Clock = std::chrono::steady_clock;
+using fm_bench::Clock;
 
 namespace {
 
-double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
-
-double median(std::vector<double> v) {
-  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-  return v[v.size() / 2];
-}
+using fm_bench::median;
+using fm_bench::msSince;
 
 // A level optical frame at height h above the floor (map: z up; optical: z forward, y down).
 Eigen::Isometry3d levelSensor(double h) {

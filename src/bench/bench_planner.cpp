@@ -4,6 +4,8 @@
 // optimal length, in the same run; and a 2 m plan at 1 cm.
 #include <algorithm>
 #include <chrono>
+
+#include "bench_util.h"
 #include <cstdio>
 #include <fstream>
 #include <opencv2/core/utility.hpp>
@@ -14,16 +16,12 @@
 
 namespace fm = fleet_mapping;
 namespace fp = fleet_mapping::planning;
-using Clock = std::chrono::steady_clock;
+using fm_bench::Clock;
 
 namespace {
 
-double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
-
-double median(std::vector<double> v) {
-  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-  return v[v.size() / 2];
-}
+using fm_bench::median;
+using fm_bench::msSince;
 
 // map_server image semantics: dark occupied, light free, the rest (205) unknown.
 fm::OccupancyGridData fromImage(const cv::Mat& img, double res) {

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
+#include "fleet_mapping/common/pose_lift.h"
 #include "fleet_mapping/common/settings_error.h"
 #include "fleet_mapping/robot/robot_model.h"
 #include "fleet_mapping/sim/world_raster.h"
@@ -36,15 +37,6 @@ OccupancyGridData groundTruthGrid(const sim::World& world, double resolution, do
   return g;
 }
 
-namespace {
-Eigen::Isometry3d lift(const Pose2D& p) {
-  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  t.translation() = Eigen::Vector3d(p.x, p.y, 0.0);
-  t.linear() = Eigen::AngleAxisd(p.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  return t;
-}
-}  // namespace
-
 MappingRunResult runMappingInSim(const sim::World& world, const MappingRunOptions& o) {
   const sim::RobotSpawn* spawn = world.findRobot(o.robot);
   require(spawn != nullptr, "robot", "'" + o.robot + "' is not in the world file");
@@ -67,7 +59,7 @@ MappingRunResult runMappingInSim(const sim::World& world, const MappingRunOption
     if (camera_frames++ % o.frame_stride != 0) continue;
     const DepthImage img = sim.renderCamera(r);
     const std::vector<Eigen::Vector3f> pts = depthToPoints(img, sim.camera().intrinsics());
-    const Eigen::Isometry3d odom_T_sensor = lift(sim.robot(r).odometry.pose()) * model.base_T_camera;
+    const Eigen::Isometry3d odom_T_sensor = liftPose(sim.robot(r).odometry.pose()) * model.base_T_camera;
     const auto t0 = std::chrono::steady_clock::now();
     const mapping::InsertReport rep = res.mapper.insert(PointView::of(pts), odom_T_sensor);
     ms_per_frame.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());

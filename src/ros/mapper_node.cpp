@@ -6,6 +6,7 @@
 #include <visualization_msgs/MarkerArray.h>
 
 #include "fleet_mapping/common/map_file.h"
+#include "fleet_mapping/common/pose_lift.h"
 #include "fleet_mapping/common/settings_error.h"
 #include "fleet_mapping/mapping/mapper_params.h"
 #include "fleet_mapping/robot/robot_model.h"
@@ -127,11 +128,7 @@ void MapperNode::onCloud(const sensor_msgs::PointCloud2::ConstPtr& msg) {
   ++clouds_;
   dirty_ = true;
   if (point_map_) {
-    const Pose2D c = mapper_->mapToOdom();
-    Eigen::Isometry3d map_T_odom = Eigen::Isometry3d::Identity();
-    map_T_odom.translation() = Eigen::Vector3d(c.x, c.y, 0.0);
-    map_T_odom.linear() = Eigen::AngleAxisd(c.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-    point_map_->insert(view, map_T_odom * odom_T_sensor);
+    point_map_->insert(view, liftPose(mapper_->mapToOdom()) * odom_T_sensor);
   }
   if (publish_band_scan_) publishBandScan(msg->header.stamp);
 }

@@ -1,5 +1,6 @@
 #include "fleet_mapping/sim/simulation.h"
 
+#include "fleet_mapping/common/pose_lift.h"
 #include "fleet_mapping/common/settings_error.h"
 #include "fleet_mapping/sim/collision.h"
 
@@ -64,11 +65,7 @@ long Simulation::findRobot(const std::string& name) const {
 }
 
 Eigen::Isometry3d Simulation::cameraPose(size_t i) const {
-  const Pose2D& p = robots_[i].base.pose();
-  Eigen::Isometry3d world_T_base = Eigen::Isometry3d::Identity();
-  world_T_base.translation() = Eigen::Vector3d(p.x, p.y, 0.0);
-  world_T_base.linear() = Eigen::AngleAxisd(p.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  return world_T_base * robots_[i].model.base_T_camera;
+  return liftPose(robots_[i].base.pose()) * robots_[i].model.base_T_camera;
 }
 
 DepthImage Simulation::renderCamera(size_t i) {
