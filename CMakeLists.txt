@@ -18,6 +18,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(urdfdom REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(PCL REQUIRED COMPONENTS common io)
+find_package(ompl REQUIRED)
 find_package(octomap QUIET)  # optional: bench_mapper compares against it when present
 
 add_message_files(FILES MapObject.msg)
@@ -81,6 +82,11 @@ add_library(fleet_mapping_planning
   src/planning/grid_search.cpp)
 target_link_libraries(fleet_mapping_planning PUBLIC fleet_mapping_common)
 
+# The OMPL backend, in a library of its own (OMPL headers stay out of the rest).
+add_library(fleet_mapping_planning_ompl src/planning/ompl_planner.cpp)
+target_include_directories(fleet_mapping_planning_ompl PRIVATE ${OMPL_INCLUDE_DIRS})
+target_link_libraries(fleet_mapping_planning_ompl PUBLIC fleet_mapping_planning PRIVATE ${OMPL_LIBRARIES})
+
 # Offline evaluation: the simulator driving the mapper, scored against ground truth (ROS-free).
 add_library(fleet_mapping_eval src/eval/mapping_run.cpp)
 target_link_libraries(fleet_mapping_eval PUBLIC fleet_mapping_sim fleet_mapping_mapping)
@@ -122,7 +128,7 @@ if(octomap_FOUND)
 endif()
 
 add_executable(bench_planner src/bench/bench_planner.cpp)
-target_link_libraries(bench_planner fleet_mapping_planning)
+target_link_libraries(bench_planner fleet_mapping_planning fleet_mapping_planning_ompl)
 target_compile_definitions(bench_planner PRIVATE FM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # ---- evaluation programs ----

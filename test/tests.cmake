@@ -18,7 +18,7 @@ target_link_libraries(test_map_file fleet_mapping_common GTest::gtest_main)
 target_include_directories(test_map_file PRIVATE test)
 
 catkin_add_gtest(test_planning test/unit/test_planning.cpp)
-target_link_libraries(test_planning fleet_mapping_planning GTest::gtest_main)
+target_link_libraries(test_planning fleet_mapping_planning fleet_mapping_planning_ompl GTest::gtest_main)
 
 # The mapping core on its own.
 catkin_add_gtest(test_mapping_grid test/unit/test_mapping_grid.cpp)

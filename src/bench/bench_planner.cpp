@@ -12,6 +12,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "fleet_mapping/planning/grid_search.h"
+#include "fleet_mapping/planning/ompl_planner.h"
 #include "fleet_mapping/planning/wavefront_planner.h"
 
 namespace fm = fleet_mapping;
@@ -83,6 +84,11 @@ void bench(const char* name, const fm::OccupancyGridData& grid) {
   fp::WavefrontPlanner planner(s);
   const fp::CostWindow whole(grid, 0, 0, grid.width, grid.height, s);
   std::vector<double> ours, warm, floor, ratio;
+  fp::PlannerSettings connect_s = s, star_s = s;
+  connect_s.backend = "ompl_rrtconnect", star_s.backend = "ompl_rrtstar";
+  star_s.ompl_time_limit = 1.0;
+  const fp::OmplPlanner connect(connect_s), star(star_s);
+  std::vector<double> connect_ms, connect_ratio, star_ratio;
   int pair = 0;
   for (const auto& [a, b] : farPairs(whole)) {
     std::vector<double> t_ours, t_warm, t_bfs;
@@ -105,6 +111,12 @@ void bench(const char* name, const fm::OccupancyGridData& grid) {
       std::printf("# %s pair %d: %s (bfs steps %d)\n", name, pair, plan.message.c_str(), steps);
       continue;
     }
+    auto t0 = Clock::now();
+    const fp::Plan rc = connect.plan(grid, centre(grid, a), centre(grid, b));
+    connect_ms.push_back(msSince(t0));
+    const fp::Plan rs = star.plan(grid, centre(grid, a), centre(grid, b));
+    if (rc.ok()) connect_ratio.push_back(rc.length / optimal);
+    if (rs.ok()) star_ratio.push_back(rs.length / optimal);
     ours.push_back(median(t_ours)), warm.push_back(median(t_warm)), floor.push_back(median(t_bfs));
     ratio.push_back(plan.length / optimal);
     std::printf("# %s pair %d: %.1f m, %d windows, %.2f ms new map, %.2f ms same map (bfs floor %.2f ms), "
@@ -119,6 +131,12 @@ void bench(const char* name, const fm::OccupancyGridData& grid) {
   std::printf("%s_plan_same_map_over_bfs_floor: %.2f x\n", name, median(warm) / median(floor));
   std::printf("%s_length_over_optimal_max: %.3f ratio\n", name, *std::max_element(ratio.begin(), ratio.end()));
   std::printf("%s_length_over_optimal_median: %.3f ratio\n", name, median(ratio));
+  std::printf("%s_ompl_rrtconnect_ms_median: %.1f ms\n", name, median(connect_ms));
+  if (!connect_ratio.empty())
+    std::printf("%s_ompl_rrtconnect_length_over_optimal_median: %.3f ratio\n", name, median(connect_ratio));
+  std::printf("%s_ompl_rrtstar_solved: %zu of %zu count\n", name, star_ratio.size(), ours.size());
+  if (!star_ratio.empty())
+    std::printf("%s_ompl_rrtstar_1s_length_over_optimal_median: %.3f ratio\n", name, median(star_ratio));
 }
 
 void benchShort(const fm::OccupancyGridData& grid) {

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "fleet_mapping/planning/grid_search.h"
+#include "fleet_mapping/planning/ompl_planner.h"
 #include "fleet_mapping/planning/wavefront_planner.h"
 
 namespace fm = fleet_mapping;
@@ -119,4 +120,26 @@ TEST(Wavefront, SmoothedPathIsNoLongerThanTheOptimal8ConnectedOne) {
   EXPECT_LE(plan.length, optimal * 1.0 + 0.05);
   EXPECT_GT(fp::bfs4Steps(w, plan.cells.front(), plan.cells.back()) * g.resolution, optimal);  // 4-connected is longer
   EXPECT_TRUE(keepsClear(g, plan.path, 0.1 - 0.025));
+}
+
+TEST(OmplBackend, FindsAWayRoundAndRefusesTheImpossible) {
+  auto g = grid(60, 40);
+  wallX(g, 30, 0, 32);
+  for (const char* backend : {"ompl_rrtconnect", "ompl_rrtstar"}) {
+    fp::PlannerSettings s = settings();
+    s.backend = backend;
+    s.ompl_time_limit = 0.5;
+    const fp::OmplPlanner p(s);
+    const fp::Plan plan = p.plan(g, {0.5, 0.5}, {2.5, 0.5});
+    ASSERT_TRUE(plan.ok()) << backend << ": " << plan.message;
+    EXPECT_TRUE(keepsClear(g, plan.path, 0.1 - 0.025)) << backend;
+    EXPECT_GT(plan.length, 3.0) << backend;
+    EXPECT_EQ(p.plan(g, {0.5, 0.5}, {1.52, 0.5}).status, fp::PlanStatus::GoalInObstacle) << backend;
+  }
+  auto closed = grid(60, 40);
+  wallX(closed, 30, 0, 40);
+  fp::PlannerSettings s = settings();
+  s.backend = "ompl_rrtconnect";
+  s.ompl_time_limit = 0.2;
+  EXPECT_EQ(fp::OmplPlanner(s).plan(closed, {0.5, 0.5}, {2.5, 0.5}).status, fp::PlanStatus::NoPath);
 }
