@@ -79,7 +79,8 @@ add_library(fleet_mapping_planning
   src/planning/plan.cpp
   src/planning/cost_window.cpp
   src/planning/wavefront_planner.cpp
-  src/planning/grid_search.cpp)
+  src/planning/grid_search.cpp
+  src/planning/planner_params.cpp)
 target_link_libraries(fleet_mapping_planning PUBLIC fleet_mapping_common)
 
 # The OMPL backend, in a library of its own (OMPL headers stay out of the rest).
@@ -102,13 +103,15 @@ add_library(fleet_mapping_ros
   src/ros/conversions.cpp
   src/ros/params.cpp
   src/ros/sim_node.cpp
-  src/ros/mapper_node.cpp)
+  src/ros/mapper_node.cpp
+  src/ros/planner_node.cpp)
 target_include_directories(fleet_mapping_ros PUBLIC ${catkin_INCLUDE_DIRS} ${CATKIN_DEVEL_PREFIX}/include)
-target_link_libraries(fleet_mapping_ros PUBLIC fleet_mapping_sim fleet_mapping_mapping ${catkin_LIBRARIES})
+target_link_libraries(fleet_mapping_ros PUBLIC fleet_mapping_sim fleet_mapping_mapping fleet_mapping_planning
+  fleet_mapping_planning_ompl ${catkin_LIBRARIES})
 add_dependencies(fleet_mapping_ros ${catkin_EXPORTED_TARGETS} ${PROJECT_NAME}_generate_messages_cpp)
 
 # ---- nodes ----
-foreach(node sim_node depth_view_node scripted_drive_node mapper_node)
+foreach(node sim_node depth_view_node scripted_drive_node mapper_node planner_node)
   add_executable(${node} src/nodes/${node}.cpp)
   target_link_libraries(${node} fleet_mapping_ros)
 endforeach()

@@ -1,6 +1,6 @@
 <!-- One robot, in its own namespace with TF-prefixed links ("robot1/base_link") so several robots share
-     one TF tree: description, state publisher and (mapping:=true) the RGB-D band mapper publishing
-     <ns>/map and <ns>/map -> <ns>/odom. -->
+     one TF tree: description, state publisher, (mapping:=true) the RGB-D band mapper publishing
+     <ns>/map and <ns>/map -> <ns>/odom, and (planning:=true) the planner: <ns>/goal_pose -> <ns>/goal_path. -->
 <launch>
   <arg name="ns" default="robot1"/>
   <arg name="urdf" default="$(find fleet_mapping)/urdf/tracked_robot.urdf"/>
@@ -8,10 +8,15 @@
   <arg name="mapper_config" default="$(find fleet_mapping)/config/mapper.yaml"/>
   <arg name="initial_pose" default="[0.0, 0.0, 0.0]"/>
   <arg name="drift_correction" default="true"/>
+  <arg name="planning" default="true"/>
+  <arg name="planner_config" default="$(find fleet_mapping)/config/planner.yaml"/>
   <group ns="$(arg ns)">
     <param name="robot_description" command="$(find fleet_mapping)/scripts/prefix_urdf $(arg urdf) $(arg ns)"/>
     <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher">
       <param name="publish_frequency" value="20.0"/>
+    </node>
+    <node if="$(arg planning)" pkg="fleet_mapping" type="planner_node" name="planner" output="screen">
+      <rosparam command="load" file="$(arg planner_config)"/>
     </node>
   </group>
   <include if="$(arg mapping)" file="$(find fleet_mapping)/launch/mapper.launch">

@@ -1,7 +1,7 @@
 # Included from CMakeLists.txt when CATKIN_ENABLE_TESTING. Unit tests link the cores only.
 function(fm_unit_test name)
   catkin_add_gtest(${name} test/unit/${name}.cpp ${ARGN})
-  target_link_libraries(${name} fleet_mapping_sim fleet_mapping_mapping GTest::gtest_main)
+  target_link_libraries(${name} fleet_mapping_sim fleet_mapping_mapping fleet_mapping_planning GTest::gtest_main)
   target_include_directories(${name} PRIVATE test)
 endfunction()
 

@@ -6,6 +6,7 @@
 #include "fleet_mapping/common/param_source.h"
 #include "fleet_mapping/common/settings_error.h"
 #include "fleet_mapping/mapping/mapper_params.h"
+#include "fleet_mapping/planning/planner_params.h"
 #include "fleet_mapping/sim/sim_params.h"
 #include "fleet_mapping/sim/world_loader.h"
 #include "helpers/sim_helpers.h"
@@ -18,6 +19,7 @@ TEST(ConfigFiles, EveryNodeConfigHasAReaderAndValidates) {
       {"sim.yaml", [](const YamlParamSource& p) { fs::readSimSettings(p); }},
       {"sim_bag.yaml", [](const YamlParamSource& p) { fs::readSimSettings(p); }},
       {"demo_route.yaml", [](const YamlParamSource& p) { EXPECT_GT(fs::readRoute(p).duration(), 0.0); }},
+      {"planner.yaml", [](const YamlParamSource& p) { fleet_mapping::planning::readPlannerSettings(p); }},
       {"mapper.yaml",
        [](const YamlParamSource& p) {
          fleet_mapping::mapping::readMapperSettings(p);

@@ -2,6 +2,7 @@
 
 #include "fleet_mapping/planning/grid_search.h"
 #include "fleet_mapping/planning/ompl_planner.h"
+#include "fleet_mapping/planning/planner_params.h"
 #include "fleet_mapping/planning/wavefront_planner.h"
 
 namespace fm = fleet_mapping;
@@ -142,4 +143,17 @@ TEST(OmplBackend, FindsAWayRoundAndRefusesTheImpossible) {
   s.backend = "ompl_rrtconnect";
   s.ompl_time_limit = 0.2;
   EXPECT_EQ(fp::OmplPlanner(s).plan(closed, {0.5, 0.5}, {2.5, 0.5}).status, fp::PlanStatus::NoPath);
+}
+
+TEST(PathBlocked, ANewObstacleOnThePathIsNoticedOneBesideItIsNot) {
+  auto g = grid(60, 40);
+  fp::PlannerSettings s = settings();
+  const std::vector<Eigen::Vector2d> path = {{0.5, 0.5}, {2.5, 0.5}};
+  EXPECT_FALSE(fp::pathBlocked(g, path, s));
+  auto beside = g;
+  wallX(beside, 30, 30, 40);  // far above the path
+  EXPECT_FALSE(fp::pathBlocked(beside, path, s));
+  auto across = g;
+  wallX(across, 30, 0, 20);
+  EXPECT_TRUE(fp::pathBlocked(across, path, s));
 }

@@ -1,0 +1,16 @@
+# Path planner (private params of planner_node). Metres, map frame.
+backend: wavefront          # wavefront | ompl_rrtconnect | ompl_rrtstar
+occupied_threshold: 50      # map cells at or above are obstacles
+unknown_traversable: true   # plan through unknown space as if free ("no walls until seen")
+robot_radius: 0.25          # used only without robot_description: otherwise from the URDF footprint
+radius_from_footprint: circumscribed  # circumscribed (safe to turn in place) | inscribed
+clearance: 0.20             # m beyond the radius over which a cost keeps paths off walls
+clearance_cost: 40
+initial_window: 1.0         # m around start and goal
+window_growth: 1.0          # m per retry
+goal_directed: true
+smooth: true
+ompl_time_limit: 1.0        # s
+# node
+replan_check: true          # replan when a new map blocks the current path
+tf_timeout: 0.2             # s

@@ -1,0 +1,48 @@
+#include "fleet_mapping/planning/planner_params.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace fleet_mapping {
+namespace planning {
+
+PlannerSettings readPlannerSettings(const ParamSource& p) {
+  PlannerSettings s;
+  p.read("backend", s.backend);
+  p.read("occupied_threshold", s.occupied_threshold);
+  p.read("unknown_traversable", s.unknown_traversable);
+  p.read("robot_radius", s.robot_radius);
+  p.read("clearance", s.clearance);
+  p.read("clearance_cost", s.clearance_cost);
+  p.read("initial_window", s.initial_window);
+  p.read("window_growth", s.window_growth);
+  p.read("goal_directed", s.goal_directed);
+  p.read("smooth", s.smooth);
+  p.read("ompl_time_limit", s.ompl_time_limit);
+  s.validate();
+  return s;
+}
+
+bool pathBlocked(const OccupancyGridData& g, const std::vector<Eigen::Vector2d>& path, const PlannerSettings& s) {
+  if (path.size() < 2 || g.width <= 0) return false;
+  Eigen::Vector2d lo = path[0], hi = path[0];
+  for (const auto& p : path) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  auto cell = [&](double v, double o) { return static_cast<int>(std::floor((v - o) / g.resolution)); };
+  const CostWindow w(g, cell(lo.x(), g.origin.x()) - 1, cell(lo.y(), g.origin.y()) - 1,
+                     cell(hi.x(), g.origin.x()) + 2, cell(hi.y(), g.origin.y()) + 2, s);
+  for (size_t i = 1; i < path.size(); ++i) {
+    const double len = (path[i] - path[i - 1]).norm();
+    const int steps = std::max(1, static_cast<int>(std::ceil(len / (0.5 * g.resolution))));
+    for (int k = (i == 1 ? 1 : 0); k <= steps; ++k) {  // the robot may stand in the inflated zone at the start
+      const Eigen::Vector2d p = path[i - 1] + (path[i] - path[i - 1]) * (static_cast<double>(k) / steps);
+      const int cx = cell(p.x(), g.origin.x()), cy = cell(p.y(), g.origin.y());
+      if (!w.contains(cx, cy)) return true;
+      if (w.cost(cx, cy) == CostWindow::kOccupied) return true;
+      if (CostWindow::blocked(w.cost(cx, cy)) && (p - path.front()).norm() > s.robot_radius) return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace planning
+}  // namespace fleet_mapping

@@ -1,0 +1,121 @@
+#include "fleet_mapping/ros/planner_node.h"
+
+#include <nav_msgs/Path.h>
+#include <std_msgs/String.h>
+#include <tf2_geometry_msgs/tf2_geometry_msgs.h>
+
+#include "fleet_mapping/common/settings_error.h"
+#include "fleet_mapping/planning/planner_params.h"
+#include "fleet_mapping/robot/robot_model.h"
+#include "fleet_mapping/ros/conversions.h"
+#include "fleet_mapping/ros/params.h"
+
+namespace fleet_mapping {
+
+PlannerNode::PlannerNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh), tf_listener_(tf_buffer_) {
+  const ros_conv::RosParamSource params(pnh_);
+  settings_ = planning::readPlannerSettings(params);
+  std::string which = "circumscribed";
+  params.read("radius_from_footprint", which);
+  require(which == "circumscribed" || which == "inscribed", "~radius_from_footprint", "circumscribed or inscribed");
+  settings_.robot_radius = radiusFromUrdf(settings_.robot_radius, which);
+  if (settings_.backend == "wavefront") wavefront_ = std::make_unique<planning::WavefrontPlanner>(settings_);
+  else ompl_ = std::make_unique<planning::OmplPlanner>(settings_);
+  std::string prefix = ros_conv::tfPrefixForNamespace(nh_.getNamespace());
+  params.read("tf_prefix", prefix);
+  map_frame_ = prefix + "map", base_frame_ = prefix + "base_link";
+  params.read("map_frame", map_frame_);
+  params.read("base_frame", base_frame_);
+  params.read("replan_check", replan_check_);
+  params.read("tf_timeout", tf_timeout_);
+  path_pub_ = nh_.advertise<nav_msgs::Path>("goal_path", 1, true);
+  status_pub_ = nh_.advertise<std_msgs::String>("planner_status", 1, true);
+  map_sub_ = nh_.subscribe("map", 1, &PlannerNode::onMap, this);
+  goal_sub_ = nh_.subscribe("goal_pose", 1, &PlannerNode::onGoal, this);
+  ROS_INFO("planner: %s, robot radius %.2f m (%s), frames %s / %s", settings_.backend.c_str(),
+           settings_.robot_radius, which.c_str(), map_frame_.c_str(), base_frame_.c_str());
+}
+
+// The footprint's circumscribed radius (safe to turn in place) or its inscribed one.
+double PlannerNode::radiusFromUrdf(double fallback, const std::string& which) const {
+  std::string urdf;
+  if (!nh_.getParam("robot_description", urdf)) return fallback;
+  robot::RobotModelOptions o;
+  o.prefix = ros_conv::tfPrefixForNamespace(nh_.getNamespace());
+  const robot::RobotModel m = robot::parseRobotModel(urdf, o);
+  if (which == "circumscribed") return m.footprintRadius();
+  double r = 1e9;
+  for (const auto& p : m.footprint) r = std::min({r, std::abs(p.x()), std::abs(p.y())});
+  return r;
+}
+
+void PlannerNode::onMap(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
+  std::string why;
+  OccupancyGridData map;
+  if (!ros_conv::fromOccupancyGridMsg(*msg, map, why)) {
+    ROS_WARN_THROTTLE(5.0, "planner: ignoring a bad map: %s", why.c_str());
+    return;
+  }
+  map_ = std::move(map);
+  have_map_ = true;
+  if (wavefront_) wavefront_->setMap(map_);
+  if (goal_ && (path_.empty() || (replan_check_ && planning::pathBlocked(map_, path_, settings_))))
+    replan(path_.empty() ? "map update, no path yet" : "the map changed along the path");
+}
+
+void PlannerNode::onGoal(const geometry_msgs::PoseStamped::ConstPtr& msg) {
+  try {
+    const auto in_map = tf_buffer_.transform(*msg, map_frame_, ros::Duration(tf_timeout_));
+    goal_ = Eigen::Vector2d(in_map.pose.position.x, in_map.pose.position.y);
+  } catch (const tf2::TransformException& e) {
+    goal_.reset();
+    publish({}, std::string("goal not in ") + map_frame_ + ": " + e.what());
+    return;
+  }
+  replan("new goal");
+}
+
+bool PlannerNode::robotPosition(Eigen::Vector2d& at) {
+  try {
+    const auto t = tf_buffer_.lookupTransform(map_frame_, base_frame_, ros::Time(0), ros::Duration(tf_timeout_));
+    at = Eigen::Vector2d(t.transform.translation.x, t.transform.translation.y);
+    return true;
+  } catch (const tf2::TransformException& e) {
+    publish({}, std::string("no robot pose: ") + e.what());
+    return false;
+  }
+}
+
+void PlannerNode::replan(const std::string& why) {
+  if (!goal_) return;
+  if (!have_map_) return publish({}, "no map yet");
+  Eigen::Vector2d start;
+  if (!robotPosition(start)) return;
+  const ros::WallTime t0 = ros::WallTime::now();
+  const planning::Plan plan = wavefront_ ? wavefront_->plan(start, *goal_) : ompl_->plan(map_, start, *goal_);
+  char status[256];
+  std::snprintf(status, sizeof status, "%s (%s): %.2f m, %.1f ms", plan.message.c_str(), why.c_str(), plan.length,
+                (ros::WallTime::now() - t0).toSec() * 1e3);
+  publish(plan, status);
+}
+
+void PlannerNode::publish(const planning::Plan& plan, const std::string& status) {
+  path_ = plan.ok() ? plan.path : std::vector<Eigen::Vector2d>{};
+  nav_msgs::Path msg;
+  msg.header = ros_conv::header(map_frame_, ros::Time::now());
+  for (size_t i = 0; i < path_.size(); ++i) {
+    geometry_msgs::PoseStamped p;
+    p.header = msg.header;
+    const Eigen::Vector2d d = path_[std::min(i + 1, path_.size() - 1)] - path_[i > 0 && i + 1 == path_.size() ? i - 1 : i];
+    p.pose = ros_conv::toPose({path_[i].x(), path_[i].y(), std::atan2(d.y(), d.x())});
+    msg.poses.push_back(p);
+  }
+  path_pub_.publish(msg);
+  std_msgs::String s;
+  s.data = status;
+  status_pub_.publish(s);
+  if (plan.ok()) ROS_INFO("planner: %s", status.c_str());
+  else ROS_WARN("planner: %s", status.c_str());
+}
+
+}  // namespace fleet_mapping
