@@ -80,7 +80,8 @@ add_library(fleet_mapping_planning
   src/planning/cost_window.cpp
   src/planning/wavefront_planner.cpp
   src/planning/grid_search.cpp
-  src/planning/planner_params.cpp)
+  src/planning/planner_params.cpp
+  src/planning/path_follower.cpp)
 target_link_libraries(fleet_mapping_planning PUBLIC fleet_mapping_common)
 
 # The OMPL backend, in a library of its own (OMPL headers stay out of the rest).
@@ -111,7 +112,7 @@ target_link_libraries(fleet_mapping_ros PUBLIC fleet_mapping_sim fleet_mapping_m
 add_dependencies(fleet_mapping_ros ${catkin_EXPORTED_TARGETS} ${PROJECT_NAME}_generate_messages_cpp)
 
 # ---- nodes ----
-foreach(node sim_node depth_view_node scripted_drive_node mapper_node planner_node)
+foreach(node sim_node depth_view_node scripted_drive_node mapper_node planner_node mission_node)
   add_executable(${node} src/nodes/${node}.cpp)
   target_link_libraries(${node} fleet_mapping_ros)
 endforeach()

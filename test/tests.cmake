@@ -12,6 +12,7 @@ fm_unit_test(test_world_loader)
 fm_unit_test(test_robot_model)
 fm_unit_test(test_config_files)
 fm_unit_test(test_simulation)
+fm_unit_test(test_path_follower)
 
 catkin_add_gtest(test_map_file test/unit/test_map_file.cpp)
 target_link_libraries(test_map_file fleet_mapping_common GTest::gtest_main)

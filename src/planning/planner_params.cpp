@@ -23,6 +23,20 @@ PlannerSettings readPlannerSettings(const ParamSource& p) {
   return s;
 }
 
+FollowerSettings readFollowerSettings(const ParamSource& p) {
+  FollowerSettings s;
+  p.read("lookahead", s.lookahead);
+  p.read("max_linear", s.max_linear);
+  p.read("max_angular", s.max_angular);
+  p.read("heading_gain", s.heading_gain);
+  p.read("turn_in_place_angle", s.turn_in_place_angle);
+  p.read("goal_tolerance", s.goal_tolerance);
+  p.read("slow_radius", s.slow_radius);
+  p.read("max_track_speed", s.max_track_speed);
+  s.validate();
+  return s;
+}
+
 bool pathBlocked(const OccupancyGridData& g, const std::vector<Eigen::Vector2d>& path, const PlannerSettings& s) {
   if (path.size() < 2 || g.width <= 0) return false;
   Eigen::Vector2d lo = path[0], hi = path[0];

@@ -19,6 +19,7 @@ TEST(ConfigFiles, EveryNodeConfigHasAReaderAndValidates) {
       {"sim.yaml", [](const YamlParamSource& p) { fs::readSimSettings(p); }},
       {"sim_bag.yaml", [](const YamlParamSource& p) { fs::readSimSettings(p); }},
       {"demo_route.yaml", [](const YamlParamSource& p) { EXPECT_GT(fs::readRoute(p).duration(), 0.0); }},
+      {"mission.yaml", [](const YamlParamSource& p) { fleet_mapping::planning::readFollowerSettings(p); }},
       {"planner.yaml", [](const YamlParamSource& p) { fleet_mapping::planning::readPlannerSettings(p); }},
       {"mapper.yaml",
        [](const YamlParamSource& p) {

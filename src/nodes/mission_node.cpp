@@ -1,0 +1,104 @@
+// The mission: follows <ns>/goal_path with the robot's pose from TF, publishes left/right track speeds
+// (robot/motor/{left,right}/speed, m/s) and cmd_vel; stops at the goal and when the path is empty or the
+// pose goes stale. Params: config/mission.yaml.
+#include <geometry_msgs/Twist.h>
+#include <nav_msgs/Path.h>
+#include <ros/ros.h>
+#include <std_msgs/Float32.h>
+#include <std_msgs/String.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_listener.h>
+
+#include <cstdio>
+
+#include "fleet_mapping/planning/path_follower.h"
+#include "fleet_mapping/planning/planner_params.h"
+#include "fleet_mapping/robot/robot_model.h"
+#include "fleet_mapping/ros/conversions.h"
+#include "fleet_mapping/ros/params.h"
+
+namespace fm = fleet_mapping;
+
+namespace {
+
+fm::planning::FollowerSettings readSettings(const fm::ros_conv::RosParamSource& p, const ros::NodeHandle& nh) {
+  fm::planning::FollowerSettings s = fm::planning::readFollowerSettings(p);
+  std::string urdf;
+  if (nh.getParam("robot_description", urdf)) {
+    fm::robot::RobotModelOptions o;
+    o.prefix = fm::ros_conv::tfPrefixForNamespace(nh.getNamespace());
+    s.track_width = fm::robot::parseRobotModel(urdf, o).track_width;
+  }
+  s.validate();
+  return s;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "mission");
+  ros::NodeHandle nh, pnh("~");
+  const fm::ros_conv::RosParamSource params(pnh);
+  std::unique_ptr<fm::planning::PathFollower> follower;
+  std::string map_frame = fm::ros_conv::tfPrefixForNamespace(nh.getNamespace()) + "map";
+  std::string base_frame = fm::ros_conv::tfPrefixForNamespace(nh.getNamespace()) + "base_link";
+  double rate = 20.0, pose_timeout = 0.5;
+  try {
+    follower = std::make_unique<fm::planning::PathFollower>(readSettings(params, nh));
+    params.read("map_frame", map_frame);
+    params.read("base_frame", base_frame);
+    params.read("rate_hz", rate);
+    params.read("pose_timeout", pose_timeout);
+  } catch (const std::exception& e) {
+    ROS_FATAL("mission: %s", e.what());
+    std::fprintf(stderr, "mission: %s\n", e.what());
+    return 1;
+  }
+  tf2_ros::Buffer tf;
+  tf2_ros::TransformListener listener(tf);
+  ros::Publisher left = nh.advertise<std_msgs::Float32>("robot/motor/left/speed", 5);
+  ros::Publisher right = nh.advertise<std_msgs::Float32>("robot/motor/right/speed", 5);
+  ros::Publisher twist = nh.advertise<geometry_msgs::Twist>("cmd_vel", 5);
+  ros::Publisher status = nh.advertise<std_msgs::String>("mission_status", 1, true);
+  bool have_path = false;
+  std::string last_status;
+  ros::Subscriber sub = nh.subscribe<nav_msgs::Path>("goal_path", 1, [&](const nav_msgs::Path::ConstPtr& m) {
+    std::vector<Eigen::Vector2d> path;
+    for (const auto& p : m->poses) path.emplace_back(p.pose.position.x, p.pose.position.y);
+    follower->setPath(path);
+    have_path = !path.empty();
+  });
+  auto send = [&](const fm::planning::FollowCommand& c) {
+    std_msgs::Float32 l, r;
+    l.data = static_cast<float>(c.left), r.data = static_cast<float>(c.right);
+    left.publish(l), right.publish(r);
+    geometry_msgs::Twist t;
+    t.linear.x = c.linear, t.angular.z = c.angular;
+    twist.publish(t);
+    if (c.status != last_status) {
+      std_msgs::String s;
+      s.data = last_status = c.status;
+      status.publish(s);
+      ROS_INFO("mission: %s", c.status.c_str());
+    }
+  };
+  for (ros::Rate r(rate); ros::ok(); r.sleep()) {
+    ros::spinOnce();
+    if (!have_path) continue;
+    fm::planning::FollowCommand c;
+    try {
+      const auto t = tf.lookupTransform(map_frame, base_frame, ros::Time(0));
+      if ((ros::Time::now() - t.header.stamp).toSec() > pose_timeout) throw tf2::TransformException("pose is stale");
+      geometry_msgs::Pose pose;
+      pose.position.x = t.transform.translation.x, pose.position.y = t.transform.translation.y;
+      pose.orientation = t.transform.rotation;
+      c = follower->step(fm::ros_conv::toPose2D(pose));
+    } catch (const tf2::TransformException& e) {
+      c = fm::planning::FollowCommand{};
+      c.status = std::string("stopped: no fresh pose (") + e.what() + ")";
+    }
+    send(c);
+    if (c.done) have_path = false;  // stopped; a new path starts it again
+  }
+  return 0;
+}
