@@ -13,4 +13,5 @@ smooth: true
 ompl_time_limit: 1.0        # s
 # node
 replan_check: true          # replan when a new map blocks the current path
+replan_period: 2.0          # s: also replan from the robot's pose this often while a goal is set (0: never)
 tf_timeout: 0.2             # s

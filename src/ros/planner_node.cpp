@@ -28,6 +28,10 @@ PlannerNode::PlannerNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh
   params.read("base_frame", base_frame_);
   params.read("replan_check", replan_check_);
   params.read("tf_timeout", tf_timeout_);
+  double replan_period = 2.0;
+  params.read("replan_period", replan_period);
+  if (replan_period > 0.0)
+    replan_timer_ = nh_.createTimer(ros::Duration(replan_period), [this](const ros::TimerEvent&) { replan("periodic"); });
   path_pub_ = nh_.advertise<nav_msgs::Path>("goal_path", 1, true);
   status_pub_ = nh_.advertise<std_msgs::String>("planner_status", 1, true);
   map_sub_ = nh_.subscribe("map", 1, &PlannerNode::onMap, this);

@@ -43,6 +43,7 @@ class PlannerNode {
   tf2_ros::TransformListener tf_listener_;
   ros::Subscriber map_sub_, goal_sub_;
   ros::Publisher path_pub_, status_pub_;
+  ros::Timer replan_timer_;  // replans from where the robot is: obstacles mapped late, drift
 };
 
 }  // namespace fleet_mapping
