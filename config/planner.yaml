@@ -4,6 +4,7 @@ occupied_threshold: 50      # map cells at or above are obstacles
 unknown_traversable: true   # plan through unknown space as if free ("no walls until seen")
 robot_radius: 0.25          # used only without robot_description: otherwise from the URDF footprint
 radius_from_footprint: circumscribed  # circumscribed (safe to turn in place) | inscribed
+safety_margin: 0.05         # m added to that radius: mapping error and path-following slack
 clearance: 0.20             # m beyond the radius over which a cost keeps paths off walls
 clearance_cost: 40
 initial_window: 1.0         # m around start and goal

@@ -18,7 +18,10 @@ PlannerNode::PlannerNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh
   std::string which = "circumscribed";
   params.read("radius_from_footprint", which);
   require(which == "circumscribed" || which == "inscribed", "~radius_from_footprint", "circumscribed or inscribed");
-  settings_.robot_radius = radiusFromUrdf(settings_.robot_radius, which);
+  double safety_margin = 0.05;
+  params.read("safety_margin", safety_margin);
+  require(safety_margin >= 0.0, "~safety_margin", "must be >= 0 m");
+  settings_.robot_radius = radiusFromUrdf(settings_.robot_radius, which) + safety_margin;
   if (settings_.backend == "wavefront") wavefront_ = std::make_unique<planning::WavefrontPlanner>(settings_);
   else ompl_ = std::make_unique<planning::OmplPlanner>(settings_);
   std::string prefix = ros_conv::tfPrefixForNamespace(nh_.getNamespace());
