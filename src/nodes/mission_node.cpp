@@ -13,7 +13,6 @@
 
 #include "fleet_mapping/planning/path_follower.h"
 #include "fleet_mapping/planning/planner_params.h"
-#include "fleet_mapping/robot/robot_model.h"
 #include "fleet_mapping/ros/conversions.h"
 #include "fleet_mapping/ros/params.h"
 
@@ -23,12 +22,7 @@ namespace {
 
 fm::planning::FollowerSettings readSettings(const fm::ros_conv::RosParamSource& p, const ros::NodeHandle& nh) {
   fm::planning::FollowerSettings s = fm::planning::readFollowerSettings(p);
-  std::string urdf;
-  if (nh.getParam("robot_description", urdf)) {
-    fm::robot::RobotModelOptions o;
-    o.prefix = fm::ros_conv::tfPrefixForNamespace(nh.getNamespace());
-    s.track_width = fm::robot::parseRobotModel(urdf, o).track_width;
-  }
+  if (const auto model = fm::ros_conv::robotModelOf(nh)) s.track_width = model->track_width;
   s.validate();
   return s;
 }

@@ -10,7 +10,6 @@
 #include "fleet_mapping/SaveMap.h"
 
 #include "fleet_mapping/common/depth_colormap.h"
-#include "fleet_mapping/robot/robot_model.h"
 #include "fleet_mapping/ros/conversions.h"
 #include "fleet_mapping/ros/params.h"
 #include "fleet_mapping/sim/sim_params.h"
@@ -88,11 +87,9 @@ int main(int argc, char** argv) {
         !save.response.success)
       ROS_ERROR("scripted_drive: could not save the map via %s: %s", save_service.c_str(), save.response.message.c_str());
   }
-  std::string urdf;
-  fm::robot::RobotModelOptions opts;
-  opts.prefix = fm::ros_conv::tfPrefixForNamespace(nh.getNamespace());
   try {
-    const double height = nh.getParam("robot_description", urdf) ? fm::robot::parseRobotModel(urdf, opts).height : 0.5;
+    const auto model = fm::ros_conv::robotModelOf(nh);
+    const double height = model ? model->height : 0.5;
     writeResults(results_dir, world, height, log);
   } catch (const std::exception& e) {
     ROS_ERROR("scripted_drive: cannot write results: %s", e.what());

@@ -9,7 +9,6 @@
 #include "fleet_mapping/common/pose_lift.h"
 #include "fleet_mapping/common/settings_error.h"
 #include "fleet_mapping/mapping/mapper_params.h"
-#include "fleet_mapping/robot/robot_model.h"
 #include "fleet_mapping/ros/conversions.h"
 #include "fleet_mapping/ros/params.h"
 
@@ -71,14 +70,9 @@ MapperNode::MapperNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(
 
 // The robot's height from its URDF (robot_description in this namespace) when there is one.
 double MapperNode::robotHeight(double fallback) const {
-  std::string urdf;
-  if (!nh_.getParam("robot_description", urdf)) {
-    ROS_WARN("mapper: no robot_description; using robot_height %.2f m", fallback);
-    return fallback;
-  }
-  robot::RobotModelOptions o;
-  o.prefix = ros_conv::tfPrefixForNamespace(nh_.getNamespace());
-  return robot::parseRobotModel(urdf, o).height;
+  const auto model = ros_conv::robotModelOf(nh_);
+  if (!model) ROS_WARN("mapper: no robot_description; using robot_height %.2f m", fallback);
+  return model ? model->height : fallback;
 }
 
 bool MapperNode::lookupSensor(const sensor_msgs::PointCloud2& msg, Eigen::Isometry3d& odom_T_sensor) {
@@ -115,17 +109,15 @@ void MapperNode::onCloud(const sensor_msgs::PointCloud2::ConstPtr& msg) {
   Eigen::Isometry3d odom_T_sensor;
   if (!ros_conv::pointViewOf(*msg, view, why) || view.count == 0) {
     ROS_WARN_THROTTLE(5.0, "mapper: skipping cloud: %s", view.count == 0 && why.empty() ? "empty" : why.c_str());
-    ++skipped_;
     return;
   }
-  if (!lookupSensor(*msg, odom_T_sensor)) return void(++skipped_);
+  if (!lookupSensor(*msg, odom_T_sensor)) return;
   std::lock_guard<std::mutex> lock(mutex_);
   const mapping::InsertReport rep = mapper_->insert(view, odom_T_sensor);
   if (!rep.inserted) {
     ROS_WARN_THROTTLE(5.0, "mapper: cloud not inserted: %s", rep.why.c_str());
-    return void(++skipped_);
+    return;
   }
-  ++clouds_;
   dirty_ = true;
   if (point_map_) {
     point_map_->insert(view, liftPose(mapper_->mapToOdom()) * odom_T_sensor);

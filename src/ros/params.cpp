@@ -45,5 +45,13 @@ std::string tfPrefixForNamespace(const std::string& ns) {
   return s.empty() ? "" : s + "/";
 }
 
+std::optional<robot::RobotModel> robotModelOf(const ros::NodeHandle& nh) {
+  std::string urdf;
+  if (!nh.getParam("robot_description", urdf)) return std::nullopt;
+  robot::RobotModelOptions o;
+  o.prefix = tfPrefixForNamespace(nh.getNamespace());
+  return robot::parseRobotModel(urdf, o);
+}
+
 }  // namespace ros_conv
 }  // namespace fleet_mapping

@@ -6,7 +6,6 @@
 
 #include "fleet_mapping/common/settings_error.h"
 #include "fleet_mapping/planning/planner_params.h"
-#include "fleet_mapping/robot/robot_model.h"
 #include "fleet_mapping/ros/conversions.h"
 #include "fleet_mapping/ros/params.h"
 
@@ -45,14 +44,11 @@ PlannerNode::PlannerNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh
 
 // The footprint's circumscribed radius (safe to turn in place) or its inscribed one.
 double PlannerNode::radiusFromUrdf(double fallback, const std::string& which) const {
-  std::string urdf;
-  if (!nh_.getParam("robot_description", urdf)) return fallback;
-  robot::RobotModelOptions o;
-  o.prefix = ros_conv::tfPrefixForNamespace(nh_.getNamespace());
-  const robot::RobotModel m = robot::parseRobotModel(urdf, o);
-  if (which == "circumscribed") return m.footprintRadius();
+  const auto m = ros_conv::robotModelOf(nh_);
+  if (!m) return fallback;
+  if (which == "circumscribed") return m->footprintRadius();
   double r = 1e9;
-  for (const auto& p : m.footprint) r = std::min({r, std::abs(p.x()), std::abs(p.y())});
+  for (const auto& p : m->footprint) r = std::min({r, std::abs(p.x()), std::abs(p.y())});
   return r;
 }
 

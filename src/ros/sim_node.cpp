@@ -46,15 +46,12 @@ SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {
 void SimNode::addRobot(const std::string& name) {
   const sim::RobotSpawn* spawn = sim_->world().findRobot(name);
   if (!spawn) throw SettingsError("~robots: '" + name + "' has no entry in the world file's robots list");
-  std::string urdf;
-  if (!nh_.getParam(name + "/robot_description", urdf))
-    throw SettingsError(nh_.resolveName(name + "/robot_description") + ": not set (load the robot's URDF)");
-  robot::RobotModelOptions opts;
-  opts.prefix = name + "/";
-  const size_t i = sim_->addRobot(name, robot::parseRobotModel(urdf, opts), spawn->pose);
   ros::NodeHandle rn(nh_, name);
+  const auto model = ros_conv::robotModelOf(rn);
+  if (!model) throw SettingsError(rn.resolveName("robot_description") + ": not set (load the robot's URDF)");
+  const size_t i = sim_->addRobot(name, *model, spawn->pose);
   RobotIo io;
-  io.prefix = opts.prefix;
+  io.prefix = ros_conv::tfPrefixForNamespace(rn.getNamespace());
   io.cloud = rn.advertise<sensor_msgs::PointCloud2>("camera/depth/points", 2);
   io.odom = rn.advertise<nav_msgs::Odometry>("odom", 20);
   io.truth = rn.advertise<geometry_msgs::PoseStamped>("ground_truth/pose", 20);

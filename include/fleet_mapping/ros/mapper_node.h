@@ -44,7 +44,6 @@ class MapperNode {
   std::string map_frame_, odom_frame_;
   double tf_timeout_ = 0.2, transform_tolerance_ = 0.1, max_cloud_age_ = 1.0, future_tolerance_ = 0.05;
   bool publish_band_scan_ = true, dirty_ = true, tf_fallback_latest_ = false;
-  size_t clouds_ = 0, skipped_ = 0;
   ros::Time last_tf_stamp_;
   tf2_ros::Buffer tf_buffer_;
   tf2_ros::TransformListener tf_listener_;

@@ -2,9 +2,11 @@
 // The ROS parameter server as a ParamSource, plus the few parameter helpers nodes share.
 #include <ros/node_handle.h>
 
+#include <optional>
 #include <string>
 
 #include "fleet_mapping/common/param_source.h"
+#include "fleet_mapping/robot/robot_model.h"
 
 namespace fleet_mapping {
 namespace ros_conv {
@@ -27,6 +29,10 @@ class RosParamSource : public ParamSource {
 
 // "robot1/" for namespace "/robot1", "" for the root namespace: the TF prefix of a robot's frames.
 std::string tfPrefixForNamespace(const std::string& ns);
+
+// The robot described by robot_description in nh's namespace, its links carrying that namespace's TF prefix;
+// nullopt when the parameter is not set. Throws robot::RobotModelError on a bad description.
+std::optional<robot::RobotModel> robotModelOf(const ros::NodeHandle& nh);
 
 }  // namespace ros_conv
 }  // namespace fleet_mapping
