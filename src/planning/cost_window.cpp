@@ -2,10 +2,30 @@
 
 #include <algorithm>
 #include <cmath>
+#include <Eigen/Core>
 #include <opencv2/imgproc.hpp>
 
 namespace fleet_mapping {
 namespace planning {
+namespace {
+
+// Distance in cells from each cell of [x0, x1) x [y0, y1) to the nearest obstacle cell of that region.
+cv::Mat obstacleDistance(const OccupancyGridData& g, const PlannerSettings& s, int x0, int y0, int x1, int y1) {
+  cv::Mat free_mask(y1 - y0, x1 - x0, CV_8U);
+  for (int y = y0; y < y1; ++y) {
+    uint8_t* row = free_mask.ptr<uint8_t>(y - y0);
+    const int8_t* src = &g.data[static_cast<size_t>(y) * g.width];
+    for (int x = x0; x < x1; ++x) {
+      const int8_t v = src[x];
+      row[x - x0] = (v >= s.occupied_threshold || (v < 0 && !s.unknown_traversable)) ? 0 : 255;
+    }
+  }
+  cv::Mat dist;
+  cv::distanceTransform(free_mask, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE);  // exact, and OpenCV's fastest
+  return dist;
+}
+
+}  // namespace
 
 CostWindow::CostWindow(const OccupancyGridData& g, int x0, int y0, int x1, int y1, const PlannerSettings& s) {
   x0_ = std::max(0, x0), y0_ = std::max(0, y0);
@@ -15,17 +35,7 @@ CostWindow::CostWindow(const OccupancyGridData& g, int x0, int y0, int x1, int y
   const int reach = static_cast<int>(std::ceil((s.robot_radius + s.clearance) / g.resolution)) + 1;
   const int mx0 = std::max(0, x0_ - reach), my0 = std::max(0, y0_ - reach);
   const int mx1 = std::min(g.width, x0_ + w_ + reach), my1 = std::min(g.height, y0_ + h_ + reach);
-  cv::Mat free_mask(my1 - my0, mx1 - mx0, CV_8U);
-  for (int y = my0; y < my1; ++y) {
-    uint8_t* row = free_mask.ptr<uint8_t>(y - my0);
-    const int8_t* src = &g.data[static_cast<size_t>(y) * g.width];
-    for (int x = mx0; x < mx1; ++x) {
-      const int8_t v = src[x];
-      row[x - mx0] = (v >= s.occupied_threshold || (v < 0 && !s.unknown_traversable)) ? 0 : 255;
-    }
-  }
-  cv::Mat dist;
-  cv::distanceTransform(free_mask, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE);  // exact, and OpenCV's fastest
+  const cv::Mat dist = obstacleDistance(g, s, mx0, my0, mx1, my1);
   // Cost by distance (in quarter cells) from one table.
   const float r = static_cast<float>(s.robot_radius / g.resolution), c = static_cast<float>(s.clearance / g.resolution);
   std::vector<uint8_t> lut(static_cast<size_t>(std::ceil(4.0f * (r + c))) + 2);
@@ -47,17 +57,28 @@ CostWindow::CostWindow(const OccupancyGridData& g, int x0, int y0, int x1, int y
   }
 }
 
-void CostWindow::allowEscapeFrom(int gx, int gy, uint8_t surcharge) {
+void CostWindow::allowEscapeFrom(const OccupancyGridData& g, const PlannerSettings& s, int gx, int gy,
+                                 uint8_t surcharge) {
   if (!contains(gx, gy) || cost(gx, gy) != kInflated) return;
-  const int S = stride();
-  const int offsets[8] = {1, -1, S, -S, S + 1, S - 1, -S + 1, -S - 1};
-  std::vector<int> stack{index(gx, gy)};
-  cost_[stack.back()] = surcharge;
+  // Exact distances around the start (escape is rare: computed here, not kept with every window).
+  const int reach = 3 * (static_cast<int>(std::ceil(s.robot_radius / g.resolution)) + 2);
+  const int rx0 = std::max(0, gx - 2 * reach), ry0 = std::max(0, gy - 2 * reach);
+  const int rx1 = std::min(g.width, gx + 2 * reach + 1), ry1 = std::min(g.height, gy + 2 * reach + 1);
+  const cv::Mat dist = obstacleDistance(g, s, rx0, ry0, rx1, ry1);
+  auto distance = [&](int x, int y) { return dist.at<float>(y - ry0, x - rx0); };
+  static const int dx[8] = {1, -1, 0, 0, 1, 1, -1, -1}, dy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
+  std::vector<Eigen::Vector2i> stack{{gx, gy}};
+  cost_[index(gx, gy)] = surcharge;
   while (!stack.empty()) {
-    const int i = stack.back();
+    const Eigen::Vector2i c = stack.back();
     stack.pop_back();
-    for (int o : offsets)  // the border is kOccupied: never leaves the window
-      if (cost_[i + o] == kInflated) cost_[i + o] = surcharge, stack.push_back(i + o);
+    for (int k = 0; k < 8; ++k) {
+      const int x = c.x() + dx[k], y = c.y() + dy[k];
+      if (!contains(x, y) || x < rx0 + reach || y < ry0 + reach || x >= rx1 - reach || y >= ry1 - reach) continue;
+      if (cost(x, y) != kInflated || distance(x, y) <= distance(c.x(), c.y()) + 1e-3f) continue;
+      cost_[index(x, y)] = surcharge;
+      stack.emplace_back(x, y);
+    }
   }
 }
 

@@ -128,7 +128,7 @@ Plan WavefrontPlanner::plan(const Eigen::Vector2d& start, const Eigen::Vector2d&
     std::unique_ptr<CostWindow> escaped;  // a start in the inflated zone: this plan's own copy, opened up
     if (base.cost(sc.x(), sc.y()) == CostWindow::kInflated) {
       escaped = std::make_unique<CostWindow>(base);
-      escaped->allowEscapeFrom(sc.x(), sc.y(), static_cast<uint8_t>(std::min(200, s_.clearance_cost + 1)));
+      escaped->allowEscapeFrom(grid, s_, sc.x(), sc.y(), static_cast<uint8_t>(std::min(200, s_.clearance_cost + 1)));
     }
     const CostWindow& w = escaped ? *escaped : base;
     if (search(w, sc, gc, plan)) {

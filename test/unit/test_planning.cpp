@@ -86,6 +86,16 @@ TEST(Wavefront, StartInsideTheInflatedZoneMayEscape) {
   EXPECT_LT(plan.path[1].x(), plan.path[0].x());  // it leaves the wall first
 }
 
+TEST(Wavefront, EscapingTheInflatedZoneNeverMovesCloserToAnObstacle) {
+  auto g = grid(60, 40);
+  wallX(g, 30, 0, 10);
+  wallX(g, 30, 12, 40);  // a two-cell gap: narrower than the robot (radius two cells)
+  fp::WavefrontPlanner p(settings());
+  // Next to the wall, near the gap: the inflated zone around the start reaches into the gap.
+  const fp::Plan plan = p.plan(g, {29 * 0.05 + 0.025, 14 * 0.05 + 0.025}, {2.5, 0.5});
+  EXPECT_EQ(plan.status, fp::PlanStatus::NoPath) << "went through a gap narrower than the robot";
+}
+
 TEST(Wavefront, UnknownSpacePolicy) {
   auto g = grid(60, 40);
   wallX(g, 30, 0, 40, -1);  // a band of unknown cells between start and goal

@@ -33,9 +33,10 @@ class CostWindow {
   const std::vector<uint8_t>& costs() const { return cost_; }  // padded, stride() per row
   static bool blocked(uint8_t c) { return c >= kInflated; }
 
-  // Lets the robot leave the inflated zone it stands in: those cells (reachable from the start through
-  // inflated cells) become passable at the highest surcharge.
-  void allowEscapeFrom(int gx, int gy, uint8_t surcharge);
+  // Lets a robot standing in the inflated zone leave it without getting closer to any obstacle: inflated
+  // cells reachable from the start by steps that each move strictly away from the nearest obstacle become
+  // passable at the given surcharge. The grid and settings must be the ones the window was made from.
+  void allowEscapeFrom(const OccupancyGridData& grid, const PlannerSettings& s, int gx, int gy, uint8_t surcharge);
 
  private:
   int x0_, y0_, w_, h_;
