@@ -81,7 +81,8 @@ add_library(fleet_mapping_planning
   src/planning/wavefront_planner.cpp
   src/planning/grid_search.cpp
   src/planning/planner_params.cpp
-  src/planning/path_follower.cpp)
+  src/planning/path_follower.cpp
+  src/planning/stall_monitor.cpp)
 target_link_libraries(fleet_mapping_planning PUBLIC fleet_mapping_common)
 
 # The OMPL backend, in a library of its own (OMPL headers stay out of the rest).

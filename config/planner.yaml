@@ -7,6 +7,7 @@ radius_from_footprint: circumscribed  # circumscribed (safe to turn in place) | 
 safety_margin: 0.05         # m added to that radius: mapping error and path-following slack
 clearance: 0.20             # m beyond the radius over which a cost keeps paths off walls
 clearance_cost: 40
+unknown_cost: 10            # extra per step where the footprint would touch unseen space (a step costs 10): paths keep to what the camera has seen
 initial_window: 1.0         # m around start and goal
 window_growth: 1.0          # m per retry
 goal_directed: true

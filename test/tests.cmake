@@ -47,6 +47,8 @@ fm_rostest(mapper)
 target_link_libraries(mapper_test fleet_mapping_ros fleet_mapping_eval)
 add_dependencies(mapper_test ${PROJECT_NAME}_generate_messages_cpp)
 fm_rostest(mapper_jsk)
+fm_rostest(mission)
+target_link_libraries(mission_test fleet_mapping_ros fleet_mapping_sim)
 
 find_package(roslaunch REQUIRED)
 roslaunch_add_file_check(launch)

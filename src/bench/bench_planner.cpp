@@ -79,11 +79,18 @@ Eigen::Vector2d centre(const fm::OccupancyGridData& g, const Eigen::Vector2i& c)
   return g.origin + g.resolution * Eigen::Vector2d(c.x() + 0.5, c.y() + 0.5);
 }
 
-void bench(const char* name, const fm::OccupancyGridData& grid) {
+// A finished building map: unseen space beyond its walls is no reason to detour (the live default is).
+fp::PlannerSettings staticMapSettings() {
   fp::PlannerSettings s;
-  fp::WavefrontPlanner planner(s);
+  s.unknown_cost = 0;
+  return s;
+}
+
+void bench(const char* name, const fm::OccupancyGridData& grid) {
+  const fp::PlannerSettings s = staticMapSettings();
+  fp::WavefrontPlanner planner(s), live{fp::PlannerSettings{}};
   const fp::CostWindow whole(grid, 0, 0, grid.width, grid.height, s);
-  std::vector<double> ours, warm, floor, ratio;
+  std::vector<double> ours, warm, floor, ratio, live_ratio;
   fp::PlannerSettings connect_s = s, star_s = s;
   connect_s.backend = "ompl_rrtconnect", star_s.backend = "ompl_rrtstar";
   star_s.ompl_time_limit = 1.0;
@@ -119,6 +126,8 @@ void bench(const char* name, const fm::OccupancyGridData& grid) {
     if (rs.ok()) star_ratio.push_back(rs.length / optimal);
     ours.push_back(median(t_ours)), warm.push_back(median(t_warm)), floor.push_back(median(t_bfs));
     ratio.push_back(plan.length / optimal);
+    const fp::Plan lp = live.plan(grid, centre(grid, a), centre(grid, b));
+    if (lp.ok()) live_ratio.push_back(lp.length / optimal);
     std::printf("# %s pair %d: %.1f m, %d windows, %.2f ms new map, %.2f ms same map (bfs floor %.2f ms), "
                 "length / optimal %.3f\n", name, pair, plan.length, plan.windows, ours.back(), warm.back(),
                 floor.back(), ratio.back());
@@ -131,6 +140,9 @@ void bench(const char* name, const fm::OccupancyGridData& grid) {
   std::printf("%s_plan_same_map_over_bfs_floor: %.2f x\n", name, median(warm) / median(floor));
   std::printf("%s_length_over_optimal_max: %.3f ratio\n", name, *std::max_element(ratio.begin(), ratio.end()));
   std::printf("%s_length_over_optimal_median: %.3f ratio\n", name, median(ratio));
+  if (!live_ratio.empty())
+    std::printf("%s_live_defaults_length_over_optimal_max: %.3f ratio\n", name,
+                *std::max_element(live_ratio.begin(), live_ratio.end()));
   std::printf("%s_ompl_rrtconnect_ms_median: %.1f ms\n", name, median(connect_ms));
   if (!connect_ratio.empty())
     std::printf("%s_ompl_rrtconnect_length_over_optimal_median: %.3f ratio\n", name, median(connect_ratio));
@@ -140,7 +152,7 @@ void bench(const char* name, const fm::OccupancyGridData& grid) {
 }
 
 void benchShort(const fm::OccupancyGridData& grid) {
-  fp::WavefrontPlanner planner{fp::PlannerSettings{}};
+  fp::WavefrontPlanner planner(staticMapSettings());
   std::vector<double> t, t_warm;
   fp::Plan plan;
   for (int rep = 0; rep < 50; ++rep) {

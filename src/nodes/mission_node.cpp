@@ -60,7 +60,7 @@ int main(int argc, char** argv) {
     std::vector<Eigen::Vector2d> path;
     for (const auto& p : m->poses) path.emplace_back(p.pose.position.x, p.pose.position.y);
     follower->setPath(path);
-    have_path = !path.empty();
+    have_path = follower->active();
   });
   auto send = [&](const fm::planning::FollowCommand& c) {
     std_msgs::Float32 l, r;
@@ -86,7 +86,7 @@ int main(int argc, char** argv) {
       geometry_msgs::Pose pose;
       pose.position.x = t.transform.translation.x, pose.position.y = t.transform.translation.y;
       pose.orientation = t.transform.rotation;
-      c = follower->step(fm::ros_conv::toPose2D(pose));
+      c = follower->step(fm::ros_conv::toPose2D(pose), t.header.stamp.toSec());
     } catch (const tf2::TransformException& e) {
       c = fm::planning::FollowCommand{};
       c.status = std::string("stopped: no fresh pose (") + e.what() + ")";

@@ -14,6 +14,7 @@ PlannerSettings readPlannerSettings(const ParamSource& p) {
   p.read("robot_radius", s.robot_radius);
   p.read("clearance", s.clearance);
   p.read("clearance_cost", s.clearance_cost);
+  p.read("unknown_cost", s.unknown_cost);
   p.read("initial_window", s.initial_window);
   p.read("window_growth", s.window_growth);
   p.read("goal_directed", s.goal_directed);
@@ -33,6 +34,14 @@ FollowerSettings readFollowerSettings(const ParamSource& p) {
   p.read("goal_tolerance", s.goal_tolerance);
   p.read("slow_radius", s.slow_radius);
   p.read("max_track_speed", s.max_track_speed);
+  p.read("corner_cut", s.corner_cut);
+  p.read("align_angle", s.align_angle);
+  p.read("stall_window", s.stall.window);
+  p.read("stall_min_travel", s.stall.min_travel);
+  p.read("stall_min_turn", s.stall.min_turn);
+  p.read("backoff_distance", s.backoff_distance);
+  p.read("backoff_speed", s.backoff_speed);
+  p.read("max_recoveries", s.max_recoveries);
   s.validate();
   return s;
 }

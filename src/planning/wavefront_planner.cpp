@@ -40,7 +40,7 @@ bool WavefrontPlanner::search(const CostWindow& w, const Eigen::Vector2i& start,
   const int sx = s_idx % S, sy = s_idx / S;
   auto h = [&](int x, int y) { return s_.goal_directed ? octile(x - sx, y - sy) : 0; };
   // f = g + h grows by at most 2 * (largest step) per relaxation: a ring of that many buckets suffices.
-  const int max_step = 14 + (s_.clearance_cost * 14 + 9) / 10;
+  const int max_step = 14 + (s_.maxCellCost() * 14 + 9) / 10;
   const size_t ring = static_cast<size_t>(2 * max_step + 1);
   buckets_.resize(ring);
   for (auto& b : buckets_) b.clear();
@@ -128,7 +128,7 @@ Plan WavefrontPlanner::plan(const Eigen::Vector2d& start, const Eigen::Vector2d&
     std::unique_ptr<CostWindow> escaped;  // a start in the inflated zone: this plan's own copy, opened up
     if (base.cost(sc.x(), sc.y()) == CostWindow::kInflated) {
       escaped = std::make_unique<CostWindow>(base);
-      escaped->allowEscapeFrom(grid, s_, sc.x(), sc.y(), static_cast<uint8_t>(std::min(200, s_.clearance_cost + 1)));
+      escaped->allowEscapeFrom(grid, s_, sc.x(), sc.y(), static_cast<uint8_t>(std::min(200, s_.maxCellCost() + 1)));
     }
     const CostWindow& w = escaped ? *escaped : base;
     if (search(w, sc, gc, plan)) {

@@ -57,6 +57,20 @@ TEST(Simulation, RobotPassesUnderAHighTableButNotALowOne) {
   EXPECT_TRUE(fs::footprintCollides(w, {}, model.footprint, {2.0, 5.0, 0.0}, model.height));
 }
 
+TEST(Collision, ClearanceIsTheGapBetweenFootprintAndObstacle) {
+  const auto model = shippedRobot();
+  // A wall face at x = 1.95; the footprint's front edge is footprint[1].x() ahead of the base.
+  const fs::World w = fm_test::worldFromYaml("walls: [{from: [2, -3], to: [2, 3]}]\n");
+  const double front = model.footprint[1].x();
+  EXPECT_NEAR(fs::footprintClearance(w, model.footprint, {1.95 - front - 0.2, 0.0, 0.0}, model.height), 0.2, 0.01);
+  EXPECT_NEAR(fs::footprintClearance(w, model.footprint, {0.0, 0.0, 0.0}, model.height, 0.5), 0.5, 1e-9);  // capped
+  EXPECT_DOUBLE_EQ(fs::footprintClearance(w, model.footprint, {1.95 - front + 0.05, 0.0, 0.0}, model.height), 0.0);
+  const auto grown = fs::grownFootprint(model.footprint, 0.1);
+  EXPECT_NEAR(grown[1].x(), front + 0.1, 1e-9);  // a rectangle grows by d on every side, either winding
+  std::vector<Eigen::Vector2d> reversed(model.footprint.rbegin(), model.footprint.rend());
+  EXPECT_NEAR(fs::grownFootprint(reversed, 0.1)[2].x(), front + 0.1, 1e-9);
+}
+
 TEST(Simulation, SameSeedGivesTheSameRun) {
   auto frame = [](uint64_t seed) {
     fs::SimSettings s;

@@ -12,6 +12,7 @@ struct PlannerSettings {
   double robot_radius = 0.25;         // m: cells nearer an obstacle are blocked (the node reads the URDF)
   double clearance = 0.20;            // m beyond robot_radius over which a cost keeps paths off walls
   int clearance_cost = 40;            // extra cost at the inflation edge, falling to 0 at the clearance
+  int unknown_cost = 10;              // extra cost where the footprint would touch unseen space (a step costs 10)
   double initial_window = 1.0;        // m around start and goal
   double window_growth = 1.0;         // m added per retry
   bool goal_directed = true;          // order the flood fill by cost + distance-to-start (A*): same paths, fewer cells
@@ -19,6 +20,7 @@ struct PlannerSettings {
   double ompl_time_limit = 1.0;       // s, the OMPL backends
 
   void validate() const;  // throws SettingsError naming the field
+  int maxCellCost() const { return clearance_cost + unknown_cost; }  // the dearest passable cell
 };
 
 }  // namespace planning
