@@ -9,3 +9,8 @@ route: [0.4, 0.4, 9.0,
         0.4, 0.4, 6.0,
         -0.2, 0.2, 4.0,
         0.4, 0.4, 7.0]
+# After the route: the mission drives robot1 to this goal (map frame, m) through the planner, from the far
+# side of room 1 through the door and round the low coffee table in room 2.
+goal: [10.4, 1.2]
+goal_frame: robot1/map
+goal_timeout: 120.0         # s (sim time)

@@ -1,5 +1,6 @@
 <!-- The demo: robot1 drives a scripted route through the office world while its band mapper builds a
-     1 cm map; the run and the map are written to results_dir. The mapper starts at robot1's spawn pose
+     1 cm map, then the planner and mission take it to a goal behind obstacles (config/demo_route.yaml);
+     the run and the map are written to results_dir. The mapper starts at robot1's spawn pose
      from the world file (initial_pose), so its map frame is the world frame. With rviz:=true it opens
      config/demo.rviz and keeps running after the route. -->
 <launch>
@@ -15,6 +16,7 @@
   <include file="$(find fleet_mapping)/launch/robot.launch">
     <arg name="ns" value="robot1"/>
     <arg name="initial_pose" value="[1.5, 3.0, 0.0]"/>
+    <arg name="mission" value="true"/>
   </include>
   <include file="$(find fleet_mapping)/launch/depth_view.launch">
     <arg name="ns" value="robot1"/>

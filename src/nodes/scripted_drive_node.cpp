@@ -1,11 +1,15 @@
-// Drives a robot along a scripted route of track speeds, logs ground truth against odometry, writes the
-// run (trajectory.csv, drive_summary.txt, topdown.png) to ~results_dir, then exits.
+// Drives a robot along a scripted route of track speeds, then (with ~goal set) sends it to that goal through
+// the planner and mission nodes and waits for it to arrive; logs ground truth against odometry, writes the
+// run (trajectory.csv, drive_summary.txt, goal_summary.txt, topdown.png) to ~results_dir, then exits.
 #include <geometry_msgs/PoseStamped.h>
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
 #include <std_msgs/Float32.h>
+#include <std_msgs/String.h>
 
+#include <cmath>
 #include <fstream>
+#include <sstream>
 
 #include "fleet_mapping/SaveMap.h"
 
@@ -32,6 +36,35 @@ void writeResults(const std::string& dir, const std::string& world_path, double 
   fm::sim::drawTrajectory(picture, raster, log.truth(), cv::Scalar(0, 160, 0));        // truth: green
   fm::sim::drawTrajectory(picture, raster, log.odomInWorld(), cv::Scalar(0, 0, 220));  // odometry: red
   fm::writeImageAtomically(dir + "/topdown.png", picture);
+}
+
+// Sends the goal (map frame) and spins until the mission reports it reached or gave up, or timeout (sim s).
+std::string driveToGoal(ros::NodeHandle& nh, const std::string& frame, const std::vector<double>& goal, double timeout) {
+  std::string status;
+  ros::Subscriber sub = nh.subscribe<std_msgs::String>("mission_status", 10, [&](const std_msgs::String::ConstPtr& m) {
+    status = m->data;
+  });
+  ros::Publisher pub = nh.advertise<geometry_msgs::PoseStamped>("goal_pose", 1, true);
+  geometry_msgs::PoseStamped g;
+  g.header.frame_id = frame;
+  g.header.stamp = ros::Time::now();
+  g.pose.position.x = goal[0], g.pose.position.y = goal[1], g.pose.orientation.w = 1.0;
+  pub.publish(g);
+  ROS_INFO("scripted_drive: sent the goal (%.2f, %.2f) in %s", goal[0], goal[1], frame.c_str());
+  const ros::Time end = ros::Time::now() + ros::Duration(timeout);
+  for (ros::Rate r(20.0); ros::ok() && ros::Time::now() < end; r.sleep()) {
+    ros::spinOnce();
+    if (status == "at the goal" || status.rfind("stuck", 0) == 0) return status;
+  }
+  return "timed out (" + status + ")";
+}
+
+std::string goalSummary(const std::vector<double>& goal, const std::string& status, const fm::Pose2D& truth) {
+  std::ostringstream ss;
+  ss << "goal: " << goal[0] << " " << goal[1] << " m (map frame = world frame here)\n"
+     << "mission_status: " << status << "\n"
+     << "final_truth_error: " << std::hypot(truth.x - goal[0], truth.y - goal[1]) << " m\n";
+  return ss.str();
 }
 
 }  // namespace
@@ -77,8 +110,19 @@ int main(int argc, char** argv) {
   }
   ros::Duration(0.5).sleep();  // let the robot come to rest, and the last poses arrive
   ros::spinOnce();
-  ROS_INFO_STREAM("scripted_drive: done\n" << log.summary());
+  ROS_INFO_STREAM("scripted_drive: route done\n" << log.summary());
+  std::vector<double> goal;
+  std::string goal_text;
+  if (pnh.getParam("goal", goal) && goal.size() == 2) {
+    const std::string status = driveToGoal(nh, pnh.param<std::string>("goal_frame", "map"), goal,
+                                           pnh.param("goal_timeout", 120.0));
+    ros::Duration(0.5).sleep();
+    ros::spinOnce();
+    goal_text = goalSummary(goal, status, log.empty() ? fm::Pose2D{} : log.truth().back());
+    ROS_INFO_STREAM("scripted_drive: goal run done\n" << goal_text);
+  }
   if (results_dir.empty()) return 0;
+  if (!goal_text.empty()) std::ofstream(results_dir + "/goal_summary.txt") << goal_text;
   const std::string save_service = pnh.param<std::string>("save_map_service", "");
   if (!save_service.empty()) {  // the mapper's map of this drive
     fleet_mapping::SaveMap save;
