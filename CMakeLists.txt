@@ -16,7 +16,8 @@ find_package(catkin REQUIRED COMPONENTS
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(urdfdom REQUIRED)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs features2d calib3d)
+find_package(Boost REQUIRED)  # Boost.Graph, header-only
 find_package(PCL REQUIRED COMPONENTS common io)
 find_package(ompl REQUIRED)
 find_package(octomap QUIET)  # optional: bench_mapper compares against it when present
@@ -90,6 +91,17 @@ add_library(fleet_mapping_planning_ompl src/planning/ompl_planner.cpp)
 target_include_directories(fleet_mapping_planning_ompl PRIVATE ${OMPL_INCLUDE_DIRS})
 target_link_libraries(fleet_mapping_planning_ompl PUBLIC fleet_mapping_planning PRIVATE ${OMPL_LIBRARIES})
 
+# Map merging: ORB features, RANSAC, Boost.Graph spanning tree, composition.
+add_library(fleet_mapping_merging
+  src/merging/merge_settings.cpp
+  src/merging/grid_image.cpp
+  src/merging/pair_estimator.cpp
+  src/merging/transform_graph.cpp
+  src/merging/grid_composer.cpp
+  src/merging/merging_pipeline.cpp)
+target_include_directories(fleet_mapping_merging PRIVATE ${Boost_INCLUDE_DIRS})
+target_link_libraries(fleet_mapping_merging PUBLIC fleet_mapping_common)
+
 # Offline evaluation: the simulator driving the mapper, scored against ground truth (ROS-free).
 add_library(fleet_mapping_eval src/eval/mapping_run.cpp)
 target_link_libraries(fleet_mapping_eval PUBLIC fleet_mapping_sim fleet_mapping_mapping)
@@ -140,6 +152,13 @@ target_compile_definitions(bench_planner PRIVATE FM_SOURCE_DIR="${PROJECT_SOURCE
 add_executable(eval_mapping src/eval/eval_mapping.cpp)
 target_link_libraries(eval_mapping fleet_mapping_eval)
 target_compile_definitions(eval_mapping PRIVATE FM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_library(fleet_mapping_merge_eval src/eval/merge_cases.cpp)
+target_link_libraries(fleet_mapping_merge_eval PUBLIC fleet_mapping_merging)
+
+add_executable(eval_merging src/eval/eval_merging.cpp)
+target_link_libraries(eval_merging fleet_mapping_merge_eval)
+target_compile_definitions(eval_merging PRIVATE FM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(map_accuracy src/eval/map_accuracy_tool.cpp)
 target_link_libraries(map_accuracy fleet_mapping_eval)

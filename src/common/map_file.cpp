@@ -76,22 +76,36 @@ OccupancyGridData loadMapFile(const std::string& yaml_path) {
   if (origin.size() < 2) throw MapFileError(yaml_path + ": origin needs [x, y, yaw]");
   if (origin.size() > 2 && std::abs(origin[2]) > 1e-9)
     throw MapFileError(yaml_path + ": a rotated origin (yaw " + std::to_string(origin[2]) + ") is not supported");
-  g.origin = Eigen::Vector2d(origin[0], origin[1]);
-  const int negate = root["negate"] ? field<int>(root, "negate", yaml_path) : 0;
-  const double occ = root["occupied_thresh"] ? field<double>(root, "occupied_thresh", yaml_path) : 0.65;
-  const double free = root["free_thresh"] ? field<double>(root, "free_thresh", yaml_path) : 0.196;
+  MapImageRules rules;
+  rules.resolution = g.resolution;
+  rules.origin = Eigen::Vector2d(origin[0], origin[1]);
+  rules.negate = root["negate"] ? field<int>(root, "negate", yaml_path) != 0 : false;
+  if (root["occupied_thresh"]) rules.occupied_thresh = field<double>(root, "occupied_thresh", yaml_path);
+  if (root["free_thresh"]) rules.free_thresh = field<double>(root, "free_thresh", yaml_path);
   std::string image = field<std::string>(root, "image", yaml_path);
   if (image.empty() || image[0] != '/') image = dirName(yaml_path) + "/" + image;
+  try {
+    return loadMapImage(image, rules);
+  } catch (const MapFileError& e) {
+    throw MapFileError(yaml_path + ": " + e.what());
+  }
+}
+
+OccupancyGridData loadMapImage(const std::string& image, const MapImageRules& rules) {
+  if (!(rules.resolution > 0.0) || !std::isfinite(rules.resolution)) throw MapFileError(image + ": resolution must be > 0");
   cv::Mat img = cv::imread(image, cv::IMREAD_GRAYSCALE);
-  if (img.empty()) throw MapFileError(yaml_path + ": cannot read image '" + image + "'");
+  if (img.empty()) throw MapFileError("cannot read image '" + image + "'");
+  OccupancyGridData g;
+  g.resolution = rules.resolution;
+  g.origin = rules.origin;
   g.width = img.cols;
   g.height = img.rows;
   g.data.resize(static_cast<size_t>(g.width) * g.height);
   for (int row = 0; row < img.rows; ++row)
     for (int x = 0; x < img.cols; ++x) {
       const double v = img.at<uint8_t>(row, x) / 255.0;
-      const double p = negate ? v : 1.0 - v;  // map_server: darker = more occupied
-      const int8_t out = p > occ ? 100 : (p < free ? 0 : -1);
+      const double p = rules.negate ? v : 1.0 - v;  // map_server: darker = more occupied
+      const int8_t out = p > rules.occupied_thresh ? 100 : (p < rules.free_thresh ? 0 : -1);
       g.data[static_cast<size_t>(img.rows - 1 - row) * g.width + x] = out;
     }
   return g;

@@ -23,4 +23,10 @@ inline Pose2D compose(const Pose2D& a, const Pose2D& b) {
   return {a.x + c * b.x - s * b.y, a.y + s * b.x + c * b.y, wrapAngle(a.yaw + b.yaw)};
 }
 
+// a^-1: the parent frame expressed in a's frame.
+inline Pose2D inverse(const Pose2D& a) {
+  const double c = std::cos(a.yaw), s = std::sin(a.yaw);
+  return {-(c * a.x + s * a.y), -(-s * a.x + c * a.y), wrapAngle(-a.yaw)};
+}
+
 }  // namespace fleet_mapping

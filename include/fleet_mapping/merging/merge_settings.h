@@ -1,0 +1,29 @@
+#pragma once
+// Settings of the map merger, with defaults and validation. Cells are grid cells at the common resolution.
+#include <string>
+
+namespace fleet_mapping {
+namespace merging {
+
+struct MergeSettings {
+  double resolution = 0.0;            // m of the merged grid; 0: the first grid's. Others are resampled.
+  int crop_padding = 32;              // cells of unknown kept round the known area (ORB ignores a 31-cell border)
+  int orb_features = 3000;            // per grid
+  int orb_levels = 4;                 // pyramid levels (grids share one scale: few are needed)
+  double match_ratio = 0.8;           // Lowe's ratio test on Hamming distances
+  double ransac_threshold = 2.0;      // cells: a match further off the transform is an outlier
+  int ransac_iterations = 5000;
+  double max_scale_error = 0.03;      // |scale - 1| of the similarity fit above which a pair is refused
+  double confidence_threshold = 1.0;  // inliers / (8 + 0.3 * matches), as m-explore's map_merge
+  int min_inliers = 12;
+  double max_conflict = 0.3;          // share of one grid's walls landing in the other's open space
+  int conflict_margin = 2;            // cells a wall may be off and still agree
+  int min_overlap_walls = 50;         // wall cells in the overlap needed to confirm a merge
+  int occupied_threshold = 50;        // cells at or above are walls (0..100)
+  std::string composition = "mean";   // mean | median | max: how cells of several grids combine
+
+  void validate() const;  // throws SettingsError naming the field
+};
+
+}  // namespace merging
+}  // namespace fleet_mapping

@@ -1,0 +1,59 @@
+#pragma once
+// Map merging in three calls, as m-explore's MergingPipeline: feed the grids, estimate (or set) where each
+// grid's frame lies in the global frame, compose the merged grid. Metres and radians throughout; a grid
+// left out says why. A wrong merge is worse than none: doubtful pairs are refused.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "fleet_mapping/common/occupancy_grid.h"
+#include "fleet_mapping/common/pose2d.h"
+#include "fleet_mapping/merging/merge_settings.h"
+#include "fleet_mapping/merging/pair_estimator.h"
+
+namespace fleet_mapping {
+namespace merging {
+
+struct GridResult {
+  bool merged = false;
+  Pose2D global_T_grid;     // the grid's frame in the global frame
+  double confidence = 0.0;  // of the match that placed it (the root and known poses: 0)
+  std::string reason;       // "global frame", "placed from grid 2", "known pose", or why it was left out
+};
+
+struct PairRecord {
+  size_t i = 0, j = 0;
+  PairEstimate estimate;
+  Pose2D i_T_j;  // grid j's frame in grid i's frame, metres (meaningful when estimate.ok)
+};
+
+class MergingPipeline {
+ public:
+  explicit MergingPipeline(const MergeSettings& s);
+  // The grids; unusable ones are left out with the reason. Fixes the common resolution.
+  void feed(const std::vector<OccupancyGridData>& grids);
+  // Unknown initial poses: pairwise ORB estimates, the largest connected component, its maximum spanning
+  // tree walked from `reference` (or the component's first grid). True when two or more grids are merged.
+  bool estimateTransforms(size_t reference = 0);
+  // Known initial poses: each grid's frame in the global frame; nullopt leaves a grid out.
+  void setTransforms(const std::vector<std::optional<Pose2D>>& global_T_grid);
+  // The merged grid in the global frame at resolution(); empty when nothing is merged.
+  OccupancyGridData composeGrids() const;
+
+  const std::vector<GridResult>& results() const { return results_; }
+  const std::vector<PairRecord>& pairs() const { return pairs_; }
+  double resolution() const { return resolution_; }
+  size_t mergedCount() const;
+
+ private:
+  Pose2D metric(const cv::Matx23d& j_to_i, size_t i, size_t j) const;  // pixel transform -> metres
+
+  MergeSettings s_;
+  double resolution_ = 0.0;
+  std::vector<OccupancyGridData> prepared_;  // cropped to the known area at resolution_; empty: unusable
+  std::vector<GridResult> results_;
+  std::vector<PairRecord> pairs_;
+};
+
+}  // namespace merging
+}  // namespace fleet_mapping

@@ -1,0 +1,45 @@
+#pragma once
+// One pair of grids: ORB features matched by Hamming distance with a ratio test, a similarity transform by
+// RANSAC (OpenCV's estimateAffinePartial2D) whose scale must be 1 within max_scale_error, a rigid refit on
+// its inliers, m-explore's confidence, and a check that the walls of each grid land on walls (or unknown)
+// of the other. Transforms are in pixels: q_i = R q_j + t for pixel q_j of grid j.
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+#include "fleet_mapping/merging/merge_settings.h"
+
+namespace fleet_mapping {
+namespace merging {
+
+struct GridFeatures {
+  std::vector<cv::KeyPoint> keypoints;
+  cv::Mat descriptors;
+  cv::Mat cells;  // the cell image the features came from (0..100, kUnknownCell)
+};
+
+GridFeatures detectFeatures(const cv::Mat& cells, const MergeSettings& s);
+
+struct PairEstimate {
+  bool ok = false;
+  int matches = 0, inliers = 0;
+  double confidence = 0.0;
+  double scale = 0.0;     // of the similarity fit, before the rigid refit
+  double conflict = 0.0;  // the larger share of walls landing in open space, both ways
+  int overlap_walls = 0;
+  cv::Matx23d j_to_i = cv::Matx23d::eye();  // pixels of j -> pixels of i (rigid)
+  std::string reason;                       // why it was refused, or "ok"
+};
+
+PairEstimate estimatePair(const GridFeatures& i, const GridFeatures& j, const MergeSettings& s);
+
+// Closed-form least-squares rotation + translation taking src onto dst (at least 2 points).
+cv::Matx23d fitRigid(const std::vector<cv::Point2f>& src, const std::vector<cv::Point2f>& dst);
+
+// Walls of `moved` (warped by moved_to_fixed) landing in open space of `fixed` farther than margin cells
+// from its walls: that count, and the number of moved walls landing on known cells of fixed.
+void wallConflicts(const cv::Mat& fixed, const cv::Mat& moved, const cv::Matx23d& moved_to_fixed,
+                   const MergeSettings& s, int& conflicts, int& overlap);
+
+}  // namespace merging
+}  // namespace fleet_mapping

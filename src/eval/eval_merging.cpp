@@ -1,0 +1,100 @@
+// Map merging on real data (no arguments): the real pairs of ../shared/data/maps merged or refused, and
+// overlapping crops of real maps, rotated 0..180 deg, at 35 % and 20 % overlap, scored against the truth.
+// One line per case, then the totals as "name: value unit".
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+
+#include "fleet_mapping/common/map_file.h"
+#include "fleet_mapping/eval/merge_cases.h"
+#include "fleet_mapping/merging/merging_pipeline.h"
+
+namespace fm = fleet_mapping;
+
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+struct Outcome {
+  bool merged = false;
+  fm::Pose2D a_T_b;
+  double seconds = 0.0;
+  std::string reason;
+  double confidence = 0.0;
+};
+
+Outcome merge(const fm::eval::MergeCase& c) {
+  fm::merging::MergingPipeline p{fm::merging::MergeSettings{}};
+  const auto t0 = std::chrono::steady_clock::now();
+  p.feed({c.a, c.b});
+  Outcome o;
+  o.merged = p.estimateTransforms(0);
+  o.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  o.a_T_b = p.results()[1].global_T_grid;
+  o.reason = p.pairs().empty() ? p.results()[1].reason : p.pairs()[0].estimate.reason;
+  o.confidence = p.pairs().empty() ? 0.0 : p.pairs()[0].estimate.confidence;
+  return o;
+}
+
+struct Source {
+  std::string name;
+  fm::OccupancyGridData grid;
+};
+
+std::vector<Source> sources(const std::string& dir) {
+  std::vector<Source> out;
+  auto add = [&](const std::string& name, const std::string& path, double res) {
+    if (!std::ifstream(dir + path).good()) return;
+    const bool yaml = path.size() > 5 && path.substr(path.size() - 5) == ".yaml";
+    out.push_back({name, yaml ? fm::loadMapFile(dir + path) : fm::eval::loadImageMap(dir + path, res)});
+  };
+  add("willow", "willow/navigation_stage_willow-full-0.05.pgm", 0.05);
+  add("level5", "level5/level5_hokuyo.jpg", 0.05);
+  add("olin", "olin_ac109/ac109_1.yaml", 0.02);
+  add("levine", "upenn_levine/levinelobby.yaml", 0.05);
+  add("intel", "radish_crops/intel_oregon_crop_2.jpg", 0.05);
+  return out;
+}
+
+}  // namespace
+
+int main() {
+  const std::string dir = std::string(FM_SOURCE_DIR) + "/../shared/data/maps/";
+  const auto real = fm::eval::realPairs(dir);
+  if (real.empty()) {
+    std::printf("skipped: no maps under %s\n", dir.c_str());
+    return 0;
+  }
+  int real_merged = 0;
+  for (const auto& c : real) {
+    const Outcome o = merge(c);
+    real_merged += o.merged;
+    std::printf("# real %-34s %-7s yaw %7.2f deg, t (%7.2f, %7.2f) m, confidence %.2f, %.3f s: %s\n", c.name.c_str(),
+                o.merged ? "merged" : "refused", o.a_T_b.yaw / kDeg, o.a_T_b.x, o.a_T_b.y, o.confidence, o.seconds,
+                o.reason.c_str());
+  }
+  int wrong = 0;
+  for (const double overlap : {0.35, 0.20}) {
+    int cases = 0, merged = 0, on_target = 0;
+    for (const auto& src : sources(dir))
+      for (int deg = 0; deg <= 180; deg += 30) {
+        const auto c = fm::eval::cropCase(src.name, src.grid, overlap, deg * kDeg);
+        const Outcome o = merge(c);
+        double rot = 0.0, trans = 0.0;
+        fm::eval::poseError(c, o.a_T_b, rot, trans);
+        const double cells = trans / c.a.resolution;
+        const bool good = o.merged && rot <= 0.5 * kDeg && cells <= 2.0, bad = o.merged && (rot > 1.0 * kDeg || cells > 5.0);
+        ++cases, merged += o.merged, on_target += good, wrong += bad;
+        std::printf("# crop %-7s overlap %2.0f %% rot %3d deg: %-7s rotation error %6.3f deg, translation error %6.2f cells, "
+                    "%.3f s%s%s\n", src.name.c_str(), 100 * overlap, deg, o.merged ? "merged" : "refused", rot / kDeg,
+                    cells, o.seconds, bad ? " WRONG" : "", o.merged ? "" : (": " + o.reason).c_str());
+      }
+    const int pct = static_cast<int>(std::lround(100 * overlap));
+    std::printf("crops_%d_merged: %d of %d count\n", pct, merged, cases);
+    std::printf("crops_%d_within_0.5deg_2cells: %d of %d count\n", pct, on_target, cases);
+  }
+  std::printf("real_pairs_merged: %d of %zu count\n", real_merged, real.size());
+  std::printf("wrong_merges: %d count\n", wrong);
+  return 0;
+}

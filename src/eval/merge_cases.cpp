@@ -1,0 +1,112 @@
+#include "fleet_mapping/eval/merge_cases.h"
+
+#include <cmath>
+#include <fstream>
+#include <opencv2/imgproc.hpp>
+
+#include "fleet_mapping/common/map_file.h"
+#include "fleet_mapping/merging/grid_image.h"
+
+namespace fleet_mapping {
+namespace eval {
+namespace {
+
+Eigen::Vector2d apply(const Pose2D& T, const Eigen::Vector2d& p) {
+  const double c = std::cos(T.yaw), s = std::sin(T.yaw);
+  return {T.x + c * p.x() - s * p.y(), T.y + s * p.x() + c * p.y()};
+}
+
+OccupancyGridData subGrid(const OccupancyGridData& g, int x0, int y0, int w, int h) {
+  OccupancyGridData out;
+  out.width = w, out.height = h, out.resolution = g.resolution;
+  out.origin = g.origin + g.resolution * Eigen::Vector2d(x0, y0);
+  out.data.resize(static_cast<size_t>(w) * h);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) out.data[static_cast<size_t>(y) * w + x] = g.at(x0 + x, y0 + y);
+  return out;
+}
+
+// The grid g (frame S) re-gridded in frame F with S_T_F = P: a canvas holding all of it, origin at F's zero.
+OccupancyGridData regrid(const OccupancyGridData& g, const Pose2D& P) {
+  const double r = g.resolution;
+  const Pose2D F_T_S = inverse(P);
+  Eigen::Vector2d lo = Eigen::Vector2d::Constant(1e18), hi = -lo;
+  for (int k = 0; k < 4; ++k) {
+    const Eigen::Vector2d c = apply(F_T_S, g.origin + r * Eigen::Vector2d(k & 1 ? g.width : 0, k & 2 ? g.height : 0));
+    lo = lo.cwiseMin(c), hi = hi.cwiseMax(c);
+  }
+  OccupancyGridData out;
+  out.resolution = r;
+  out.origin = r * Eigen::Vector2d(std::floor(lo.x() / r), std::floor(lo.y() / r));
+  out.width = static_cast<int>(std::ceil((hi.x() - out.origin.x()) / r)), out.height = static_cast<int>(std::ceil((hi.y() - out.origin.y()) / r));
+  out.data.assign(static_cast<size_t>(out.width) * out.height, -1);
+  for (int y = 0; y < out.height; ++y)
+    for (int x = 0; x < out.width; ++x) {
+      const Eigen::Vector2d s = (apply(P, out.origin + r * Eigen::Vector2d(x + 0.5, y + 0.5)) - g.origin) / r;
+      const int sx = static_cast<int>(std::floor(s.x())), sy = static_cast<int>(std::floor(s.y()));
+      if (g.inside(sx, sy)) out.data[static_cast<size_t>(y) * out.width + x] = g.at(sx, sy);
+    }
+  return out;
+}
+
+}  // namespace
+
+MergeCase cropCase(const std::string& name, const OccupancyGridData& source, double overlap, double angle,
+                   const Eigen::Vector2d& shift) {
+  const OccupancyGridData known = merging::cropToKnown(source, 0);
+  MergeCase c;
+  c.name = name;
+  c.has_truth = true;
+  const bool along_x = known.width >= known.height;
+  const int W = along_x ? known.width : known.height, crop = static_cast<int>(std::lround(W / (2.0 - overlap)));
+  c.a = along_x ? subGrid(known, 0, 0, crop, known.height) : subGrid(known, 0, 0, known.width, crop);
+  const OccupancyGridData b0 = along_x ? subGrid(known, W - crop, 0, crop, known.height)
+                                       : subGrid(known, 0, W - crop, known.width, crop);
+  // b's frame: rotated by angle about b0's centre, then shifted (S_T_b).
+  const Eigen::Vector2d centre = b0.origin + 0.5 * b0.resolution * Eigen::Vector2d(b0.width, b0.height);
+  const double cs = std::cos(angle), sn = std::sin(angle);
+  const Eigen::Vector2d t = centre - Eigen::Vector2d(cs * centre.x() - sn * centre.y(), sn * centre.x() + cs * centre.y()) + shift;
+  c.a_T_b = {t.x(), t.y(), angle};
+  c.b = regrid(b0, c.a_T_b);
+  return c;
+}
+
+OccupancyGridData loadImageMap(const std::string& path, double resolution) {
+  MapImageRules rules;
+  rules.resolution = resolution;
+  rules.free_thresh = 0.05;
+  return loadMapImage(path, rules);
+}
+
+std::vector<MergeCase> realPairs(const std::string& dir) {
+  std::vector<MergeCase> out;
+  auto exists = [](const std::string& p) { return std::ifstream(p).good(); };
+  auto yamlPair = [&](const std::string& name, const std::string& a, const std::string& b) {
+    if (exists(dir + a) && exists(dir + b)) out.push_back({name, loadMapFile(dir + a), loadMapFile(dir + b), false, {}});
+  };
+  auto imagePair = [&](const std::string& name, const std::string& a, const std::string& b, double res) {
+    if (exists(dir + a) && exists(dir + b)) out.push_back({name, loadImageMap(dir + a, res), loadImageMap(dir + b, res), false, {}});
+  };
+  yamlPair("olin_ac109", "olin_ac109/ac109_1.yaml", "olin_ac109/ac109_2.yaml");
+  imagePair("level5", "level5/level5_hokuyo.jpg", "level5/level5_vel.jpg", 0.05);
+  const std::string r = "radish_crops/";
+  for (const char* base : {"Andrew_Howard_SDR_site_crop_", "ap_hill_crop_", "csc_crop_", "intel_oregon_crop_"})
+    imagePair(std::string("radish/") + base + "1_2", r + base + "1.jpg", r + base + "2.jpg", 0.05);
+  imagePair("radish/fr097_crop1_2", r + "fr097_crop1.jpg", r + "fr097_crop2.jpg", 0.05);
+  for (int k = 1; k < 5; ++k)
+    imagePair("radish/fr079_freeform_crop" + std::to_string(k) + "_" + std::to_string(k + 1),
+              r + "fr079_freeform_crop" + std::to_string(k) + ".jpg", r + "fr079_freeform_crop" + std::to_string(k + 1) + ".jpg", 0.05);
+  for (int k = 1; k < 4; ++k)
+    imagePair("radish/fr097_multi_crop" + std::to_string(k) + "_" + std::to_string(k + 1),
+              r + "fr097_multi_crop" + std::to_string(k) + ".jpg", r + "fr097_multi_crop" + std::to_string(k + 1) + ".jpg", 0.05);
+  return out;
+}
+
+void poseError(const MergeCase& c, const Pose2D& e, double& rotation, double& translation) {
+  rotation = std::abs(wrapAngle(e.yaw - c.a_T_b.yaw));
+  const Eigen::Vector2d centre = c.b.origin + 0.5 * c.b.resolution * Eigen::Vector2d(c.b.width, c.b.height);
+  translation = (apply(e, centre) - apply(c.a_T_b, centre)).norm();
+}
+
+}  // namespace eval
+}  // namespace fleet_mapping

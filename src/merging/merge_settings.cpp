@@ -1,0 +1,30 @@
+#include "fleet_mapping/merging/merge_settings.h"
+
+#include <cmath>
+
+#include "fleet_mapping/common/settings_error.h"
+
+namespace fleet_mapping {
+namespace merging {
+
+void MergeSettings::validate() const {
+  require(resolution >= 0.0 && std::isfinite(resolution), "resolution", "must be >= 0 m (0: the first grid's)");
+  require(crop_padding >= 0, "crop_padding", "must be >= 0 cells");
+  require(orb_features >= 10, "orb_features", "must be >= 10");
+  require(orb_levels >= 1 && orb_levels <= 16, "orb_levels", "must be in 1..16");
+  require(match_ratio > 0.0 && match_ratio <= 1.0, "match_ratio", "must be in (0, 1]");
+  require(ransac_threshold > 0.0, "ransac_threshold", "must be > 0 cells");
+  require(ransac_iterations >= 10, "ransac_iterations", "must be >= 10");
+  require(max_scale_error > 0.0 && max_scale_error < 0.5, "max_scale_error", "must be in (0, 0.5)");
+  require(confidence_threshold >= 0.0, "confidence_threshold", "must be >= 0");
+  require(min_inliers >= 3, "min_inliers", "must be >= 3");
+  require(max_conflict > 0.0 && max_conflict <= 1.0, "max_conflict", "must be in (0, 1]");
+  require(conflict_margin >= 0, "conflict_margin", "must be >= 0 cells");
+  require(min_overlap_walls >= 0, "min_overlap_walls", "must be >= 0 cells");
+  require(occupied_threshold >= 1 && occupied_threshold <= 100, "occupied_threshold", "must be in 1..100");
+  require(composition == "mean" || composition == "median" || composition == "max", "composition",
+          "must be mean, median or max, not '" + composition + "'");
+}
+
+}  // namespace merging
+}  // namespace fleet_mapping

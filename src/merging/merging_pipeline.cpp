@@ -1,0 +1,105 @@
+#include "fleet_mapping/merging/merging_pipeline.h"
+
+#include <cmath>
+
+#include "fleet_mapping/merging/grid_composer.h"
+#include "fleet_mapping/merging/grid_image.h"
+#include "fleet_mapping/merging/transform_graph.h"
+
+namespace fleet_mapping {
+namespace merging {
+
+MergingPipeline::MergingPipeline(const MergeSettings& s) : s_(s) { s_.validate(); }
+
+void MergingPipeline::feed(const std::vector<OccupancyGridData>& grids) {
+  prepared_.assign(grids.size(), {});
+  results_.assign(grids.size(), {});
+  pairs_.clear();
+  resolution_ = s_.resolution;
+  for (size_t k = 0; k < grids.size(); ++k) {
+    const std::string problem = gridProblem(grids[k]);
+    if (!problem.empty()) {
+      results_[k].reason = "rejected: " + problem;
+      continue;
+    }
+    if (resolution_ <= 0.0) resolution_ = grids[k].resolution;  // the first usable grid's
+    prepared_[k] = resampled(cropToKnown(grids[k], s_.crop_padding), resolution_);
+    results_[k].reason = "not estimated yet";
+  }
+}
+
+Pose2D MergingPipeline::metric(const cv::Matx23d& A, size_t i, size_t j) const {
+  // p_i = o_i + r (A q_j + h) with q_j = (p_j - o_j) / r - h, h the half-cell: a rotation and a translation.
+  const double r = resolution_, yaw = std::atan2(A(1, 0), A(0, 0)), c = std::cos(yaw), s = std::sin(yaw);
+  const Eigen::Vector2d h(0.5 * r, 0.5 * r), oj = prepared_[j].origin + h;
+  const Eigen::Vector2d t = prepared_[i].origin + r * Eigen::Vector2d(A(0, 2), A(1, 2)) + h -
+                            Eigen::Vector2d(c * oj.x() - s * oj.y(), s * oj.x() + c * oj.y());
+  return {t.x(), t.y(), yaw};
+}
+
+bool MergingPipeline::estimateTransforms(size_t reference) {
+  std::vector<GridFeatures> features(prepared_.size());
+  for (size_t k = 0; k < prepared_.size(); ++k)
+    if (!prepared_[k].data.empty()) features[k] = detectFeatures(cellImage(prepared_[k]), s_);
+  pairs_.clear();
+  std::vector<PairEdge> edges;
+  std::vector<size_t> edge_pair;
+  for (size_t i = 0; i < prepared_.size(); ++i)
+    for (size_t j = i + 1; j < prepared_.size(); ++j) {
+      if (prepared_[i].data.empty() || prepared_[j].data.empty()) continue;
+      PairRecord p{i, j, estimatePair(features[i], features[j], s_), {}};
+      if (p.estimate.ok) p.i_T_j = metric(p.estimate.j_to_i, i, j), edges.push_back({i, j, p.estimate.confidence}), edge_pair.push_back(pairs_.size());
+      pairs_.push_back(p);
+    }
+  const SpanningTree tree = maximumSpanningTree(prepared_.size(), edges, reference);
+  for (size_t k = 0; k < prepared_.size(); ++k) {
+    GridResult& r = results_[k];
+    if (prepared_[k].data.empty()) continue;
+    r = GridResult{};
+    r.reason = "no confident match joins it to the merged grids";
+  }
+  for (size_t g : tree.order) {
+    GridResult& r = results_[g];
+    if (prepared_[g].data.empty()) continue;
+    r.merged = true;
+    if (g == tree.root) {
+      r.global_T_grid = {}, r.reason = "global frame";
+      continue;
+    }
+    const PairRecord& p = pairs_[edge_pair[tree.via[g]]];
+    const Pose2D parent_T_g = p.i == static_cast<size_t>(tree.parent[g]) ? p.i_T_j : inverse(p.i_T_j);
+    r.global_T_grid = compose(results_[tree.parent[g]].global_T_grid, parent_T_g);
+    r.confidence = p.estimate.confidence;
+    r.reason = "placed from grid " + std::to_string(tree.parent[g]);
+  }
+  return mergedCount() >= 2;
+}
+
+void MergingPipeline::setTransforms(const std::vector<std::optional<Pose2D>>& poses) {
+  for (size_t k = 0; k < prepared_.size(); ++k) {
+    if (prepared_[k].data.empty()) continue;
+    GridResult& r = results_[k];
+    r = GridResult{};
+    const bool given = k < poses.size() && poses[k] && std::isfinite(poses[k]->x) && std::isfinite(poses[k]->y) &&
+                       std::isfinite(poses[k]->yaw);
+    r.merged = given;
+    r.reason = given ? "known pose" : "no initial pose given";
+    if (given) r.global_T_grid = *poses[k];
+  }
+}
+
+size_t MergingPipeline::mergedCount() const {
+  size_t n = 0;
+  for (const auto& r : results_) n += r.merged ? 1 : 0;
+  return n;
+}
+
+OccupancyGridData MergingPipeline::composeGrids() const {
+  std::vector<PlacedGrid> placed;
+  for (size_t k = 0; k < prepared_.size(); ++k)
+    if (results_[k].merged) placed.push_back({&prepared_[k], results_[k].global_T_grid});
+  return merging::composeGrids(placed, resolution_, s_.composition);
+}
+
+}  // namespace merging
+}  // namespace fleet_mapping
