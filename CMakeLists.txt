@@ -160,6 +160,9 @@ add_executable(eval_merging src/eval/eval_merging.cpp)
 target_link_libraries(eval_merging fleet_mapping_merge_eval)
 target_compile_definitions(eval_merging PRIVATE FM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+add_executable(merge_maps src/tools/merge_maps.cpp)
+target_link_libraries(merge_maps fleet_mapping_merge_eval)
+
 add_executable(map_accuracy src/eval/map_accuracy_tool.cpp)
 target_link_libraries(map_accuracy fleet_mapping_eval)
 

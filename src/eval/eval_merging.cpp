@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <string>
 #include <fstream>
 
 #include "fleet_mapping/common/map_file.h"
@@ -21,11 +23,13 @@ struct Outcome {
   fm::Pose2D a_T_b;
   double seconds = 0.0;
   std::string reason;
-  double confidence = 0.0;
+  double confidence = 0.0, conflict = 0.0;
 };
 
+fm::merging::MergeSettings g_settings;  // defaults; --confidence C to explore the threshold
+
 Outcome merge(const fm::eval::MergeCase& c) {
-  fm::merging::MergingPipeline p{fm::merging::MergeSettings{}};
+  fm::merging::MergingPipeline p{g_settings};
   const auto t0 = std::chrono::steady_clock::now();
   p.feed({c.a, c.b});
   Outcome o;
@@ -34,6 +38,7 @@ Outcome merge(const fm::eval::MergeCase& c) {
   o.a_T_b = p.results()[1].global_T_grid;
   o.reason = p.pairs().empty() ? p.results()[1].reason : p.pairs()[0].estimate.reason;
   o.confidence = p.pairs().empty() ? 0.0 : p.pairs()[0].estimate.confidence;
+  o.conflict = p.pairs().empty() ? 0.0 : p.pairs()[0].estimate.conflict;
   return o;
 }
 
@@ -59,7 +64,8 @@ std::vector<Source> sources(const std::string& dir) {
 
 }  // namespace
 
-int main() {
+int main(int argc, char** argv) {
+  if (argc == 3 && std::string(argv[1]) == "--confidence") g_settings.confidence_threshold = std::atof(argv[2]);
   const std::string dir = std::string(FM_SOURCE_DIR) + "/../shared/data/maps/";
   const auto real = fm::eval::realPairs(dir);
   if (real.empty()) {
@@ -70,9 +76,9 @@ int main() {
   for (const auto& c : real) {
     const Outcome o = merge(c);
     real_merged += o.merged;
-    std::printf("# real %-34s %-7s yaw %7.2f deg, t (%7.2f, %7.2f) m, confidence %.2f, %.3f s: %s\n", c.name.c_str(),
-                o.merged ? "merged" : "refused", o.a_T_b.yaw / kDeg, o.a_T_b.x, o.a_T_b.y, o.confidence, o.seconds,
-                o.reason.c_str());
+    std::printf("# real %-34s %-7s yaw %7.2f deg, t (%7.2f, %7.2f) m, confidence %.2f, conflict %.2f, %.3f s: %s\n",
+                c.name.c_str(), o.merged ? "merged" : "refused", o.a_T_b.yaw / kDeg, o.a_T_b.x, o.a_T_b.y, o.confidence,
+                o.conflict, o.seconds, o.reason.c_str());
   }
   int wrong = 0;
   for (const double overlap : {0.35, 0.20}) {
@@ -87,13 +93,34 @@ int main() {
         const bool good = o.merged && rot <= 0.5 * kDeg && cells <= 2.0, bad = o.merged && (rot > 1.0 * kDeg || cells > 5.0);
         ++cases, merged += o.merged, on_target += good, wrong += bad;
         std::printf("# crop %-7s overlap %2.0f %% rot %3d deg: %-7s rotation error %6.3f deg, translation error %6.2f cells, "
-                    "%.3f s%s%s\n", src.name.c_str(), 100 * overlap, deg, o.merged ? "merged" : "refused", rot / kDeg,
-                    cells, o.seconds, bad ? " WRONG" : "", o.merged ? "" : (": " + o.reason).c_str());
+                    "confidence %.2f, conflict %.2f, %.3f s%s%s\n", src.name.c_str(), 100 * overlap, deg,
+                    o.merged ? "merged" : "refused", rot / kDeg, cells, o.confidence, o.conflict, o.seconds,
+                    bad ? " WRONG" : "", o.merged ? "" : (": " + o.reason).c_str());
       }
     const int pct = static_cast<int>(std::lround(100 * overlap));
     std::printf("crops_%d_merged: %d of %d count\n", pct, merged, cases);
     std::printf("crops_%d_within_0.5deg_2cells: %d of %d count\n", pct, on_target, cases);
   }
+  // Negatives: crops of one map with a gap between them, and maps of different buildings: any merge is wrong.
+  int negatives = 0, negative_merges = 0;
+  const auto src = sources(dir);
+  for (size_t k = 0; k < src.size(); ++k) {
+    for (const int deg : {0, 90}) {
+      const auto c = fm::eval::cropCase(src[k].name + "_gap", src[k].grid, -0.2, deg * kDeg);
+      const Outcome o = merge(c);
+      ++negatives, negative_merges += o.merged;
+      std::printf("# negative %-12s rot %3d: %s (confidence %.2f, conflict %.2f): %s\n", c.name.c_str(), deg,
+                  o.merged ? "MERGED (wrong)" : "refused", o.confidence, o.conflict, o.reason.c_str());
+    }
+    for (size_t m = k + 1; m < src.size(); ++m) {
+      const Outcome o = merge({src[k].name + "+" + src[m].name, src[k].grid, src[m].grid, false, {}});
+      ++negatives, negative_merges += o.merged;
+      std::printf("# negative %s + %s: %s (confidence %.2f, conflict %.2f): %s\n", src[k].name.c_str(), src[m].name.c_str(),
+                  o.merged ? "MERGED (wrong)" : "refused", o.confidence, o.conflict, o.reason.c_str());
+    }
+  }
+  wrong += negative_merges;
+  std::printf("negatives_refused: %d of %d count\n", negatives - negative_merges, negatives);
   std::printf("real_pairs_merged: %d of %zu count\n", real_merged, real.size());
   std::printf("wrong_merges: %d count\n", wrong);
   return 0;

@@ -56,13 +56,10 @@ OccupancyGridData composeGrids(const std::vector<PlacedGrid>& grids, double r, c
   Eigen::Vector2d lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
   for (const auto& pg : grids) extend(pg, lo, hi);
   const int w = static_cast<int>(std::ceil((hi.x() - lo.x()) / r - 1e-9)), h = static_cast<int>(std::ceil((hi.y() - lo.y()) / r - 1e-9));
+  OccupancyGridData frame;
+  frame.width = w, frame.height = h, frame.resolution = r, frame.origin = lo;
   std::vector<cv::Mat> warped;
-  for (const auto& pg : grids) {
-    cv::Mat out;
-    cv::warpAffine(cellImage(*pg.grid), out, cv::Mat(outputToGrid(pg, lo, r)), cv::Size(w, h),
-                   cv::INTER_NEAREST | cv::WARP_INVERSE_MAP, cv::BORDER_CONSTANT, cv::Scalar(kUnknownCell));
-    warped.push_back(out);
-  }
+  for (const auto& pg : grids) warped.push_back(warpInto(pg, frame));
   cv::Mat merged(h, w, CV_8U);
   std::vector<uint8_t> known;
   for (int y = 0; y < h; ++y)
@@ -73,6 +70,33 @@ OccupancyGridData composeGrids(const std::vector<PlacedGrid>& grids, double r, c
       merged.at<uint8_t>(y, x) = combine(known, mode);
     }
   return gridFromCellImage(merged, r, lo);
+}
+
+cv::Mat warpInto(const PlacedGrid& pg, const OccupancyGridData& frame) {
+  cv::Mat out;
+  cv::warpAffine(cellImage(*pg.grid), out, cv::Mat(outputToGrid(pg, frame.origin, frame.resolution)),
+                 cv::Size(frame.width, frame.height), cv::INTER_NEAREST | cv::WARP_INVERSE_MAP, cv::BORDER_CONSTANT,
+                 cv::Scalar(kUnknownCell));
+  return out;
+}
+
+cv::Mat drawOverlay(const std::vector<PlacedGrid>& grids, const OccupancyGridData& merged, int occupied_threshold) {
+  static const cv::Vec3b colours[] = {{200, 60, 0}, {0, 0, 220}, {0, 160, 0}, {0, 140, 230}, {180, 0, 180}, {160, 160, 0}};
+  const cv::Mat cells = cellImage(merged);
+  cv::Mat picture(cells.size(), CV_8UC3);
+  for (int y = 0; y < cells.rows; ++y)
+    for (int x = 0; x < cells.cols; ++x) {
+      const uint8_t v = cells.at<uint8_t>(y, x);
+      const uint8_t grey = v == kUnknownCell ? 205 : v >= occupied_threshold ? 90 : 254;
+      picture.at<cv::Vec3b>(y, x) = {grey, grey, grey};
+    }
+  for (size_t k = 0; k < grids.size(); ++k) {
+    const cv::Mat w = warpInto(grids[k], merged);
+    picture.setTo(colours[k % 6], (w >= occupied_threshold) & (w != kUnknownCell));
+  }
+  cv::Mat flipped;
+  cv::flip(picture, flipped, 0);  // row 0 at the top is the largest y
+  return flipped;
 }
 
 }  // namespace merging

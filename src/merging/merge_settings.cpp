@@ -17,9 +17,12 @@ void MergeSettings::validate() const {
   require(ransac_iterations >= 10, "ransac_iterations", "must be >= 10");
   require(max_scale_error > 0.0 && max_scale_error < 0.5, "max_scale_error", "must be in (0, 0.5)");
   require(confidence_threshold >= 0.0, "confidence_threshold", "must be >= 0");
+  require(weak_confidence >= 0.0 && weak_confidence <= confidence_threshold, "weak_confidence",
+          "must be in [0, confidence_threshold]");
+  require(weak_max_conflict >= 0.0 && weak_max_conflict <= 1.0, "weak_max_conflict", "must be in [0, 1]");
   require(min_inliers >= 3, "min_inliers", "must be >= 3");
   require(max_conflict > 0.0 && max_conflict <= 1.0, "max_conflict", "must be in (0, 1]");
-  require(conflict_margin >= 0, "conflict_margin", "must be >= 0 cells");
+  require(conflict_margin >= 0.0, "conflict_margin", "must be >= 0 m");
   require(min_overlap_walls >= 0, "min_overlap_walls", "must be >= 0 cells");
   require(occupied_threshold >= 1 && occupied_threshold <= 100, "occupied_threshold", "must be in 1..100");
   require(composition == "mean" || composition == "median" || composition == "max", "composition",

@@ -1,8 +1,8 @@
 #include "fleet_mapping/merging/merging_pipeline.h"
 
+#include <algorithm>
 #include <cmath>
 
-#include "fleet_mapping/merging/grid_composer.h"
 #include "fleet_mapping/merging/grid_image.h"
 #include "fleet_mapping/merging/transform_graph.h"
 
@@ -42,12 +42,13 @@ bool MergingPipeline::estimateTransforms(size_t reference) {
   for (size_t k = 0; k < prepared_.size(); ++k)
     if (!prepared_[k].data.empty()) features[k] = detectFeatures(cellImage(prepared_[k]), s_);
   pairs_.clear();
+  const int margin = std::max(1, static_cast<int>(std::lround(s_.conflict_margin / resolution_)));
   std::vector<PairEdge> edges;
   std::vector<size_t> edge_pair;
   for (size_t i = 0; i < prepared_.size(); ++i)
     for (size_t j = i + 1; j < prepared_.size(); ++j) {
       if (prepared_[i].data.empty() || prepared_[j].data.empty()) continue;
-      PairRecord p{i, j, estimatePair(features[i], features[j], s_), {}};
+      PairRecord p{i, j, estimatePair(features[i], features[j], s_, margin), {}};
       if (p.estimate.ok) p.i_T_j = metric(p.estimate.j_to_i, i, j), edges.push_back({i, j, p.estimate.confidence}), edge_pair.push_back(pairs_.size());
       pairs_.push_back(p);
     }
@@ -56,7 +57,7 @@ bool MergingPipeline::estimateTransforms(size_t reference) {
     GridResult& r = results_[k];
     if (prepared_[k].data.empty()) continue;
     r = GridResult{};
-    r.reason = "no confident match joins it to the merged grids";
+    r.reason = "no confident match joins it to the merged grids" + bestRefusal(k);
   }
   for (size_t g : tree.order) {
     GridResult& r = results_[g];
@@ -88,17 +89,32 @@ void MergingPipeline::setTransforms(const std::vector<std::optional<Pose2D>>& po
   }
 }
 
+std::string MergingPipeline::bestRefusal(size_t k) const {
+  const PairRecord* best = nullptr;  // the most confident pair of grid k
+  for (const auto& p : pairs_)
+    if ((p.i == k || p.j == k) && (!best || p.estimate.confidence > best->estimate.confidence)) best = &p;
+  if (!best) return "";
+  return " (best: with grid " + std::to_string(best->i == k ? best->j : best->i) + ", " + best->estimate.reason + ")";
+}
+
 size_t MergingPipeline::mergedCount() const {
   size_t n = 0;
   for (const auto& r : results_) n += r.merged ? 1 : 0;
   return n;
 }
 
-OccupancyGridData MergingPipeline::composeGrids() const {
+std::vector<PlacedGrid> MergingPipeline::placedGrids(std::vector<size_t>* indices) const {
   std::vector<PlacedGrid> placed;
   for (size_t k = 0; k < prepared_.size(); ++k)
-    if (results_[k].merged) placed.push_back({&prepared_[k], results_[k].global_T_grid});
-  return merging::composeGrids(placed, resolution_, s_.composition);
+    if (results_[k].merged) {
+      placed.push_back({&prepared_[k], results_[k].global_T_grid});
+      if (indices) indices->push_back(k);
+    }
+  return placed;
+}
+
+OccupancyGridData MergingPipeline::composeGrids() const {
+  return merging::composeGrids(placedGrids(), resolution_, s_.composition);
 }
 
 }  // namespace merging

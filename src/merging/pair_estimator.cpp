@@ -80,21 +80,21 @@ cv::Matx23d fitRigid(const std::vector<cv::Point2f>& src, const std::vector<cv::
 }
 
 void wallConflicts(const cv::Mat& fixed, const cv::Mat& moved, const cv::Matx23d& moved_to_fixed,
-                   const MergeSettings& s, int& conflicts, int& overlap) {
+                   int occupied_threshold, int margin_cells, int& conflicts, int& overlap) {
   cv::Mat warped;
   cv::warpAffine(moved, warped, cv::Mat(moved_to_fixed), fixed.size(), cv::INTER_NEAREST, cv::BORDER_CONSTANT,
                  cv::Scalar(kUnknownCell));
-  const uint8_t occ = static_cast<uint8_t>(s.occupied_threshold);
+  const uint8_t occ = static_cast<uint8_t>(occupied_threshold);
   cv::Mat moved_walls = (warped >= occ) & (warped != kUnknownCell);
   cv::Mat fixed_known = fixed != kUnknownCell, fixed_walls = (fixed >= occ) & fixed_known;
   cv::Mat near_walls;
-  const int k = 2 * s.conflict_margin + 1;
+  const int k = 2 * margin_cells + 1;
   cv::dilate(fixed_walls, near_walls, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(k, k)));
   overlap = cv::countNonZero(moved_walls & fixed_known);
   conflicts = cv::countNonZero(moved_walls & fixed_known & ~near_walls);
 }
 
-PairEstimate estimatePair(const GridFeatures& i, const GridFeatures& j, const MergeSettings& s) {
+PairEstimate estimatePair(const GridFeatures& i, const GridFeatures& j, const MergeSettings& s, int margin_cells) {
   PairEstimate e;
   std::vector<cv::Point2f> pj, pi;
   ratioMatches(i, j, s.match_ratio, pj, pi);
@@ -109,19 +109,22 @@ PairEstimate estimatePair(const GridFeatures& i, const GridFeatures& j, const Me
     return e.reason = format("scale %.3f: grids of one resolution differ by rotation and translation only", e.scale), e;
   e.j_to_i = refineRigid(cv::Matx23d(A), pj, pi, s.ransac_threshold, e.inliers);
   e.confidence = e.inliers / (8.0 + 0.3 * e.matches);
-  if (e.inliers < s.min_inliers || e.confidence < s.confidence_threshold)
+  const bool weak = e.confidence < s.confidence_threshold;
+  if (e.inliers < s.min_inliers || e.confidence < s.weak_confidence)
     return e.reason = format("confidence %.2f (%.0f inliers) below the threshold", e.confidence, e.inliers), e;
   int c1 = 0, o1 = 0, c2 = 0, o2 = 0;
   cv::Matx23d inv;
   cv::invertAffineTransform(e.j_to_i, inv);
-  wallConflicts(i.cells, j.cells, e.j_to_i, s, c1, o1);
-  wallConflicts(j.cells, i.cells, inv, s, c2, o2);
+  wallConflicts(i.cells, j.cells, e.j_to_i, s.occupied_threshold, margin_cells, c1, o1);
+  wallConflicts(j.cells, i.cells, inv, s.occupied_threshold, margin_cells, c2, o2);
   e.overlap_walls = std::min(o1, o2);
   e.conflict = std::max(o1 > 0 ? double(c1) / o1 : 0.0, o2 > 0 ? double(c2) / o2 : 0.0);
-  if (e.overlap_walls < s.min_overlap_walls)
+  if (e.overlap_walls < (weak ? 4 : 1) * s.min_overlap_walls)
     return e.reason = format("only %.0f wall cells overlap: too little to confirm the match", e.overlap_walls), e;
-  if (e.conflict > s.max_conflict)
-    return e.reason = format("%.0f %% of the walls land in the other grid's open space", 100.0 * e.conflict), e;
+  if (e.conflict > (weak ? s.weak_max_conflict : s.max_conflict))
+    return e.reason = weak ? format("confidence %.2f below the threshold and %.0f %% of the walls land in the other "
+                                    "grid's open space (a weak match needs the walls to agree)", e.confidence, 100.0 * e.conflict)
+                           : format("%.0f %% of the walls land in the other grid's open space", 100.0 * e.conflict), e;
   e.ok = true;
   e.reason = "ok";
   return e;

@@ -15,9 +15,11 @@ struct MergeSettings {
   int ransac_iterations = 5000;
   double max_scale_error = 0.03;      // |scale - 1| of the similarity fit above which a pair is refused
   double confidence_threshold = 1.0;  // inliers / (8 + 0.3 * matches), as m-explore's map_merge
+  double weak_confidence = 0.5;       // below the threshold down to this, a pair is kept only when the walls
+  double weak_max_conflict = 0.1;     // confirm it this well (and 4x min_overlap_walls overlap)
   int min_inliers = 12;
   double max_conflict = 0.3;          // share of one grid's walls landing in the other's open space
-  int conflict_margin = 2;            // cells a wall may be off and still agree
+  double conflict_margin = 0.15;      // m (at least one cell) a wall may be off and still agree: maps of two runs bend
   int min_overlap_walls = 50;         // wall cells in the overlap needed to confirm a merge
   int occupied_threshold = 50;        // cells at or above are walls (0..100)
   std::string composition = "mean";   // mean | median | max: how cells of several grids combine

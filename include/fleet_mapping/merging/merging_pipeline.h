@@ -8,6 +8,7 @@
 
 #include "fleet_mapping/common/occupancy_grid.h"
 #include "fleet_mapping/common/pose2d.h"
+#include "fleet_mapping/merging/grid_composer.h"
 #include "fleet_mapping/merging/merge_settings.h"
 #include "fleet_mapping/merging/pair_estimator.h"
 
@@ -40,6 +41,8 @@ class MergingPipeline {
   // The merged grid in the global frame at resolution(); empty when nothing is merged.
   OccupancyGridData composeGrids() const;
 
+  // The merged grids (cropped, at resolution()) and where they lie; index k of results() for each.
+  std::vector<PlacedGrid> placedGrids(std::vector<size_t>* indices = nullptr) const;
   const std::vector<GridResult>& results() const { return results_; }
   const std::vector<PairRecord>& pairs() const { return pairs_; }
   double resolution() const { return resolution_; }
@@ -47,6 +50,7 @@ class MergingPipeline {
 
  private:
   Pose2D metric(const cv::Matx23d& j_to_i, size_t i, size_t j) const;  // pixel transform -> metres
+  std::string bestRefusal(size_t grid) const;                             // why its best pair failed
 
   MergeSettings s_;
   double resolution_ = 0.0;

@@ -31,7 +31,8 @@ struct PairEstimate {
   std::string reason;                       // why it was refused, or "ok"
 };
 
-PairEstimate estimatePair(const GridFeatures& i, const GridFeatures& j, const MergeSettings& s);
+// margin_cells: MergeSettings::conflict_margin at the grids' resolution.
+PairEstimate estimatePair(const GridFeatures& i, const GridFeatures& j, const MergeSettings& s, int margin_cells);
 
 // Closed-form least-squares rotation + translation taking src onto dst (at least 2 points).
 cv::Matx23d fitRigid(const std::vector<cv::Point2f>& src, const std::vector<cv::Point2f>& dst);
@@ -39,7 +40,7 @@ cv::Matx23d fitRigid(const std::vector<cv::Point2f>& src, const std::vector<cv::
 // Walls of `moved` (warped by moved_to_fixed) landing in open space of `fixed` farther than margin cells
 // from its walls: that count, and the number of moved walls landing on known cells of fixed.
 void wallConflicts(const cv::Mat& fixed, const cv::Mat& moved, const cv::Matx23d& moved_to_fixed,
-                   const MergeSettings& s, int& conflicts, int& overlap);
+                   int occupied_threshold, int margin_cells, int& conflicts, int& overlap);
 
 }  // namespace merging
 }  // namespace fleet_mapping
