@@ -101,6 +101,10 @@ add_library(fleet_mapping_merging
   src/merging/merging_pipeline.cpp)
 target_include_directories(fleet_mapping_merging PRIVATE ${Boost_INCLUDE_DIRS})
 target_link_libraries(fleet_mapping_merging PUBLIC fleet_mapping_common)
+# Merging cases with ground truth (crops of real maps) and the real pairs: eval, bench, tests.
+add_library(fleet_mapping_merge_eval src/eval/merge_cases.cpp)
+target_link_libraries(fleet_mapping_merge_eval PUBLIC fleet_mapping_merging)
+
 
 # Offline evaluation: the simulator driving the mapper, scored against ground truth (ROS-free).
 add_library(fleet_mapping_eval src/eval/mapping_run.cpp)
@@ -148,13 +152,14 @@ add_executable(bench_planner src/bench/bench_planner.cpp)
 target_link_libraries(bench_planner fleet_mapping_planning fleet_mapping_planning_ompl)
 target_compile_definitions(bench_planner PRIVATE FM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+add_executable(bench_merging src/bench/bench_merging.cpp)
+target_link_libraries(bench_merging fleet_mapping_merge_eval)
+target_compile_definitions(bench_merging PRIVATE FM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 # ---- evaluation programs ----
 add_executable(eval_mapping src/eval/eval_mapping.cpp)
 target_link_libraries(eval_mapping fleet_mapping_eval)
 target_compile_definitions(eval_mapping PRIVATE FM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-
-add_library(fleet_mapping_merge_eval src/eval/merge_cases.cpp)
-target_link_libraries(fleet_mapping_merge_eval PUBLIC fleet_mapping_merging)
 
 add_executable(eval_merging src/eval/eval_merging.cpp)
 target_link_libraries(eval_merging fleet_mapping_merge_eval)

@@ -30,6 +30,11 @@ catkin_add_gtest(test_mapping_sim test/unit/test_mapping_sim.cpp)
 target_link_libraries(test_mapping_sim fleet_mapping_eval GTest::gtest_main)
 target_include_directories(test_mapping_sim PRIVATE test)
 
+# Map merging: real maps from ../shared/data (skipped when absent) and hand-made grids.
+catkin_add_gtest(test_merging test/unit/test_merging.cpp)
+target_link_libraries(test_merging fleet_mapping_merge_eval GTest::gtest_main)
+target_compile_definitions(test_merging PRIVATE FM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 # Conversions and params: the ROS layer without a roscore.
 catkin_add_gtest(test_conversions test/unit/test_conversions.cpp)
 target_link_libraries(test_conversions fleet_mapping_ros GTest::gtest_main)

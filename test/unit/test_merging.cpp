@@ -1,0 +1,213 @@
+// The merging core on real maps from ../shared/data (skipped when absent) and on hand-made grids.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <opencv2/imgproc.hpp>
+
+#include "fleet_mapping/common/map_file.h"
+#include "fleet_mapping/eval/merge_cases.h"
+#include "fleet_mapping/merging/grid_image.h"
+#include "fleet_mapping/merging/merging_pipeline.h"
+#include "fleet_mapping/merging/transform_graph.h"
+
+namespace fm = fleet_mapping;
+namespace mg = fleet_mapping::merging;
+
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+std::string data(const std::string& rel) { return std::string(FM_SOURCE_DIR) + "/../shared/data/maps/" + rel; }
+
+#define REQUIRE_DATA(path) \
+  if (!std::ifstream(path)) GTEST_SKIP() << "../shared/data not present (" << path << ")"
+
+fm::OccupancyGridData willow() { return fm::eval::loadImageMap(data("willow/navigation_stage_willow-full-0.05.pgm"), 0.05); }
+
+fm::OccupancyGridData filled(int w, int h, int8_t v, double res = 0.05) {
+  fm::OccupancyGridData g;
+  g.width = w, g.height = h, g.resolution = res;
+  g.data.assign(static_cast<size_t>(w) * h, v);
+  return g;
+}
+
+// Estimated b-in-a pose of a two-grid pipeline, with its errors against the case's truth.
+struct Estimate {
+  bool merged;
+  double rotation, translation_cells;
+  std::string reason;
+};
+
+Estimate estimate(const fm::eval::MergeCase& c, const mg::MergeSettings& s = {}) {
+  mg::MergingPipeline p(s);
+  p.feed({c.a, c.b});
+  Estimate e{p.estimateTransforms(0), 0.0, 0.0, p.results()[1].reason};
+  double t = 0.0;
+  fm::eval::poseError(c, p.results()[1].global_T_grid, e.rotation, t);
+  e.translation_cells = t / c.a.resolution;
+  return e;
+}
+
+}  // namespace
+
+TEST(Merging, RotatedCropsOfARealMapAreMergedWithinHalfADegreeAndTwoCells) {
+  REQUIRE_DATA(data("willow/navigation_stage_willow-full-0.05.pgm"));
+  const auto source = willow();
+  for (const double deg : {0.0, 75.0, 180.0}) {
+    const Estimate e = estimate(fm::eval::cropCase("willow", source, 0.35, deg * kDeg));
+    ASSERT_TRUE(e.merged) << deg << " deg: " << e.reason;
+    EXPECT_LT(e.rotation, 0.5 * kDeg) << deg;
+    EXPECT_LT(e.translation_cells, 2.0) << deg;
+  }
+}
+
+TEST(Merging, KnownPosesComposeExactlyWithinOneCell) {
+  REQUIRE_DATA(data("willow/navigation_stage_willow-full-0.05.pgm"));
+  const auto c = fm::eval::cropCase("willow", willow(), 0.35, 40 * kDeg);
+  mg::MergingPipeline p{mg::MergeSettings{}};
+  p.feed({c.a, c.b});
+  p.setTransforms({fm::Pose2D{}, c.a_T_b});
+  const fm::OccupancyGridData merged = p.composeGrids();
+  // Wall cells of the merged map lie within one cell of a wall of the source (a's frame = source frame);
+  // b was re-gridded rotated (nearest cell) before and is rotated back now, so a few may be off by two.
+  const fm::OccupancyGridData truth = mg::cropToKnown(willow(), 0);
+  cv::Mat walls = mg::cellImage(truth) >= 50 & mg::cellImage(truth) != mg::kUnknownCell, near, near2;
+  cv::dilate(walls, near, cv::Mat::ones(3, 3, CV_8U));
+  cv::dilate(walls, near2, cv::Mat::ones(5, 5, CV_8U));
+  int checked = 0, off = 0, off2 = 0;
+  for (int y = 0; y < merged.height; ++y)
+    for (int x = 0; x < merged.width; ++x) {
+      if (merged.at(x, y) < 50) continue;
+      const Eigen::Vector2d p_w = merged.origin + merged.resolution * Eigen::Vector2d(x + 0.5, y + 0.5);
+      // (clamped: the map's known area reaches its edge, and a centre there may round one cell out)
+      const int tx = std::clamp(static_cast<int>(std::floor((p_w.x() - truth.origin.x()) / truth.resolution)), 0, truth.width - 1);
+      const int ty = std::clamp(static_cast<int>(std::floor((p_w.y() - truth.origin.y()) / truth.resolution)), 0, truth.height - 1);
+      ++checked;
+      off += !truth.inside(tx, ty) || !near.at<uint8_t>(ty, tx);
+      off2 += !truth.inside(tx, ty) || !near2.at<uint8_t>(ty, tx);
+    }
+  EXPECT_GT(checked, 1000);
+  EXPECT_LE(off, checked / 1000) << off << " of " << checked << " wall cells more than a cell off";
+  EXPECT_EQ(off2, 0);
+}
+
+TEST(Merging, AScaledGridIsRefusedNotMergedAtAWrongScale) {
+  REQUIRE_DATA(data("willow/navigation_stage_willow-full-0.05.pgm"));
+  auto c = fm::eval::cropCase("willow", willow(), 0.35, 20 * kDeg);
+  cv::Mat scaled;  // b's picture shrunk by 15 % but labelled with the same resolution: not the same building scale
+  cv::resize(mg::cellImage(c.b), scaled, cv::Size(), 0.85, 0.85, cv::INTER_NEAREST);
+  c.b = mg::gridFromCellImage(scaled, c.b.resolution, c.b.origin);
+  const Estimate e = estimate(c);
+  EXPECT_FALSE(e.merged);
+  EXPECT_NE(e.reason.find("scale"), std::string::npos) << e.reason;
+}
+
+TEST(Merging, GridsOfAnotherResolutionAreResampled) {
+  REQUIRE_DATA(data("willow/navigation_stage_willow-full-0.05.pgm"));
+  auto c = fm::eval::cropCase("willow", willow(), 0.35, 30 * kDeg);
+  c.b = mg::resampled(c.b, 0.025);  // twice as fine: the pipeline brings it back to a's 0.05 m
+  const Estimate e = estimate(c);
+  ASSERT_TRUE(e.merged) << e.reason;
+  EXPECT_LT(e.rotation, 0.5 * kDeg);
+  EXPECT_LT(e.translation_cells, 2.0);
+}
+
+TEST(Merging, ThreeGridsChainThroughTheSpanningTree) {
+  REQUIRE_DATA(data("willow/navigation_stage_willow-full-0.05.pgm"));
+  const auto known = mg::cropToKnown(willow(), 0);
+  // Three overlapping vertical strips: 0-1 and 1-2 overlap, 0-2 do not.
+  auto strip = [&](int x0, int w) {
+    fm::OccupancyGridData s = known;
+    s.width = w, s.origin.x() += x0 * s.resolution;
+    s.data.clear();
+    for (int y = 0; y < known.height; ++y)
+      for (int x = x0; x < x0 + w; ++x) s.data.push_back(known.at(x, y));
+    return s;
+  };
+  const int w = known.width * 4 / 10;
+  mg::MergingPipeline p{mg::MergeSettings{}};
+  p.feed({strip(0, w), strip(known.width * 3 / 10, w), strip(known.width - w, w)});
+  ASSERT_TRUE(p.estimateTransforms(0));
+  EXPECT_EQ(p.mergedCount(), 3u);
+  for (const auto& r : p.results()) {  // each strip's frame is the source frame: identity
+    EXPECT_NEAR(r.global_T_grid.x, 0.0, 0.1) << r.reason;
+    EXPECT_NEAR(r.global_T_grid.y, 0.0, 0.1) << r.reason;
+    EXPECT_NEAR(r.global_T_grid.yaw, 0.0, 0.5 * kDeg) << r.reason;
+  }
+}
+
+TEST(Merging, DifferentBuildingsAreNotMerged) {
+  REQUIRE_DATA(data("upenn_levine/levinelobby.yaml"));
+  mg::MergingPipeline p{mg::MergeSettings{}};
+  p.feed({willow(), fm::loadMapFile(data("upenn_levine/levinelobby.yaml"))});
+  EXPECT_FALSE(p.estimateTransforms(0));
+  EXPECT_FALSE(p.results()[1].merged);
+  EXPECT_NE(p.results()[1].reason.find("no confident match"), std::string::npos);
+}
+
+TEST(Merging, BadGridsAreRejectedWithTheirReasonAndTheRestStillMerges) {
+  fm::OccupancyGridData wrong_size = filled(10, 10, 0);
+  wrong_size.data.resize(50);
+  fm::OccupancyGridData zero_res = filled(10, 10, 0, 0.0);
+  mg::MergingPipeline p{mg::MergeSettings{}};
+  p.feed({filled(40, 30, 0), fm::OccupancyGridData{}, filled(10, 10, -1), wrong_size, zero_res});
+  p.estimateTransforms(0);
+  const auto& r = p.results();
+  EXPECT_NE(r[1].reason.find("empty"), std::string::npos) << r[1].reason;
+  EXPECT_NE(r[2].reason.find("unknown"), std::string::npos) << r[2].reason;
+  EXPECT_NE(r[3].reason.find("width * height"), std::string::npos) << r[3].reason;
+  EXPECT_NE(r[4].reason.find("resolution"), std::string::npos) << r[4].reason;
+  for (size_t k = 1; k < r.size(); ++k) EXPECT_FALSE(r[k].merged);
+  EXPECT_TRUE(r[0].merged);  // the usable one is the global frame, and composes alone
+  EXPECT_EQ(p.composeGrids().width, 40 + 2 * mg::MergeSettings{}.crop_padding);
+}
+
+TEST(Merging, CompositionModesCombineKnownCells) {
+  fm::OccupancyGridData a = filled(4, 1, 0), b = filled(4, 1, 100), c = filled(4, 1, 100);
+  a.data[3] = -1;
+  for (const auto& [mode, expect] : std::vector<std::pair<std::string, int>>{{"max", 100}, {"mean", 67}, {"median", 100}}) {
+    mg::MergeSettings s;
+    s.composition = mode, s.crop_padding = 0;
+    mg::MergingPipeline p(s);
+    p.feed({a, b, c});
+    p.setTransforms({fm::Pose2D{}, fm::Pose2D{}, fm::Pose2D{}});
+    const auto m = p.composeGrids();
+    ASSERT_EQ(m.width, 4);
+    EXPECT_EQ(m.at(0, 0), expect) << mode;
+    EXPECT_EQ(m.at(3, 0), 100) << mode;  // a does not know it: the others decide
+  }
+}
+
+TEST(Merging, KnownPosesAcceptOnlyFinitePoses) {
+  mg::MergingPipeline p{mg::MergeSettings{}};
+  p.feed({filled(10, 10, 0), filled(10, 10, 0), filled(10, 10, 0)});
+  p.setTransforms({fm::Pose2D{}, fm::Pose2D{std::nan(""), 0, 0}});
+  EXPECT_TRUE(p.results()[0].merged);
+  EXPECT_FALSE(p.results()[1].merged);  // NaN pose
+  EXPECT_FALSE(p.results()[2].merged);  // no pose given
+  EXPECT_EQ(p.results()[2].reason, "no initial pose given");
+}
+
+TEST(TransformGraph, TheLargestComponentAndItsStrongestEdges) {
+  // 0-1 weak, 1-2 strong, 0-2 strong; 3-4 a separate pair.
+  const std::vector<mg::PairEdge> edges{{0, 1, 1.1}, {1, 2, 3.0}, {0, 2, 2.0}, {3, 4, 5.0}};
+  const mg::SpanningTree t = mg::maximumSpanningTree(5, edges, 0);
+  EXPECT_EQ(t.root, 0u);
+  EXPECT_EQ(t.parent[2], 0);
+  EXPECT_EQ(t.parent[1], 2);  // via the strong edges, not 0-1 directly
+  EXPECT_FALSE(t.contains(3));
+  const mg::SpanningTree u = mg::maximumSpanningTree(5, edges, 3);  // the reference is in the smaller component
+  EXPECT_EQ(u.root, 0u);
+}
+
+TEST(MergeSettings, BadValuesAreRefusedWithTheirName) {
+  mg::MergeSettings s;
+  s.composition = "average";
+  EXPECT_THROW(s.validate(), std::exception);
+  s = {};
+  s.weak_confidence = 2.0;
+  EXPECT_THROW(s.validate(), std::exception);
+}
