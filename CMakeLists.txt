@@ -98,7 +98,8 @@ add_library(fleet_mapping_merging
   src/merging/pair_estimator.cpp
   src/merging/transform_graph.cpp
   src/merging/grid_composer.cpp
-  src/merging/merging_pipeline.cpp)
+  src/merging/merging_pipeline.cpp
+  src/merging/merge_params.cpp)
 target_include_directories(fleet_mapping_merging PRIVATE ${Boost_INCLUDE_DIRS})
 target_link_libraries(fleet_mapping_merging PUBLIC fleet_mapping_common)
 # Merging cases with ground truth (crops of real maps) and the real pairs: eval, bench, tests.
@@ -122,14 +123,15 @@ add_library(fleet_mapping_ros
   src/ros/params.cpp
   src/ros/sim_node.cpp
   src/ros/mapper_node.cpp
-  src/ros/planner_node.cpp)
+  src/ros/planner_node.cpp
+  src/ros/merge_node.cpp)
 target_include_directories(fleet_mapping_ros PUBLIC ${catkin_INCLUDE_DIRS} ${CATKIN_DEVEL_PREFIX}/include)
 target_link_libraries(fleet_mapping_ros PUBLIC fleet_mapping_sim fleet_mapping_mapping fleet_mapping_planning
-  fleet_mapping_planning_ompl ${catkin_LIBRARIES})
+  fleet_mapping_planning_ompl fleet_mapping_merging ${catkin_LIBRARIES})
 add_dependencies(fleet_mapping_ros ${catkin_EXPORTED_TARGETS} ${PROJECT_NAME}_generate_messages_cpp)
 
 # ---- nodes ----
-foreach(node sim_node depth_view_node scripted_drive_node mapper_node planner_node mission_node)
+foreach(node sim_node depth_view_node scripted_drive_node mapper_node planner_node mission_node map_merge_node)
   add_executable(${node} src/nodes/${node}.cpp)
   target_link_libraries(${node} fleet_mapping_ros)
 endforeach()

@@ -6,6 +6,7 @@
 #include "fleet_mapping/common/param_source.h"
 #include "fleet_mapping/common/settings_error.h"
 #include "fleet_mapping/mapping/mapper_params.h"
+#include "fleet_mapping/merging/merge_params.h"
 #include "fleet_mapping/planning/planner_params.h"
 #include "fleet_mapping/sim/sim_params.h"
 #include "fleet_mapping/sim/world_loader.h"
@@ -21,6 +22,16 @@ TEST(ConfigFiles, EveryNodeConfigHasAReaderAndValidates) {
       {"demo_route.yaml", [](const YamlParamSource& p) { EXPECT_GT(fs::readRoute(p).duration(), 0.0); }},
       {"mission.yaml", [](const YamlParamSource& p) { fleet_mapping::planning::readFollowerSettings(p); }},
       {"planner.yaml", [](const YamlParamSource& p) { fleet_mapping::planning::readPlannerSettings(p); }},
+      {"merger.yaml",
+       [](const YamlParamSource& p) {
+         fleet_mapping::merging::readMergeSettings(p);
+         fleet_mapping::merging::readMergeNodeSettings(p);
+       }},
+      {"merger_office.yaml",
+       [](const YamlParamSource& p) {
+         fleet_mapping::merging::readMergeNodeSettings(p);
+         EXPECT_TRUE(fleet_mapping::merging::readInitialPose(p, "robot2"));
+       }},
       {"mapper.yaml",
        [](const YamlParamSource& p) {
          fleet_mapping::mapping::readMapperSettings(p);

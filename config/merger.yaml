@@ -1,0 +1,29 @@
+# Map merger (private params of map_merge_node). Metres, radians, Hz; "cells" are grid cells.
+map_topic_pattern: /<robot>/map   # robots are found at run time: every OccupancyGrid topic matching this
+world_frame: map                  # frame of the merged /map; TF world_frame -> <robot>/map per merged robot
+reference_robot: ""               # its map frame is the world frame ("" = the first robot found)
+known_init_poses: false           # true: place maps by initial_poses/<robot> instead of estimating
+# initial_poses:                  # with known_init_poses: each robot's map frame in the world frame
+#   robot1: [0.0, 0.0, 0.0]       # [x m, y m, yaw rad]
+discovery_rate: 0.5               # Hz: look for robots joining and leaving
+estimation_rate: 0.5              # Hz: estimate the transforms again (unknown poses)
+merging_rate: 1.0                 # Hz: compose and publish /map
+tf_rate: 10.0                     # Hz
+# the algorithm
+resolution: 0.0                   # m of /map; 0 = the reference robot's; other resolutions are resampled
+composition: max                  # mean | median | max (max: any robot's wall stays a wall)
+orb_features: 3000
+orb_levels: 4
+match_ratio: 0.8                  # Lowe's ratio test
+ransac_threshold: 2.0             # cells
+ransac_iterations: 5000
+max_scale_error: 0.03             # a similarity fit further from scale 1 is a wrong match
+confidence_threshold: 1.0         # inliers / (8 + 0.3 matches)
+weak_confidence: 0.5              # down to this only when the walls agree as well as weak_max_conflict
+weak_max_conflict: 0.1
+min_inliers: 12
+max_conflict: 0.3                 # share of walls landing in the other map's open space
+conflict_margin: 0.15             # m a wall may be off and still agree
+min_overlap_walls: 50             # cells
+occupied_threshold: 50
+crop_padding: 32                  # cells of unknown kept round each map's known area

@@ -1,0 +1,60 @@
+#pragma once
+// ROS face of the map merger: finds robots at run time (every OccupancyGrid topic matching the pattern),
+// estimates where each robot's map frame lies (or takes known initial poses), and publishes the merged
+// /map, TF world_frame -> <robot>/map for each merged robot, and a status line per robot. The last good
+// transform of a robot is kept when a new estimate fails; a robot whose topic goes away is dropped.
+#include <nav_msgs/OccupancyGrid.h>
+#include <ros/ros.h>
+#include <tf2_ros/transform_broadcaster.h>
+
+#include <map>
+#include <optional>
+#include <regex>
+#include <string>
+
+#include "fleet_mapping/SaveMap.h"
+#include "fleet_mapping/merging/merge_params.h"
+#include "fleet_mapping/merging/merging_pipeline.h"
+
+namespace fleet_mapping {
+
+class MergeNode {
+ public:
+  MergeNode(ros::NodeHandle nh, ros::NodeHandle pnh);  // throws SettingsError on bad params
+
+ private:
+  struct Robot {
+    std::string topic, map_frame;
+    ros::Subscriber sub;
+    OccupancyGridData grid;
+    bool have_grid = false;
+    std::optional<Pose2D> world_T_map;  // the last good placement
+    double confidence = 0.0;
+    std::string status = "waiting for its first map";
+  };
+
+  void discover();
+  void onMap(const std::string& robot, const nav_msgs::OccupancyGrid::ConstPtr& msg);
+  void estimate();
+  void compose();
+  void publishTf();
+  void publishStatus();
+  // ~save_map: <path>.{pgm,yaml} (map_server) and <path>_overlay.png, each robot's walls in its own colour.
+  bool onSave(SaveMap::Request& req, SaveMap::Response& res);
+  std::vector<std::string> usableRobots() const;  // with a grid, in name order
+
+  ros::NodeHandle nh_, pnh_;
+  merging::MergeSettings settings_;
+  merging::MergeNodeSettings node_;
+  std::regex pattern_;
+  std::map<std::string, Robot> robots_;
+  std::string reference_;
+  ros::Publisher map_pub_, status_pub_;
+  ros::ServiceServer save_srv_;
+  OccupancyGridData merged_;
+  cv::Mat overlay_;
+  tf2_ros::TransformBroadcaster tf_;
+  ros::Timer discover_timer_, estimate_timer_, merge_timer_, tf_timer_;
+};
+
+}  // namespace fleet_mapping

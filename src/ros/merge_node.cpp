@@ -1,0 +1,179 @@
+#include "fleet_mapping/ros/merge_node.h"
+
+#include <std_msgs/String.h>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include <sstream>
+
+#include "fleet_mapping/common/map_file.h"
+#include "fleet_mapping/ros/conversions.h"
+#include "fleet_mapping/ros/params.h"
+
+namespace fleet_mapping {
+namespace {
+
+// "/<robot>/map" -> ^/([^/]+)/map$ (other characters literal).
+std::regex topicRegex(const std::string& pattern) {
+  const std::string tag = "<robot>";
+  const size_t at = pattern.find(tag);
+  auto literal = [](const std::string& s) { return std::regex_replace(s, std::regex(R"([.^$|()\[\]{}*+?\\])"), R"(\$&)"); };
+  return std::regex("^" + literal(pattern.substr(0, at)) + "([^/]+)" + literal(pattern.substr(at + tag.size())) + "$");
+}
+
+}  // namespace
+
+MergeNode::MergeNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {
+  const ros_conv::RosParamSource params(pnh_);
+  settings_ = merging::readMergeSettings(params);
+  node_ = merging::readMergeNodeSettings(params);
+  pattern_ = topicRegex(node_.map_topic_pattern);
+  reference_ = node_.reference_robot;
+  map_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>("map", 1, true);
+  status_pub_ = pnh_.advertise<std_msgs::String>("status", 1, true);
+  save_srv_ = pnh_.advertiseService("save_map", &MergeNode::onSave, this);
+  discover_timer_ = nh_.createTimer(ros::Duration(1.0 / node_.discovery_rate), [this](const ros::TimerEvent&) { discover(); });
+  estimate_timer_ = nh_.createTimer(ros::Duration(1.0 / node_.estimation_rate), [this](const ros::TimerEvent&) { estimate(); });
+  merge_timer_ = nh_.createTimer(ros::Duration(1.0 / node_.merging_rate), [this](const ros::TimerEvent&) { compose(); });
+  tf_timer_ = nh_.createTimer(ros::Duration(1.0 / node_.tf_rate), [this](const ros::TimerEvent&) { publishTf(); });
+  ROS_INFO("map_merge: robots' maps matching '%s', %s initial poses, merged map in '%s'",
+           node_.map_topic_pattern.c_str(), node_.known_init_poses ? "known" : "unknown", node_.world_frame.c_str());
+  discover();
+}
+
+void MergeNode::discover() {
+  ros::master::V_TopicInfo topics;
+  if (!ros::master::getTopics(topics)) {
+    ROS_WARN_THROTTLE(10.0, "map_merge: cannot list topics from the master");
+    return;
+  }
+  std::map<std::string, std::string> found;  // robot -> topic
+  for (const auto& t : topics) {
+    std::smatch m;
+    if (t.datatype == "nav_msgs/OccupancyGrid" && std::regex_match(t.name, m, pattern_)) found[m[1].str()] = t.name;
+  }
+  for (auto it = robots_.begin(); it != robots_.end();)  // robots whose map topic went away leave
+    if (!found.count(it->first)) {
+      ROS_INFO("map_merge: %s left (%s is gone)", it->first.c_str(), it->second.topic.c_str());
+      if (it->first == reference_ && node_.reference_robot.empty()) reference_.clear();
+      it = robots_.erase(it);
+    } else {
+      ++it;
+    }
+  for (const auto& [name, topic] : found) {
+    if (robots_.count(name)) continue;
+    Robot& r = robots_[name];
+    r.topic = topic;
+    r.map_frame = ros_conv::tfPrefixForNamespace("/" + name) + "map";
+    const std::string robot = name;
+    r.sub = nh_.subscribe<nav_msgs::OccupancyGrid>(topic, 1, [this, robot](const nav_msgs::OccupancyGrid::ConstPtr& m) { onMap(robot, m); });
+    if (node_.known_init_poses) {
+      try {
+        r.world_T_map = merging::readInitialPose(ros_conv::RosParamSource(pnh_), name);
+        r.status = r.world_T_map ? "known initial pose" : "no initial pose given (initial_poses/" + name + ")";
+      } catch (const std::exception& e) {
+        r.status = e.what();
+      }
+    }
+    ROS_INFO("map_merge: %s joined (%s)", name.c_str(), topic.c_str());
+  }
+  publishStatus();
+}
+
+void MergeNode::onMap(const std::string& robot, const nav_msgs::OccupancyGrid::ConstPtr& msg) {
+  auto it = robots_.find(robot);
+  if (it == robots_.end()) return;
+  Robot& r = it->second;
+  OccupancyGridData grid;
+  std::string why;
+  if (!ros_conv::fromOccupancyGridMsg(*msg, grid, why)) {
+    r.status = "bad map message: " + why + " (the last good map is kept)";
+    ROS_WARN_THROTTLE(5.0, "map_merge: %s: %s", robot.c_str(), r.status.c_str());
+    return;
+  }
+  if (!msg->header.frame_id.empty()) r.map_frame = msg->header.frame_id;
+  r.grid = std::move(grid);
+  r.have_grid = true;
+}
+
+std::vector<std::string> MergeNode::usableRobots() const {
+  std::vector<std::string> out;
+  for (const auto& [name, r] : robots_)
+    if (r.have_grid) out.push_back(name);
+  return out;
+}
+
+void MergeNode::estimate() {
+  if (node_.known_init_poses) return;
+  const std::vector<std::string> names = usableRobots();
+  if (names.empty()) return;
+  if (reference_.empty() || !robots_.count(reference_)) reference_ = names.front();
+  std::vector<OccupancyGridData> grids;
+  size_t ref = 0;
+  for (size_t k = 0; k < names.size(); ++k) grids.push_back(robots_[names[k]].grid), ref = names[k] == reference_ ? k : ref;
+  merging::MergingPipeline p(settings_);
+  p.feed(grids);
+  p.estimateTransforms(ref);
+  // Placements count only in the reference robot's frame (the pipeline roots the largest component).
+  const bool in_reference_frame = p.results()[ref].merged && p.results()[ref].reason == "global frame";
+  for (size_t k = 0; k < names.size(); ++k) {
+    Robot& r = robots_[names[k]];
+    const auto& res = p.results()[k];
+    const std::string why = in_reference_frame ? res.reason : "not connected to " + reference_ + "'s map";
+    if (in_reference_frame && res.merged) {  // the grid frame is the robot's map frame: placed as it is
+      r.world_T_map = res.global_T_grid, r.confidence = res.confidence, r.status = "merged: " + res.reason;
+    } else {
+      r.status = (r.world_T_map ? "kept the last good estimate; now: " : "not merged: ") + why;
+    }
+  }
+  publishStatus();
+}
+
+void MergeNode::compose() {
+  std::vector<OccupancyGridData> grids;
+  std::vector<std::optional<Pose2D>> poses;
+  for (const auto& name : usableRobots()) grids.push_back(robots_[name].grid), poses.push_back(robots_[name].world_T_map);
+  if (grids.empty()) return;
+  merging::MergingPipeline p(settings_);
+  p.feed(grids);
+  p.setTransforms(poses);
+  OccupancyGridData merged = p.composeGrids();
+  if (merged.data.empty()) {
+    ROS_WARN_THROTTLE(10.0, "map_merge: nothing placed yet");
+    return;
+  }
+  map_pub_.publish(ros_conv::toOccupancyGridMsg(merged, node_.world_frame, ros::Time::now()));
+  overlay_ = merging::drawOverlay(p.placedGrids(), merged, settings_.occupied_threshold);
+  merged_ = std::move(merged);
+}
+
+void MergeNode::publishTf() {
+  const ros::Time now = ros::Time::now();
+  for (const auto& [name, r] : robots_)
+    if (r.world_T_map && r.have_grid) tf_.sendTransform(ros_conv::toTransform(*r.world_T_map, node_.world_frame, r.map_frame, now));
+}
+
+void MergeNode::publishStatus() {
+  std::ostringstream ss;
+  for (const auto& [name, r] : robots_)
+    ss << name << ": " << r.status << (r.confidence > 0.0 ? " (confidence " + std::to_string(r.confidence) + ")" : "") << "\n";
+  std_msgs::String m;
+  m.data = ss.str();
+  status_pub_.publish(m);
+}
+
+bool MergeNode::onSave(SaveMap::Request& req, SaveMap::Response& res) {
+  res.success = false;
+  if (merged_.data.empty()) return res.message = "no merged map yet", true;
+  try {
+    res.message = saveMapFile(merged_, req.path);
+    res.success = cv::imwrite(req.path + "_overlay.png", overlay_);
+    if (!res.success) res.message = "cannot write " + req.path + "_overlay.png";
+  } catch (const std::exception& e) {
+    res.message = e.what();
+  }
+  ROS_INFO("map_merge: save_map %s: %s", req.path.c_str(), res.message.c_str());
+  return true;
+}
+
+}  // namespace fleet_mapping
