@@ -11,6 +11,7 @@ merging_rate: 1.0                 # Hz: compose and publish /map
 tf_rate: 10.0                     # Hz
 # the algorithm
 resolution: 0.0                   # m of /map; 0 = the reference robot's; other resolutions are resampled
+estimation_resolution: 0.025      # m: finer maps (the mapper's 1 cm) are matched on a max-pooled copy (2 cm)
 composition: max                  # mean | median | max (max: any robot's wall stays a wall)
 orb_features: 3000
 orb_levels: 4

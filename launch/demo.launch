@@ -10,13 +10,25 @@
   <arg name="real_time_factor" default="1.0"/>
   <include file="$(find fleet_mapping)/launch/sim.launch">
     <arg name="world" value="$(arg world)"/>
-    <arg name="robots" value="[robot1]"/>
+    <arg name="robots" value="[robot1, robot2]"/>
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
   </include>
   <include file="$(find fleet_mapping)/launch/robot.launch">
     <arg name="ns" value="robot1"/>
     <arg name="initial_pose" value="[1.5, 3.0, 0.0]"/>
     <arg name="mission" value="true"/>
+  </include>
+  <!-- robot2 maps room 2 from its own frame (its mapper starts at identity: robot2/map is where it was
+       spawned); the merger places it by its known spawn pose (config/merger_demo.yaml) -->
+  <include file="$(find fleet_mapping)/launch/robot.launch">
+    <arg name="ns" value="robot2"/>
+    <arg name="planning" value="false"/>
+  </include>
+  <node pkg="fleet_mapping" type="scripted_drive_node" name="scripted_drive" ns="robot2" output="screen">
+    <rosparam command="load" file="$(find fleet_mapping)/config/demo_route_robot2.yaml"/>
+  </node>
+  <include file="$(find fleet_mapping)/launch/merger.launch">
+    <arg name="poses" value="$(find fleet_mapping)/config/merger_demo.yaml"/>
   </include>
   <include file="$(find fleet_mapping)/launch/depth_view.launch">
     <arg name="ns" value="robot1"/>
@@ -28,6 +40,8 @@
     <param name="results_dir" value="$(arg results_dir)"/>
     <param name="world" value="$(arg world)"/>
     <param name="save_map_service" value="/robot1/mapper/save_map"/>
+    <param name="save_merged_map_service" value="/map_merge/save_map"/>
+    <rosparam param="save_more_maps">[/robot2/mapper/save_map, robot2_map]</rosparam>
   </node>
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find fleet_mapping)/config/demo.rviz"/>
 </launch>

@@ -45,6 +45,20 @@ OccupancyGridData resampled(const OccupancyGridData& g, double resolution) {
   return gridFromCellImage(out, resolution, g.origin);
 }
 
+OccupancyGridData maxPooled(const OccupancyGridData& g, int f) {
+  if (f <= 1) return g;
+  OccupancyGridData out;
+  out.resolution = g.resolution * f, out.origin = g.origin;
+  out.width = (g.width + f - 1) / f, out.height = (g.height + f - 1) / f;
+  out.data.assign(static_cast<size_t>(out.width) * out.height, -1);
+  for (int y = 0; y < g.height; ++y)
+    for (int x = 0; x < g.width; ++x) {
+      int8_t& o = out.data[static_cast<size_t>(y / f) * out.width + x / f];
+      o = std::max(o, g.at(x, y));  // -1 (unknown) loses to every known value
+    }
+  return out;
+}
+
 cv::Mat cellImage(const OccupancyGridData& g) {
   cv::Mat img(g.height, g.width, CV_8U);
   for (int y = 0; y < g.height; ++y) {

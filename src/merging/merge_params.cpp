@@ -18,6 +18,7 @@ MergeSettings readMergeSettings(const ParamSource& p) {
   MergeSettings s;
   p.read("resolution", s.resolution);
   p.read("crop_padding", s.crop_padding);
+  p.read("estimation_resolution", s.estimation_resolution);
   p.read("orb_features", s.orb_features);
   p.read("orb_levels", s.orb_levels);
   p.read("match_ratio", s.match_ratio);

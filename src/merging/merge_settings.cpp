@@ -9,6 +9,7 @@ namespace merging {
 
 void MergeSettings::validate() const {
   require(resolution >= 0.0 && std::isfinite(resolution), "resolution", "must be >= 0 m (0: the first grid's)");
+  require(estimation_resolution >= 0.0, "estimation_resolution", "must be >= 0 m");
   require(crop_padding >= 0, "crop_padding", "must be >= 0 cells");
   require(orb_features >= 10, "orb_features", "must be >= 10");
   require(orb_levels >= 1 && orb_levels <= 16, "orb_levels", "must be in 1..16");

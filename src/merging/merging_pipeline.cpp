@@ -28,28 +28,32 @@ void MergingPipeline::feed(const std::vector<OccupancyGridData>& grids) {
   }
 }
 
-Pose2D MergingPipeline::metric(const cv::Matx23d& A, size_t i, size_t j) const {
+Pose2D MergingPipeline::metric(const cv::Matx23d& A, const OccupancyGridData& gi, const OccupancyGridData& gj) const {
   // p_i = o_i + r (A q_j + h) with q_j = (p_j - o_j) / r - h, h the half-cell: a rotation and a translation.
-  const double r = resolution_, yaw = std::atan2(A(1, 0), A(0, 0)), c = std::cos(yaw), s = std::sin(yaw);
-  const Eigen::Vector2d h(0.5 * r, 0.5 * r), oj = prepared_[j].origin + h;
-  const Eigen::Vector2d t = prepared_[i].origin + r * Eigen::Vector2d(A(0, 2), A(1, 2)) + h -
+  const double r = gi.resolution, yaw = std::atan2(A(1, 0), A(0, 0)), c = std::cos(yaw), s = std::sin(yaw);
+  const Eigen::Vector2d h(0.5 * r, 0.5 * r), oj = gj.origin + h;
+  const Eigen::Vector2d t = gi.origin + r * Eigen::Vector2d(A(0, 2), A(1, 2)) + h -
                             Eigen::Vector2d(c * oj.x() - s * oj.y(), s * oj.x() + c * oj.y());
   return {t.x(), t.y(), yaw};
 }
 
 bool MergingPipeline::estimateTransforms(size_t reference) {
+  // Fine grids are estimated on a max-pooled copy (walls kept): ORB needs walls thicker than a pixel.
+  const int factor = std::max(1, static_cast<int>(std::floor(s_.estimation_resolution / resolution_ + 1e-9)));
+  std::vector<OccupancyGridData> coarse(prepared_.size());
   std::vector<GridFeatures> features(prepared_.size());
   for (size_t k = 0; k < prepared_.size(); ++k)
-    if (!prepared_[k].data.empty()) features[k] = detectFeatures(cellImage(prepared_[k]), s_);
+    if (!prepared_[k].data.empty())
+      coarse[k] = maxPooled(prepared_[k], factor), features[k] = detectFeatures(cellImage(coarse[k]), s_);
   pairs_.clear();
-  const int margin = std::max(1, static_cast<int>(std::lround(s_.conflict_margin / resolution_)));
+  const int margin = std::max(1, static_cast<int>(std::lround(s_.conflict_margin / (resolution_ * factor))));
   std::vector<PairEdge> edges;
   std::vector<size_t> edge_pair;
   for (size_t i = 0; i < prepared_.size(); ++i)
     for (size_t j = i + 1; j < prepared_.size(); ++j) {
       if (prepared_[i].data.empty() || prepared_[j].data.empty()) continue;
       PairRecord p{i, j, estimatePair(features[i], features[j], s_, margin), {}};
-      if (p.estimate.ok) p.i_T_j = metric(p.estimate.j_to_i, i, j), edges.push_back({i, j, p.estimate.confidence}), edge_pair.push_back(pairs_.size());
+      if (p.estimate.ok) p.i_T_j = metric(p.estimate.j_to_i, coarse[i], coarse[j]), edges.push_back({i, j, p.estimate.confidence}), edge_pair.push_back(pairs_.size());
       pairs_.push_back(p);
     }
   const SpanningTree tree = maximumSpanningTree(prepared_.size(), edges, reference);

@@ -5,6 +5,7 @@
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
 #include <std_msgs/Float32.h>
+#include <ros/topic.h>
 #include <std_msgs/String.h>
 
 #include <cmath>
@@ -57,6 +58,17 @@ std::string driveToGoal(ros::NodeHandle& nh, const std::string& frame, const std
     if (status == "at the goal" || status.rfind("stuck", 0) == 0) return status;
   }
   return "timed out (" + status + ")";
+}
+
+// The merger's map (merged_map.{pgm,yaml}, merged_map_overlay.png) and its status (merge_status.txt).
+void saveMerged(const std::string& service, const std::string& dir) {
+  fleet_mapping::SaveMap save;
+  save.request.path = dir + "/merged_map";
+  if (!ros::service::waitForService(service, ros::Duration(5.0)) || !ros::service::call(service, save) ||
+      !save.response.success)
+    ROS_ERROR("scripted_drive: could not save the merged map via %s: %s", service.c_str(), save.response.message.c_str());
+  const auto status = ros::topic::waitForMessage<std_msgs::String>("/map_merge/status", ros::Duration(3.0));
+  std::ofstream(dir + "/merge_status.txt") << (status ? status->data : std::string("no status from the merger\n"));
 }
 
 std::string goalSummary(const std::vector<double>& goal, const std::string& status, const fm::Pose2D& truth) {
@@ -123,6 +135,16 @@ int main(int argc, char** argv) {
   }
   if (results_dir.empty()) return 0;
   if (!goal_text.empty()) std::ofstream(results_dir + "/goal_summary.txt") << goal_text;
+  std::vector<std::string> more;  // other robots' maps: [service, file name, ...]
+  pnh.getParam("save_more_maps", more);
+  for (size_t k = 0; k + 1 < more.size(); k += 2) {
+    fleet_mapping::SaveMap save;
+    save.request.path = results_dir + "/" + more[k + 1];
+    if (!ros::service::waitForService(more[k], ros::Duration(5.0)) || !ros::service::call(more[k], save) || !save.response.success)
+      ROS_ERROR("scripted_drive: could not save a map via %s: %s", more[k].c_str(), save.response.message.c_str());
+  }
+  const std::string merged_service = pnh.param<std::string>("save_merged_map_service", "");
+  if (!merged_service.empty()) saveMerged(merged_service, results_dir);
   const std::string save_service = pnh.param<std::string>("save_map_service", "");
   if (!save_service.empty()) {  // the mapper's map of this drive
     fleet_mapping::SaveMap save;

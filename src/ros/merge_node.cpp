@@ -4,6 +4,9 @@
 
 #include <opencv2/imgcodecs.hpp>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <sstream>
 
 #include "fleet_mapping/common/map_file.h"
@@ -19,6 +22,20 @@ std::regex topicRegex(const std::string& pattern) {
   const size_t at = pattern.find(tag);
   auto literal = [](const std::string& s) { return std::regex_replace(s, std::regex(R"([.^$|()\[\]{}*+?\\])"), R"(\$&)"); };
   return std::regex("^" + literal(pattern.substr(0, at)) + "([^/]+)" + literal(pattern.substr(at + tag.size())) + "$");
+}
+
+// Every pair of grid k, for the log: matches, inliers, conflict, overlap.
+std::string pairDetails(const merging::MergingPipeline& p, size_t k) {
+  std::string out;
+  char buf[160];
+  for (const auto& pr : p.pairs())
+    if (pr.i == k || pr.j == k) {
+      const auto& e = pr.estimate;
+      std::snprintf(buf, sizeof buf, "; pair %zu-%zu: %d matches, %d inliers, conflict %.2f, %d overlap walls", pr.i, pr.j,
+                    e.matches, e.inliers, e.conflict, e.overlap_walls);
+      out += buf;
+    }
+  return out;
 }
 
 }  // namespace
@@ -108,9 +125,11 @@ void MergeNode::estimate() {
   const std::vector<std::string> names = usableRobots();
   if (names.empty()) return;
   if (reference_.empty() || !robots_.count(reference_)) reference_ = names.front();
+  const auto ref_it = std::find(names.begin(), names.end(), reference_);
+  if (ref_it == names.end()) return;  // the reference robot has no map yet: nothing can be placed in its frame
+  const size_t ref = static_cast<size_t>(ref_it - names.begin());
   std::vector<OccupancyGridData> grids;
-  size_t ref = 0;
-  for (size_t k = 0; k < names.size(); ++k) grids.push_back(robots_[names[k]].grid), ref = names[k] == reference_ ? k : ref;
+  for (const auto& name : names) grids.push_back(robots_[name].grid);
   merging::MergingPipeline p(settings_);
   p.feed(grids);
   p.estimateTransforms(ref);
@@ -121,6 +140,11 @@ void MergeNode::estimate() {
     const auto& res = p.results()[k];
     const std::string why = in_reference_frame ? res.reason : "not connected to " + reference_ + "'s map";
     if (in_reference_frame && res.merged) {  // the grid frame is the robot's map frame: placed as it is
+      const Pose2D& t = res.global_T_grid;
+      if (!r.world_T_map || std::hypot(t.x - r.world_T_map->x, t.y - r.world_T_map->y) > 0.05 ||
+          std::abs(wrapAngle(t.yaw - r.world_T_map->yaw)) > 0.01)
+        ROS_INFO("map_merge: %s placed at (%.3f m, %.3f m, %.2f deg), %s, confidence %.2f%s", names[k].c_str(), t.x, t.y,
+                 t.yaw * 180.0 / M_PI, res.reason.c_str(), res.confidence, pairDetails(p, k).c_str());
       r.world_T_map = res.global_T_grid, r.confidence = res.confidence, r.status = "merged: " + res.reason;
     } else {
       r.status = (r.world_T_map ? "kept the last good estimate; now: " : "not merged: ") + why;

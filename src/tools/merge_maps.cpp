@@ -1,6 +1,7 @@
 // merge_maps a.yaml b.yaml ... -o merged.yaml: merges saved maps (map_server yaml, or images with
 // --image-resolution) and writes merged.{yaml,pgm}, merged_transforms.yaml (each input's pose in the merged
 // frame, or why it was left out) and merged_overlay.png (each input's walls in its own colour).
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -29,7 +30,7 @@ struct Args {
 
 int usage(const char* why) {
   std::fprintf(stderr, "merge_maps: %s\nusage: merge_maps MAP MAP... -o OUT.yaml [--reference N] [--composition "
-               "mean|median|max] [--confidence C] [--max-conflict F] [--image-resolution M] [--known X,Y,YAW ...(one per map)]\n", why);
+               "mean|median|max] [--confidence C] [--max-conflict F] [--estimation-resolution M] [--image-resolution M] [--known X,Y,YAW ...(one per map)]\n", why);
   return 2;
 }
 
@@ -40,7 +41,11 @@ bool parse(int argc, char** argv, Args& a) {
     if (arg == "-o" && has_value) a.output = argv[++k];
     else if (arg == "--reference" && has_value) a.reference = std::strtoul(argv[++k], nullptr, 10);
     else if (arg == "--composition" && has_value) a.settings.composition = argv[++k];
-    else if (arg == "--confidence" && has_value) a.settings.confidence_threshold = std::atof(argv[++k]);
+    else if (arg == "--confidence" && has_value) {
+      a.settings.confidence_threshold = std::atof(argv[++k]);
+      a.settings.weak_confidence = std::min(a.settings.weak_confidence, a.settings.confidence_threshold);
+    }
+    else if (arg == "--estimation-resolution" && has_value) a.settings.estimation_resolution = std::atof(argv[++k]);
     else if (arg == "--max-conflict" && has_value) a.settings.max_conflict = std::atof(argv[++k]);
     else if (arg == "--image-resolution" && has_value) a.image_resolution = std::atof(argv[++k]);
     else if (arg == "--known" && has_value) {

@@ -20,12 +20,18 @@ TEST(ConfigFiles, EveryNodeConfigHasAReaderAndValidates) {
       {"sim.yaml", [](const YamlParamSource& p) { fs::readSimSettings(p); }},
       {"sim_bag.yaml", [](const YamlParamSource& p) { fs::readSimSettings(p); }},
       {"demo_route.yaml", [](const YamlParamSource& p) { EXPECT_GT(fs::readRoute(p).duration(), 0.0); }},
+      {"demo_route_robot2.yaml", [](const YamlParamSource& p) { EXPECT_GT(fs::readRoute(p).duration(), 0.0); }},
       {"mission.yaml", [](const YamlParamSource& p) { fleet_mapping::planning::readFollowerSettings(p); }},
       {"planner.yaml", [](const YamlParamSource& p) { fleet_mapping::planning::readPlannerSettings(p); }},
       {"merger.yaml",
        [](const YamlParamSource& p) {
          fleet_mapping::merging::readMergeSettings(p);
          fleet_mapping::merging::readMergeNodeSettings(p);
+       }},
+      {"merger_demo.yaml",
+       [](const YamlParamSource& p) {
+         fleet_mapping::merging::readMergeNodeSettings(p);
+         EXPECT_TRUE(fleet_mapping::merging::readInitialPose(p, "robot2"));
        }},
       {"merger_office.yaml",
        [](const YamlParamSource& p) {

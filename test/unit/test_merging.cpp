@@ -115,6 +115,27 @@ TEST(Merging, GridsOfAnotherResolutionAreResampled) {
   EXPECT_LT(e.translation_cells, 2.0);
 }
 
+TEST(Merging, FineGridsAreMatchedOnAMaxPooledCopy) {
+  REQUIRE_DATA(data("willow/navigation_stage_willow-full-0.05.pgm"));
+  auto c = fm::eval::cropCase("willow", willow(), 0.35, 50 * kDeg);
+  c.a = mg::resampled(c.a, 0.0125), c.b = mg::resampled(c.b, 0.0125);  // 1.25 cm cells, walls 4 cells thick
+  const Estimate e = estimate(c);
+  ASSERT_TRUE(e.merged) << e.reason;
+  EXPECT_LT(e.rotation, 0.5 * kDeg);
+  EXPECT_LT(e.translation_cells * 0.0125, 0.05);  // within a cell of the matched (pooled 2.5 cm) grid's double
+}
+
+TEST(GridImage, MaxPoolingKeepsWallsAndUnknownOnlyWhereNothingIsKnown) {
+  fm::OccupancyGridData g = filled(4, 2, -1);
+  g.data = {0, -1, -1, -1, 100, 0, -1, -1};
+  const auto p = mg::maxPooled(g, 2);
+  ASSERT_EQ(p.width, 2);
+  ASSERT_EQ(p.height, 1);
+  EXPECT_DOUBLE_EQ(p.resolution, 0.1);
+  EXPECT_EQ(p.at(0, 0), 100);  // a wall in the block
+  EXPECT_EQ(p.at(1, 0), -1);   // nothing known
+}
+
 TEST(Merging, ThreeGridsChainThroughTheSpanningTree) {
   REQUIRE_DATA(data("willow/navigation_stage_willow-full-0.05.pgm"));
   const auto known = mg::cropToKnown(willow(), 0);

@@ -22,6 +22,10 @@ OccupancyGridData cropToKnown(const OccupancyGridData& g, int padding);
 // The same area at another resolution (nearest cell).
 OccupancyGridData resampled(const OccupancyGridData& g, double resolution);
 
+// factor x factor blocks -> one cell: the largest known value (a wall anywhere in the block is a wall),
+// unknown when the block is all unknown. Same origin; factor 1 returns the grid.
+OccupancyGridData maxPooled(const OccupancyGridData& g, int factor);
+
 // CV_8U, 0..100 occupancy, kUnknownCell unknown.
 cv::Mat cellImage(const OccupancyGridData& g);
 OccupancyGridData gridFromCellImage(const cv::Mat& cells, double resolution, const Eigen::Vector2d& origin);

@@ -7,6 +7,7 @@ namespace merging {
 
 struct MergeSettings {
   double resolution = 0.0;            // m of the merged grid; 0: the first grid's. Others are resampled.
+  double estimation_resolution = 0.025;  // m: finer grids are matched on a max-pooled copy (composed at full)
   int crop_padding = 32;              // cells of unknown kept round the known area (ORB ignores a 31-cell border)
   int orb_features = 3000;            // per grid
   int orb_levels = 4;                 // pyramid levels (grids share one scale: few are needed)

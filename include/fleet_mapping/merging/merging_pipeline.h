@@ -49,7 +49,8 @@ class MergingPipeline {
   size_t mergedCount() const;
 
  private:
-  Pose2D metric(const cv::Matx23d& j_to_i, size_t i, size_t j) const;  // pixel transform -> metres
+  // A pixel transform between the two grids -> metres (j's frame in i's frame).
+  Pose2D metric(const cv::Matx23d& j_to_i, const OccupancyGridData& gi, const OccupancyGridData& gj) const;
   std::string bestRefusal(size_t grid) const;                             // why its best pair failed
 
   MergeSettings s_;
