@@ -86,6 +86,30 @@ TEST(Merge, KnownPosesPlaceEachRobotsMapExactly) {
   EXPECT_NE(status->data.find("robot2: known initial pose"), std::string::npos) << status->data;
 }
 
+TEST(Merge, RobotsJoinAndLeaveAtRunTimeAndABadMapIsReportedNotFatal) {
+  ros::NodeHandle nh;
+  auto statusHas = [&](const std::string& text, bool want) {
+    std::string last;
+    ros::Subscriber sub = nh.subscribe<std_msgs::String>("/map_merge/status", 5, [&](const auto& m) { last = m->data; });
+    const bool ok = fm_rostest::spinUntil([&] { return (last.find(text) != std::string::npos) == want && !last.empty(); }, 15.0);
+    if (!ok) std::printf("merge: status was:\n%s", last.c_str());
+    return ok;
+  };
+  {
+    ros::Publisher bad = nh.advertise<nav_msgs::OccupancyGrid>("/robot3/map", 1, true);
+    nav_msgs::OccupancyGrid m;
+    m.header.frame_id = "robot3/map";
+    m.info.width = 10, m.info.height = 10, m.info.resolution = 0.05;
+    m.data.assign(50, 0);  // half the cells it claims
+    bad.publish(m);
+    EXPECT_TRUE(statusHas("robot3: bad map message", true));
+    const auto merged = waitFor<nav_msgs::OccupancyGrid>(nh, "/map", 5.0);
+    EXPECT_TRUE(merged) << "the merger stopped publishing";
+  }  // robot3's publisher is gone: it leaves
+  EXPECT_TRUE(statusHas("robot3", false));
+  EXPECT_TRUE(statusHas("robot2: known initial pose", true));
+}
+
 int main(int argc, char** argv) {
   testing::InitGoogleTest(&argc, argv);
   ros::init(argc, argv, "merge_test");
