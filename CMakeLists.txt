@@ -18,7 +18,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(urdfdom REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs features2d calib3d)
 find_package(Boost REQUIRED)  # Boost.Graph, header-only
-find_package(PCL REQUIRED COMPONENTS common io)
+find_package(PCL REQUIRED COMPONENTS common io filters segmentation features search kdtree sample_consensus)
 find_package(ompl REQUIRED)
 find_package(octomap QUIET)  # optional: bench_mapper compares against it when present
 
@@ -111,6 +111,16 @@ target_link_libraries(fleet_mapping_merge_eval PUBLIC fleet_mapping_merging)
 add_library(fleet_mapping_eval src/eval/mapping_run.cpp)
 target_link_libraries(fleet_mapping_eval PUBLIC fleet_mapping_sim fleet_mapping_mapping)
 
+# Depth-only object recognition: PCL in its .cpp files only.
+add_library(fleet_mapping_recognition
+  src/recognition/recogniser_settings.cpp
+  src/recognition/segmentation.cpp
+  src/recognition/vfh_descriptor.cpp
+  src/recognition/signature_library.cpp)
+target_include_directories(fleet_mapping_recognition PUBLIC include ${EIGEN3_INCLUDE_DIR} PRIVATE ${PCL_INCLUDE_DIRS})
+target_compile_definitions(fleet_mapping_recognition PRIVATE ${PCL_DEFINITIONS})
+target_link_libraries(fleet_mapping_recognition PUBLIC fleet_mapping_common PRIVATE ${PCL_LIBRARIES})
+
 # PCD reading: the one place PCL's io is compiled in.
 add_library(fleet_mapping_pcd_io src/io/pcd_file.cpp)
 target_include_directories(fleet_mapping_pcd_io PUBLIC include ${EIGEN3_INCLUDE_DIR} PRIVATE ${PCL_INCLUDE_DIRS})
@@ -166,6 +176,10 @@ target_compile_definitions(eval_mapping PRIVATE FM_SOURCE_DIR="${PROJECT_SOURCE_
 add_executable(eval_merging src/eval/eval_merging.cpp)
 target_link_libraries(eval_merging fleet_mapping_merge_eval)
 target_compile_definitions(eval_merging PRIVATE FM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(eval_recogniser src/eval/eval_recogniser.cpp)
+target_link_libraries(eval_recogniser fleet_mapping_recognition fleet_mapping_pcd_io)
+target_compile_definitions(eval_recogniser PRIVATE FM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(merge_maps src/tools/merge_maps.cpp)
 target_link_libraries(merge_maps fleet_mapping_merge_eval)

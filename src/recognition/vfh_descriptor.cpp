@@ -1,0 +1,64 @@
+#include "fleet_mapping/recognition/vfh_descriptor.h"
+
+#include <pcl/features/normal_3d.h>
+#include <pcl/features/vfh.h>
+#include <pcl/point_types.h>
+#include <pcl/search/kdtree.h>
+
+#include <chrono>
+#include <cmath>
+
+namespace fleet_mapping {
+namespace recognition {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+
+}  // namespace
+
+Description describe(const std::vector<Eigen::Vector3f>& cluster, const DescriptorSettings& s) {
+  Description d;
+  auto cloud = pcl::PointCloud<pcl::PointXYZ>::Ptr(new pcl::PointCloud<pcl::PointXYZ>);
+  for (const auto& p : cluster)
+    if (p.allFinite()) cloud->push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
+  if (cloud->size() < 10) return d.why = "too few points for a signature (" + std::to_string(cloud->size()) + ")", d;
+  auto t0 = Clock::now();
+  auto tree = pcl::search::KdTree<pcl::PointXYZ>::Ptr(new pcl::search::KdTree<pcl::PointXYZ>);
+  auto normals = pcl::PointCloud<pcl::Normal>::Ptr(new pcl::PointCloud<pcl::Normal>);
+  pcl::NormalEstimation<pcl::PointXYZ, pcl::Normal> ne;
+  ne.setInputCloud(cloud);
+  ne.setSearchMethod(tree);
+  ne.setRadiusSearch(s.normal_radius);
+  ne.setViewPoint(0.0f, 0.0f, 0.0f);
+  ne.compute(*normals);
+  d.normals_ms = msSince(t0);
+  t0 = Clock::now();
+  pcl::VFHEstimation<pcl::PointXYZ, pcl::Normal, pcl::VFHSignature308> vfh;
+  pcl::PointCloud<pcl::VFHSignature308> out;
+  vfh.setInputCloud(cloud);
+  vfh.setInputNormals(normals);
+  vfh.setSearchMethod(tree);
+  vfh.compute(out);
+  d.vfh_ms = msSince(t0);
+  if (out.size() != 1) return d.why = "VFH produced no histogram", d;
+  double sum = 0.0;
+  for (int k = 0; k < kVfhBins; ++k) sum += std::isfinite(out[0].histogram[k]) ? out[0].histogram[k] : 0.0f;
+  if (!(sum > 0.0)) return d.why = "empty VFH histogram (normals undefined)", d;
+  for (int k = 0; k < kVfhBins; ++k)
+    d.vfh[k] = std::isfinite(out[0].histogram[k]) ? static_cast<float>(out[0].histogram[k] / sum) : 0.0f;
+  d.ok = true;
+  return d;
+}
+
+double signatureDistance(const Signature& a, const Signature& b) {
+  double chi2 = 0.0;
+  for (int k = 0; k < kVfhBins; ++k) {
+    const double s = static_cast<double>(a[k]) + b[k];
+    if (s > 0.0) chi2 += (static_cast<double>(a[k]) - b[k]) * (static_cast<double>(a[k]) - b[k]) / s;
+  }
+  return chi2;
+}
+
+}  // namespace recognition
+}  // namespace fleet_mapping
