@@ -168,6 +168,10 @@ add_executable(bench_merging src/bench/bench_merging.cpp)
 target_link_libraries(bench_merging fleet_mapping_merge_eval)
 target_compile_definitions(bench_merging PRIVATE FM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+add_executable(bench_recogniser src/bench/bench_recogniser.cpp)
+target_link_libraries(bench_recogniser fleet_mapping_recognition fleet_mapping_pcd_io)
+target_compile_definitions(bench_recogniser PRIVATE FM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 # ---- evaluation programs ----
 add_executable(eval_mapping src/eval/eval_mapping.cpp)
 target_link_libraries(eval_mapping fleet_mapping_eval)

@@ -36,6 +36,11 @@ catkin_add_gtest(test_merging test/unit/test_merging.cpp)
 target_link_libraries(test_merging fleet_mapping_merge_eval GTest::gtest_main)
 target_compile_definitions(test_merging PRIVATE FM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# Recognition: real clouds from ../shared/data (skipped when absent) and hand-made input.
+catkin_add_gtest(test_recognition test/unit/test_recognition.cpp)
+target_link_libraries(test_recognition fleet_mapping_recognition fleet_mapping_pcd_io GTest::gtest_main)
+target_compile_definitions(test_recognition PRIVATE FM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 # Conversions and params: the ROS layer without a roscore.
 catkin_add_gtest(test_conversions test/unit/test_conversions.cpp)
 target_link_libraries(test_conversions fleet_mapping_ros GTest::gtest_main)
