@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include "fleet_mapping/io/pcd_file.h"
+#include "fleet_mapping/recognition/belief_filter.h"
 #include "fleet_mapping/recognition/segmentation.h"
 #include "fleet_mapping/recognition/signature_library.h"
 
@@ -147,4 +148,31 @@ TEST(SignatureLibrary, TheThresholdFollowsTheSpacingOfRecordedViews) {
   views[1].vfh = a;  // identical views: the floor
   EXPECT_NEAR(fr::spacingThreshold(views), fr::SignatureLibrary::kMinThreshold, 1e-9);
   EXPECT_NEAR(fr::spacingThreshold({}), fr::SignatureLibrary::kDefaultThreshold, 1e-9);
+}
+
+TEST(BeliefFilter, ASteadyObjectDoesNotFlipOnOneOddFrameAndPlacesAreKept) {
+  fr::BeliefFilter f{fr::BeliefSettings{}};
+  const Eigen::Vector3d mug_at(2.0, 1.0, 0.4);
+  for (int k = 0; k < 6; ++k) f.update({{"mug", mug_at + Eigen::Vector3d(0.01 * k, 0, 0), 0.8}});
+  ASSERT_EQ(f.places().size(), 1u);
+  EXPECT_EQ(f.places()[0].best(), "mug");
+  const double steady = f.places()[0].weight();
+  EXPECT_GT(steady, 0.8);
+  f.update({{"bin", mug_at, 0.9}});  // one frame says "bin" at the same place
+  EXPECT_EQ(f.places()[0].best(), "mug");
+  EXPECT_EQ(f.places().size(), 1u);  // the same place, not a second object
+  f.update({{"bin", Eigen::Vector3d(5.0, 1.0, 0.4), 0.9}});  // elsewhere: a new place
+  EXPECT_EQ(f.places().size(), 2u);
+  EXPECT_LT(f.places()[0].weight(), steady);  // not seen: decays
+  for (int k = 0; k < 60; ++k) f.update({});
+  EXPECT_TRUE(f.places().empty());  // long unseen: forgotten
+}
+
+TEST(BeliefFilter, RepeatedEvidenceForAnotherObjectWinsInTheEnd) {
+  fr::BeliefFilter f{fr::BeliefSettings{}};
+  for (int k = 0; k < 5; ++k) f.update({{"mug", Eigen::Vector3d(1, 1, 0), 1.0}});
+  int frames = 0;
+  while (f.places()[0].best() == "mug" && frames < 50) f.update({{"bin", Eigen::Vector3d(1, 1, 0), 1.0}}), ++frames;
+  EXPECT_GT(frames, 1);   // not at once
+  EXPECT_LT(frames, 10);  // but it follows the evidence
 }
