@@ -117,7 +117,9 @@ add_library(fleet_mapping_recognition
   src/recognition/segmentation.cpp
   src/recognition/vfh_descriptor.cpp
   src/recognition/signature_library.cpp
-  src/recognition/belief_filter.cpp)
+  src/recognition/belief_filter.cpp
+  src/recognition/recogniser.cpp
+  src/recognition/recogniser_params.cpp)
 target_include_directories(fleet_mapping_recognition PUBLIC include ${EIGEN3_INCLUDE_DIR} PRIVATE ${PCL_INCLUDE_DIRS})
 target_compile_definitions(fleet_mapping_recognition PRIVATE ${PCL_DEFINITIONS})
 target_link_libraries(fleet_mapping_recognition PUBLIC fleet_mapping_common PRIVATE ${PCL_LIBRARIES})

@@ -8,6 +8,7 @@
 #include "fleet_mapping/mapping/mapper_params.h"
 #include "fleet_mapping/merging/merge_params.h"
 #include "fleet_mapping/planning/planner_params.h"
+#include "fleet_mapping/recognition/recogniser_params.h"
 #include "fleet_mapping/sim/sim_params.h"
 #include "fleet_mapping/sim/world_loader.h"
 #include "helpers/sim_helpers.h"
@@ -27,6 +28,12 @@ TEST(ConfigFiles, EveryNodeConfigHasAReaderAndValidates) {
        [](const YamlParamSource& p) {
          fleet_mapping::merging::readMergeSettings(p);
          fleet_mapping::merging::readMergeNodeSettings(p);
+       }},
+      {"recogniser.yaml",
+       [](const YamlParamSource& p) {
+         fleet_mapping::recognition::readSegmentationSettings(p);
+         fleet_mapping::recognition::readDescriptorSettings(p);
+         fleet_mapping::recognition::readBeliefSettings(p);
        }},
       {"merger_demo.yaml",
        [](const YamlParamSource& p) {

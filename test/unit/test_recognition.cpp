@@ -8,6 +8,7 @@
 
 #include "fleet_mapping/io/pcd_file.h"
 #include "fleet_mapping/recognition/belief_filter.h"
+#include "fleet_mapping/recognition/recogniser.h"
 #include "fleet_mapping/recognition/segmentation.h"
 #include "fleet_mapping/recognition/signature_library.h"
 
@@ -175,4 +176,25 @@ TEST(BeliefFilter, RepeatedEvidenceForAnotherObjectWinsInTheEnd) {
   while (f.places()[0].best() == "mug" && frames < 50) f.update({{"bin", Eigen::Vector3d(1, 1, 0), 1.0}}), ++frames;
   EXPECT_GT(frames, 1);   // not at once
   EXPECT_LT(frames, 10);  // but it follows the evidence
+}
+
+TEST(Recogniser, RecordTheMugThenFindItAgainAndSayWhenNothingIsRecorded) {
+  REQUIRE_DATA(data("pcl_test/table_scene_mug_stereo_textured.pcd"));
+  const fr::Cloud cloud = load(data("pcl_test/table_scene_mug_stereo_textured.pcd"));
+  TempDir dir;
+  fr::SignatureLibrary lib(dir.path.string());
+  fr::FrameResult first = fr::recogniseFrame(cloud, {}, {}, lib);
+  EXPECT_EQ(first.status, "no signatures recorded");
+  ASSERT_FALSE(first.detections.empty());
+  const fr::Detection* mug = nullptr;
+  for (const auto& d : first.detections)
+    if ((d.centroid - Eigen::Vector3f(0.064f, 0.063f, 0.755f)).norm() < 0.05f) mug = &d;
+  ASSERT_NE(mug, nullptr);
+  std::string why;
+  ASSERT_TRUE(lib.add("mug", mug->vfh, why)) << why;
+  const fr::FrameResult again = fr::recogniseFrame(cloud, {}, {}, lib);
+  int mugs = 0;
+  for (const auto& d : again.detections) mugs += d.match.known && d.match.object == "mug";
+  EXPECT_EQ(mugs, 1);  // the mug, and none of the other clusters
+  EXPECT_GT(again.total_ms, 0.0);
 }

@@ -1,0 +1,22 @@
+# Depth-only VFH recogniser (private params of the recogniser node). Metres, camera optical frame.
+# The thesis' values are noted where these differ; docs/architecture.md says why.
+z_min: 0.35                 # pass-through on depth (thesis: same)
+z_max: 3.2
+downsample: stride          # stride: every pixel_stride-th pixel of the organised cloud | voxel: VoxelGrid
+pixel_stride: 5             # 640x480 -> 128x96 samples: 7 mm apart at 0.75 m, 2.3 cm at 2.4 m
+leaf_size: 0.01             # m, voxel only
+plane_distance: 0.015       # thesis 0.06: at 6 cm the table plane swallowed the mug's lower part (264 -> 65 points)
+plane_iterations: 60        # thesis: same
+keep_fraction: 0.3          # remove planes until this share remains (thesis: same)
+min_plane_points: 500       # smaller planar sets are left to clustering (an object's flat side)
+cluster_tolerance: 0.02     # thesis 0.04: 4 cm joins neighbouring objects at these sample spacings
+min_cluster_points: 40      # thesis: same
+max_cluster_points: 4000    # thesis 600: with its 1 cm leaf that dropped a 684-point carton; an object of
+                            # half a metre seen at 0.75 m is ~3500 samples at stride 5
+normal_radius: 0.03         # thesis 0.05: on 7-10 mm samples, 5 cm smooths a mug's rim and handle away
+# belief filter (map frame)
+belief_rise: 0.35
+belief_decay: 0.1
+same_place: 0.25            # m
+position_gain: 0.3
+forget_below: 0.02

@@ -1,0 +1,42 @@
+#include "fleet_mapping/recognition/recogniser.h"
+
+#include <chrono>
+
+namespace fleet_mapping {
+namespace recognition {
+namespace {
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+}  // namespace
+
+FrameResult recogniseFrame(const Cloud& cloud, const SegmentationSettings& seg, const DescriptorSettings& desc,
+                           const SignatureLibrary& library) {
+  const auto t0 = Clock::now();
+  FrameResult out;
+  Segmentation s = segment(cloud, seg);
+  out.times = s.times;
+  out.status = s.status;
+  for (auto& cluster : s.clusters) {
+    auto t1 = Clock::now();
+    const Description d = describe(cluster, desc);
+    out.describe_ms += msSince(t1);
+    if (!d.ok) continue;
+    Detection det;
+    t1 = Clock::now();
+    det.match = library.match(d.vfh);
+    out.match_ms += msSince(t1);
+    Eigen::Vector3f lo = cluster.front(), hi = lo;
+    for (const auto& p : cluster) det.centroid += p, lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+    det.centroid /= static_cast<float>(cluster.size());
+    det.extent = hi - lo;
+    det.vfh = d.vfh;
+    det.points = std::move(cluster);
+    out.detections.push_back(std::move(det));
+  }
+  if (library.views().empty() && out.status == "ok") out.status = "no signatures recorded";
+  out.total_ms = msSince(t0);
+  return out;
+}
+
+}  // namespace recognition
+}  // namespace fleet_mapping
