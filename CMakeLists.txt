@@ -12,7 +12,7 @@ add_compile_options(-Wall -Wextra)
 
 find_package(catkin REQUIRED COMPONENTS
   roscpp rosgraph_msgs std_msgs geometry_msgs sensor_msgs nav_msgs visualization_msgs
-  tf2 tf2_ros tf2_geometry_msgs tf2_eigen rosbag message_generation)
+  tf2 tf2_ros tf2_geometry_msgs tf2_eigen rosbag message_generation std_srvs diagnostic_msgs)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(urdfdom REQUIRED)
@@ -23,7 +23,7 @@ find_package(ompl REQUIRED)
 find_package(octomap QUIET)  # optional: bench_mapper compares against it when present
 
 add_message_files(FILES MapObject.msg)
-add_service_files(FILES SaveMap.srv)
+add_service_files(FILES SaveMap.srv ObjectName.srv)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 
 catkin_package(
@@ -137,14 +137,16 @@ add_library(fleet_mapping_ros
   src/ros/sim_node.cpp
   src/ros/mapper_node.cpp
   src/ros/planner_node.cpp
-  src/ros/merge_node.cpp)
+  src/ros/merge_node.cpp
+  src/ros/recogniser_node.cpp)
 target_include_directories(fleet_mapping_ros PUBLIC ${catkin_INCLUDE_DIRS} ${CATKIN_DEVEL_PREFIX}/include)
 target_link_libraries(fleet_mapping_ros PUBLIC fleet_mapping_sim fleet_mapping_mapping fleet_mapping_planning
-  fleet_mapping_planning_ompl fleet_mapping_merging ${catkin_LIBRARIES})
+  fleet_mapping_planning_ompl fleet_mapping_merging fleet_mapping_recognition ${catkin_LIBRARIES})
 add_dependencies(fleet_mapping_ros ${catkin_EXPORTED_TARGETS} ${PROJECT_NAME}_generate_messages_cpp)
 
 # ---- nodes ----
-foreach(node sim_node depth_view_node scripted_drive_node mapper_node planner_node mission_node map_merge_node)
+foreach(node sim_node depth_view_node scripted_drive_node mapper_node planner_node mission_node map_merge_node
+    recogniser_node)
   add_executable(${node} src/nodes/${node}.cpp)
   target_link_libraries(${node} fleet_mapping_ros)
 endforeach()

@@ -1,7 +1,8 @@
 <!-- One robot, in its own namespace with TF-prefixed links ("robot1/base_link") so several robots share
      one TF tree: description, state publisher, (mapping:=true) the RGB-D band mapper publishing
-     <ns>/map and <ns>/map -> <ns>/odom, (planning:=true) the planner: <ns>/goal_pose -> <ns>/goal_path, and (mission:=true) the path follower
-     driving the tracks along it. -->
+     <ns>/map and <ns>/map -> <ns>/odom, (planning:=true) the planner: <ns>/goal_pose -> <ns>/goal_path, (mission:=true) the path follower
+     driving the tracks along it, and (recognition:=true) the depth-only object recogniser with its signature
+     library in object_library. -->
 <launch>
   <arg name="ns" default="robot1"/>
   <arg name="urdf" default="$(find fleet_mapping)/urdf/tracked_robot.urdf"/>
@@ -12,6 +13,8 @@
   <arg name="planning" default="true"/>
   <arg name="planner_config" default="$(find fleet_mapping)/config/planner.yaml"/>
   <arg name="mission" default="false"/>
+  <arg name="recognition" default="false"/>
+  <arg name="object_library" default="$(env HOME)/.ros/fleet_mapping/objects"/>
   <group ns="$(arg ns)">
     <param name="robot_description" command="$(find fleet_mapping)/scripts/prefix_urdf $(arg urdf) $(arg ns)"/>
     <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher">
@@ -19,6 +22,10 @@
     </node>
     <node if="$(arg planning)" pkg="fleet_mapping" type="planner_node" name="planner" output="screen">
       <rosparam command="load" file="$(arg planner_config)"/>
+    </node>
+    <node if="$(arg recognition)" pkg="fleet_mapping" type="recogniser_node" name="recogniser" output="screen">
+      <rosparam command="load" file="$(find fleet_mapping)/config/recogniser.yaml"/>
+      <param name="library_dir" value="$(arg object_library)"/>
     </node>
     <node if="$(arg mission)" pkg="fleet_mapping" type="mission_node" name="mission" output="screen">
       <rosparam command="load" file="$(find fleet_mapping)/config/mission.yaml"/>

@@ -1,6 +1,7 @@
 #include "fleet_mapping/recognition/recogniser.h"
 
 #include <chrono>
+#include <cmath>
 
 namespace fleet_mapping {
 namespace recognition {
@@ -8,6 +9,16 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 }  // namespace
+
+Eigen::Vector3d objectCentre(const Detection& d) {
+  // Optical frame: z ahead, x right, y down; "level" is the x-z plane for a level camera.
+  const Eigen::Vector3d c = d.centroid.cast<double>();
+  Eigen::Vector3d ahead(c.x(), 0.0, c.z());
+  if (ahead.norm() < 1e-6) return c;
+  ahead.normalize();
+  const double width = d.extent.x();  // across the view
+  return c + ahead * (M_PI / 8.0 * width);
+}
 
 FrameResult recogniseFrame(const Cloud& cloud, const SegmentationSettings& seg, const DescriptorSettings& desc,
                            const SignatureLibrary& library) {

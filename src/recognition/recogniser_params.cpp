@@ -14,6 +14,8 @@ SegmentationSettings readSegmentationSettings(const ParamSource& p) {
   p.read("plane_iterations", s.plane_iterations);
   p.read("keep_fraction", s.keep_fraction);
   p.read("min_plane_points", s.min_plane_points);
+  p.read("min_plane_size", s.min_plane_size);
+  p.read("min_wall_size", s.min_wall_size);
   p.read("cluster_tolerance", s.cluster_tolerance);
   p.read("min_cluster_points", s.min_cluster_points);
   p.read("max_cluster_points", s.max_cluster_points);

@@ -14,6 +14,7 @@ void SegmentationSettings::validate() const {
   require(plane_iterations >= 1, "plane_iterations", "must be >= 1");
   require(keep_fraction > 0.0 && keep_fraction <= 1.0, "keep_fraction", "must be in (0, 1]");
   require(min_plane_points >= 3, "min_plane_points", "must be >= 3");
+  require(min_plane_size >= 0.0 && min_wall_size >= 0.0, "min_plane_size/min_wall_size", "must be >= 0 m");
   require(cluster_tolerance > 0.0, "cluster_tolerance", "must be > 0 m");
   require(min_cluster_points >= 1 && max_cluster_points >= min_cluster_points, "min_cluster_points/max_cluster_points",
           "must be 1 <= min <= max");

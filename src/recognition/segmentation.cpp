@@ -39,31 +39,57 @@ PointCloud::Ptr filtered(const Cloud& c, const SegmentationSettings& s, int stri
   return out;
 }
 
-// Removes dominant planes in place until keep_fraction of the points remain or no plane is big enough.
+// Tables and floors (normal within 35 deg of the camera's up, -y) must be min_size wide both ways, walls
+// and other planes min_wall_size: the middle of the inliers' three box sides. Smaller is an object's side.
+bool planeSized(const PointCloud& cloud, const std::vector<int>& inliers, const Eigen::Vector4f& plane,
+                const SegmentationSettings& s) {
+  Eigen::Vector3f lo = cloud[inliers[0]].getVector3fMap(), hi = lo;
+  for (int i : inliers) lo = lo.cwiseMin(cloud[i].getVector3fMap()), hi = hi.cwiseMax(cloud[i].getVector3fMap());
+  Eigen::Vector3f size = hi - lo;
+  std::sort(size.data(), size.data() + 3);
+  const bool support = std::abs(plane[1]) >= std::cos(35.0 * M_PI / 180.0);
+  return size[1] >= (support ? s.min_plane_size : s.min_wall_size);
+}
+
+// The cloud without the inliers (or only them, with negative false).
+PointCloud::Ptr split(const PointCloud::Ptr& cloud, const pcl::PointIndices::Ptr& inliers, bool negative) {
+  pcl::ExtractIndices<pcl::PointXYZ> extract;
+  extract.setInputCloud(cloud);
+  extract.setIndices(inliers);
+  extract.setNegative(negative);
+  auto out = PointCloud::Ptr(new PointCloud);
+  extract.filter(*out);
+  return out;
+}
+
+// Removes dominant planes in place until keep_fraction of the points remain or no plane is big enough. A
+// planar set too small to be a table, floor or wall (an object's flat side) is set aside, not removed, and
+// the search goes on without it; a few attempts at most.
 std::vector<Plane> removePlanes(PointCloud::Ptr& cloud, const SegmentationSettings& s) {
   std::vector<Plane> planes;
   const size_t start = cloud->size();
+  auto aside = PointCloud::Ptr(new PointCloud);
   pcl::SACSegmentation<pcl::PointXYZ> sac;
   sac.setOptimizeCoefficients(true);
   sac.setModelType(pcl::SACMODEL_PLANE);
   sac.setMethodType(pcl::SAC_RANSAC);
   sac.setDistanceThreshold(s.plane_distance);
   sac.setMaxIterations(s.plane_iterations);
-  while (cloud->size() > s.keep_fraction * start && cloud->size() >= static_cast<size_t>(s.min_plane_points)) {
+  for (int attempt = 0; attempt < 6; ++attempt) {
+    if (cloud->size() + aside->size() <= s.keep_fraction * start || cloud->size() < static_cast<size_t>(s.min_plane_points)) break;
     pcl::PointIndices::Ptr inliers(new pcl::PointIndices);
     pcl::ModelCoefficients coeffs;
     sac.setInputCloud(cloud);
     sac.segment(*inliers, coeffs);
     if (inliers->indices.size() < static_cast<size_t>(s.min_plane_points) || coeffs.values.size() != 4) break;
-    planes.push_back({Eigen::Vector4f(coeffs.values[0], coeffs.values[1], coeffs.values[2], coeffs.values[3]), inliers->indices.size()});
-    pcl::ExtractIndices<pcl::PointXYZ> extract;
-    extract.setInputCloud(cloud);
-    extract.setIndices(inliers);
-    extract.setNegative(true);
-    auto rest = PointCloud::Ptr(new PointCloud);
-    extract.filter(*rest);
-    cloud = rest;
+    const Eigen::Vector4f plane(coeffs.values[0], coeffs.values[1], coeffs.values[2], coeffs.values[3]);
+    if (planeSized(*cloud, inliers->indices, plane, s))
+      planes.push_back({plane, inliers->indices.size()});
+    else
+      *aside += *split(cloud, inliers, false);  // an object's side: back for clustering
+    cloud = split(cloud, inliers, true);
   }
+  *cloud += *aside;
   return planes;
 }
 

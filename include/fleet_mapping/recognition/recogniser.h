@@ -25,6 +25,11 @@ struct FrameResult {
   std::string status;  // segmentation status, or "no signatures recorded" when the library is empty
 };
 
+// Where the object stands (camera frame): the camera sees only its near side, so the cluster's centroid is
+// moved away from the camera, level, by pi/8 of the cluster's width: exact for an upright cylinder's visible
+// half, within a tenth of the width for a box seen face on.
+Eigen::Vector3d objectCentre(const Detection& d);
+
 FrameResult recogniseFrame(const Cloud& cloud, const SegmentationSettings& seg, const DescriptorSettings& desc,
                            const SignatureLibrary& library);
 

@@ -1,0 +1,57 @@
+#pragma once
+// ROS face of the depth-only recogniser: clouds in (camera/depth/points), recognition paused while the
+// tracks move (robot/motor/{left,right}/speed); the record UX as services (list_clusters, select_next,
+// select_previous, record, delete_object, reload); out: objects_in (fleet_mapping/MapObject, map frame, for the
+// mapper), recognised_objects (MarkerArray: the selected cluster yellow, places green with high belief and
+// red with low) and recogniser/timings (diagnostic_msgs, per stage).
+#include <ros/ros.h>
+#include <sensor_msgs/PointCloud2.h>
+#include <std_msgs/Float32.h>
+#include <std_srvs/Trigger.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_listener.h>
+
+#include <memory>
+#include <string>
+
+#include "fleet_mapping/ObjectName.h"
+#include "fleet_mapping/recognition/belief_filter.h"
+#include "fleet_mapping/recognition/recogniser.h"
+
+namespace fleet_mapping {
+
+class RecogniserNode {
+ public:
+  RecogniserNode(ros::NodeHandle nh, ros::NodeHandle pnh);  // throws SettingsError on bad params
+
+ private:
+  void onCloud(const sensor_msgs::PointCloud2::ConstPtr& msg);
+  bool moving() const;
+  void place(const recognition::FrameResult& frame, const std::string& camera_frame, const ros::Time& stamp);
+  void publishMarkers(const std::string& camera_frame, const ros::Time& stamp);
+  void publishTimings(const recognition::FrameResult& frame, const std::string& state);
+  bool onList(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res);
+  bool onSelect(int step, std_srvs::Trigger::Response& res);
+  bool onRecord(ObjectName::Request& req, ObjectName::Response& res);
+  bool onDelete(ObjectName::Request& req, ObjectName::Response& res);
+  bool onReload(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res);  // another robot recorded
+
+  ros::NodeHandle nh_, pnh_;
+  recognition::SegmentationSettings seg_;
+  recognition::DescriptorSettings desc_;
+  std::unique_ptr<recognition::SignatureLibrary> library_;
+  std::unique_ptr<recognition::BeliefFilter> beliefs_;
+  std::string map_frame_, library_dir_;
+  double motion_threshold_ = 0.02, motion_timeout_ = 0.5, min_period_ = 0.5, high_belief_ = 0.5;
+  float left_ = 0.0f, right_ = 0.0f;
+  ros::Time last_motor_, last_frame_;
+  recognition::FrameResult last_;  // the clusters in view, for the record UX
+  int selected_ = 0;
+  tf2_ros::Buffer tf_;
+  tf2_ros::TransformListener listener_{tf_};
+  ros::Subscriber cloud_sub_, left_sub_, right_sub_;
+  ros::Publisher objects_pub_, markers_pub_, timings_pub_;
+  std::vector<ros::ServiceServer> services_;
+};
+
+}  // namespace fleet_mapping
