@@ -9,15 +9,16 @@ plane_distance: 0.015       # thesis 0.06: at 6 cm the table plane swallowed the
 plane_iterations: 60        # thesis: same
 keep_fraction: 0.3          # remove planes until this share remains (thesis: same)
 min_plane_points: 500       # smaller planar sets are left to clustering (an object's flat side)
-min_plane_size: 0.3         # m: a table or floor (normal within 35 deg of the camera's up) narrower than this
-min_wall_size: 0.5          # both ways is an object's top; any other plane narrower than this is an object's
-                            # side. Such sets go back to clustering. (The thesis' keep-30 % rule alone cut a
-                            # bin in two, its front strip looking planar, and ate a crate's front face.)
-cluster_tolerance: 0.035    # thesis 0.04; at 2 cm a crate side seen at a grazing angle fell apart into columns
+min_plane_size: 0.3         # m: a plane narrower than this both ways is an object's top or side, and one that
+min_wall_size: 0.5          # is not level (normal over 35 deg from the camera's up) must also be this long.
+                            # Such sets go back to clustering. (The thesis' keep-30 % rule alone cut a bin in
+                            # two, its front strip looking planar, and ate a crate's front face.)
+cluster_tolerance: 0.03     # thesis 0.04; at 2 cm a crate side seen at a grazing angle fell apart into columns
 min_cluster_points: 40      # thesis: same
 max_cluster_points: 8000    # thesis 600: with its 1 cm leaf that dropped a 684-point carton. The count of an
                             # object grows with 1/(stride * depth)^2: a 0.34 m bin at 0.65 m is ~4000 samples
                             # at stride 5; 8000 is two thirds of the whole 128x96 sampled frame
+max_object_size: 0.6        # m: longer clusters are furniture or walls: not described (saves their normals)
 normal_radius: 0.03         # thesis 0.05: on 7-10 mm samples, 5 cm smooths a mug's rim and handle away
 # belief filter (map frame)
 belief_rise: 0.35

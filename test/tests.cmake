@@ -41,6 +41,10 @@ catkin_add_gtest(test_recognition test/unit/test_recognition.cpp)
 target_link_libraries(test_recognition fleet_mapping_recognition fleet_mapping_pcd_io GTest::gtest_main)
 target_compile_definitions(test_recognition PRIVATE FM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+catkin_add_gtest(test_recognition_sim test/unit/test_recognition_sim.cpp)
+target_link_libraries(test_recognition_sim fleet_mapping_recognition fleet_mapping_sim GTest::gtest_main)
+target_include_directories(test_recognition_sim PRIVATE test)
+
 # Conversions and params: the ROS layer without a roscore.
 catkin_add_gtest(test_conversions test/unit/test_conversions.cpp)
 target_link_libraries(test_conversions fleet_mapping_ros GTest::gtest_main)

@@ -43,6 +43,9 @@ void bench(const char* name, const fr::Cloud& cloud, const std::vector<fr::View>
     const fr::Segmentation r = fr::segment(cloud, s);
     double t_normals = 0, t_vfh = 0, t_match = 0;
     for (const auto& c : r.clusters) {
+      Eigen::Vector3f lo = c.front(), hi = lo;
+      for (const auto& p : c) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+      if ((hi - lo).maxCoeff() > fr::DescriptorSettings{}.max_object_size) continue;  // as recogniseFrame
       const fr::Description d = fr::describe(c, {});
       t_normals += d.normals_ms, t_vfh += d.vfh_ms;
       const auto t1 = Clock::now();

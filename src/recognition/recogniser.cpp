@@ -28,6 +28,9 @@ FrameResult recogniseFrame(const Cloud& cloud, const SegmentationSettings& seg, 
   out.times = s.times;
   out.status = s.status;
   for (auto& cluster : s.clusters) {
+    Eigen::Vector3f lo = cluster.front(), hi = lo;
+    for (const auto& p : cluster) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+    if ((hi - lo).maxCoeff() > desc.max_object_size) continue;  // furniture or wall
     auto t1 = Clock::now();
     const Description d = describe(cluster, desc);
     out.describe_ms += msSince(t1);
@@ -36,8 +39,7 @@ FrameResult recogniseFrame(const Cloud& cloud, const SegmentationSettings& seg, 
     t1 = Clock::now();
     det.match = library.match(d.vfh);
     out.match_ms += msSince(t1);
-    Eigen::Vector3f lo = cluster.front(), hi = lo;
-    for (const auto& p : cluster) det.centroid += p, lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+    for (const auto& p : cluster) det.centroid += p;
     det.centroid /= static_cast<float>(cluster.size());
     det.extent = hi - lo;
     det.vfh = d.vfh;

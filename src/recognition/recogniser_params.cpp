@@ -26,6 +26,7 @@ SegmentationSettings readSegmentationSettings(const ParamSource& p) {
 DescriptorSettings readDescriptorSettings(const ParamSource& p) {
   DescriptorSettings s;
   p.read("normal_radius", s.normal_radius);
+  p.read("max_object_size", s.max_object_size);
   s.validate();
   return s;
 }

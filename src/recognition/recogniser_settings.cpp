@@ -20,7 +20,10 @@ void SegmentationSettings::validate() const {
           "must be 1 <= min <= max");
 }
 
-void DescriptorSettings::validate() const { require(normal_radius > 0.0, "normal_radius", "must be > 0 m"); }
+void DescriptorSettings::validate() const {
+  require(normal_radius > 0.0, "normal_radius", "must be > 0 m");
+  require(max_object_size > 0.0, "max_object_size", "must be > 0 m");
+}
 
 }  // namespace recognition
 }  // namespace fleet_mapping

@@ -39,16 +39,24 @@ PointCloud::Ptr filtered(const Cloud& c, const SegmentationSettings& s, int stri
   return out;
 }
 
-// Tables and floors (normal within 35 deg of the camera's up, -y) must be min_size wide both ways, walls
-// and other planes min_wall_size: the middle of the inliers' three box sides. Smaller is an object's side.
+// Tables and floors (normal within 35 deg of the camera's up, -y) must be min_plane_size wide both ways;
+// walls and other planes also min_wall_size long (the inliers' box sides). Smaller is an object's side.
 bool planeSized(const PointCloud& cloud, const std::vector<int>& inliers, const Eigen::Vector4f& plane,
                 const SegmentationSettings& s) {
-  Eigen::Vector3f lo = cloud[inliers[0]].getVector3fMap(), hi = lo;
-  for (int i : inliers) lo = lo.cwiseMin(cloud[i].getVector3fMap()), hi = hi.cwiseMax(cloud[i].getVector3fMap());
-  Eigen::Vector3f size = hi - lo;
+  // The 5..95 % range per axis: a plane's inliers include stray strips where it cuts other surfaces.
+  Eigen::Vector3f size;
+  std::vector<float> v(inliers.size());
+  for (int axis = 0; axis < 3; ++axis) {
+    for (size_t k = 0; k < inliers.size(); ++k) v[k] = cloud[inliers[k]].getVector3fMap()[axis];
+    const size_t lo = v.size() / 20, hi = v.size() - 1 - v.size() / 20;
+    std::nth_element(v.begin(), v.begin() + lo, v.end());
+    const float a = v[lo];
+    std::nth_element(v.begin(), v.begin() + hi, v.end());
+    size[axis] = v[hi] - a;
+  }
   std::sort(size.data(), size.data() + 3);
   const bool support = std::abs(plane[1]) >= std::cos(35.0 * M_PI / 180.0);
-  return size[1] >= (support ? s.min_plane_size : s.min_wall_size);
+  return size[1] >= s.min_plane_size && (support || size[2] >= s.min_wall_size);
 }
 
 // The cloud without the inliers (or only them, with negative false).

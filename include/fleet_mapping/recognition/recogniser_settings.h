@@ -15,16 +15,17 @@ struct SegmentationSettings {
   int plane_iterations = 60;           // RANSAC iterations per plane (thesis: same)
   double keep_fraction = 0.3;          // planes are removed until this share of the points remains (thesis: same)
   int min_plane_points = 500;          // a smaller "plane" is left alone (it is likely an object's side)
-  double min_plane_size = 0.3;         // m: a table or floor (normal within 35 deg of up) narrower than this both
-  double min_wall_size = 0.5;          //   ways is an object's top; any other plane narrower than this its side
-  double cluster_tolerance = 0.035;    // m between neighbours of one cluster (thesis 0.04)
+  double min_plane_size = 0.3;         // m: a plane narrower than this both ways is an object's top or side;
+  double min_wall_size = 0.5;          //   one not level (a wall) must also be this long
+  double cluster_tolerance = 0.03;     // m between neighbours of one cluster (thesis 0.04)
   int min_cluster_points = 40;         // (thesis: same)
   int max_cluster_points = 8000;       // (thesis 600 at its leaf size: dropped a 684-point carton)
   void validate() const;
 };
 
 struct DescriptorSettings {
-  double normal_radius = 0.03;  // m (thesis 0.05: on 1 cm samples that smooths a mug's rim away)
+  double normal_radius = 0.03;   // m (thesis 0.05: on 1 cm samples that smooths a mug's rim away)
+  double max_object_size = 0.6;  // m: a cluster longer than this is furniture or wall, not described
   void validate() const;
 };
 

@@ -1,0 +1,44 @@
+// The recogniser's segmentation on simulated camera frames of config/worlds/objects_room.yaml: the crate
+// comes out whole from robot1's (west) and robot2's (south-west) viewpoint, the bin as one cluster.
+#include <gtest/gtest.h>
+
+#include "fleet_mapping/common/pinhole.h"
+#include "fleet_mapping/recognition/segmentation.h"
+#include "fleet_mapping/robot/robot_model.h"
+#include "fleet_mapping/sim/simulation.h"
+#include "fleet_mapping/sim/world_loader.h"
+#include "helpers/sim_helpers.h"
+
+namespace fr = fleet_mapping::recognition;
+namespace fs = fleet_mapping::sim;
+
+namespace {
+
+// Points of the cluster whose centroid lies within 0.3 m of `at` (world frame), or 0.
+size_t clusterNear(const fr::Segmentation& r, const Eigen::Isometry3d& world_T_optical, const Eigen::Vector3d& at) {
+  size_t best = 0;
+  for (const auto& c : r.clusters) {
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    for (const auto& p : c) mean += p.cast<double>();
+    mean = world_T_optical * (mean / static_cast<double>(c.size()));
+    if ((mean.head<2>() - at.head<2>()).norm() < 0.3) best = std::max(best, c.size());
+  }
+  return best;
+}
+
+}  // namespace
+
+TEST(RecognitionSim, TheCrateIsWholeFromBothSidesAndTheBinIsOneCluster) {
+  const auto model = fleet_mapping::robot::parseRobotModel(fm_test::readFile(fm_test::sourcePath("urdf/tracked_robot.urdf")));
+  fs::Simulation sim(fs::loadWorldFile(fm_test::sourcePath("config/worlds/objects_room.yaml")), fs::SimSettings{});
+  const size_t r1 = sim.addRobot("robot1", model, {1.8, 3.0, 0.0}), r2 = sim.addRobot("robot2", model, {2.08, 2.23, 0.698});
+  for (const size_t r : {r1, r2}) {
+    const auto depth = sim.renderCamera(r);
+    const fr::Cloud cloud{depth.width, depth.height, fleet_mapping::depthToPoints(depth, sim.camera().intrinsics())};
+    const fr::Segmentation seg = fr::segment(cloud, fr::SegmentationSettings{});
+    const size_t crate = clusterNear(seg, sim.cameraPose(r), Eigen::Vector3d(3.0, 3.0, 0.0));
+    std::printf("robot %zu: %zu clusters, %zu planes, crate cluster %zu points\n", r, seg.clusters.size(), seg.planes.size(), crate);
+    EXPECT_GT(crate, 1000u) << "robot " << r;
+    if (r == r1) EXPECT_GT(clusterNear(seg, sim.cameraPose(r), Eigen::Vector3d(3.6, 2.4, 0.0)), 300u);  // the bin
+  }
+}
