@@ -10,6 +10,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstring>
+#include <unordered_map>
 
 namespace fleet_mapping {
 namespace recognition {
@@ -24,17 +26,33 @@ bool inRange(const Eigen::Vector3f& p, const SegmentationSettings& s) {
   return std::isfinite(p.x()) && std::isfinite(p.y()) && std::isfinite(p.z()) && p.z() >= s.z_min && p.z() <= s.z_max;
 }
 
+// A point's exact bits: points keep them through PCL's copies, so they find their sample cell again.
+uint64_t keyOf(const pcl::PointXYZ& p) {
+  uint32_t b[3];
+  std::memcpy(&b[0], &p.x, 4), std::memcpy(&b[1], &p.y, 4), std::memcpy(&b[2], &p.z, 4);
+  return (static_cast<uint64_t>(b[0]) * 0x9E3779B97F4A7C15ull) ^ (static_cast<uint64_t>(b[1]) << 21) ^ b[2];
+}
+
+// The organised sample grid: which kept point (by its bits) sits in which cell.
+struct SampleGrid {
+  int width = 0, height = 0;
+  std::unordered_map<uint64_t, int> cell_of;
+};
+
 // Finite points in depth range; with a stride, only every stride-th pixel of every stride-th row.
-PointCloud::Ptr filtered(const Cloud& c, const SegmentationSettings& s, int stride, size_t& finite) {
+PointCloud::Ptr filtered(const Cloud& c, const SegmentationSettings& s, int stride, size_t& finite, SampleGrid* grid = nullptr) {
   auto out = PointCloud::Ptr(new PointCloud);
   const int w = std::max(1, c.width), h = c.height > 1 ? c.height : 1;
   const int step = h > 1 ? stride : 1;
   out->reserve(c.points.size() / (step * step) + 1);
   finite = 0;
+  if (grid) grid->width = (w + step - 1) / step, grid->height = (h + step - 1) / step;
   for (int v = 0; v < h; v += step)
     for (int u = 0; u < (h > 1 ? w : static_cast<int>(c.points.size())); u += step) {
       const Eigen::Vector3f& p = c.points[static_cast<size_t>(v) * w + u];
-      if (inRange(p, s)) out->push_back(pcl::PointXYZ(p.x(), p.y(), p.z())), ++finite;
+      if (!inRange(p, s)) continue;
+      out->push_back(pcl::PointXYZ(p.x(), p.y(), p.z())), ++finite;
+      if (grid) grid->cell_of[keyOf(out->back())] = (v / step) * grid->width + u / step;
     }
   return out;
 }
@@ -101,6 +119,46 @@ std::vector<Plane> removePlanes(PointCloud::Ptr& cloud, const SegmentationSettin
   return planes;
 }
 
+// Clusters over the sample grid: neighbouring cells (8-connected, and two cells away to bridge a missing
+// sample) within the tolerance in 3D. Linear in the samples, where a kd-tree search is not.
+std::vector<std::vector<Eigen::Vector3f>> organisedClusters(const PointCloud& cloud, const SampleGrid& g,
+                                                          const SegmentationSettings& s) {
+  std::vector<int> at(static_cast<size_t>(g.width) * g.height, -1);  // cell -> point
+  for (size_t i = 0; i < cloud.size(); ++i) {
+    const auto it = g.cell_of.find(keyOf(cloud[i]));
+    if (it != g.cell_of.end()) at[it->second] = static_cast<int>(i);
+  }
+  const float tol2 = static_cast<float>(s.cluster_tolerance * s.cluster_tolerance);
+  std::vector<char> done(at.size(), 0);
+  std::vector<std::vector<Eigen::Vector3f>> out;
+  std::vector<int> stack;
+  for (size_t start = 0; start < at.size(); ++start) {
+    if (at[start] < 0 || done[start]) continue;
+    std::vector<Eigen::Vector3f> cluster;
+    stack.assign(1, static_cast<int>(start));
+    done[start] = 1;
+    while (!stack.empty()) {
+      const int c = stack.back();
+      stack.pop_back();
+      const Eigen::Vector3f p = cloud[at[c]].getVector3fMap();
+      cluster.push_back(p);
+      const int cx = c % g.width, cy = c / g.width;
+      for (int dy = -2; dy <= 2; ++dy)
+        for (int dx = -2; dx <= 2; ++dx) {
+          const int x = cx + dx, y = cy + dy, n = y * g.width + x;
+          if ((dx == 0 && dy == 0) || x < 0 || y < 0 || x >= g.width || y >= g.height || at[n] < 0 || done[n]) continue;
+          if ((cloud[at[n]].getVector3fMap() - p).squaredNorm() > tol2) continue;
+          done[n] = 1;
+          stack.push_back(n);
+        }
+    }
+    if (cluster.size() >= static_cast<size_t>(s.min_cluster_points) && cluster.size() <= static_cast<size_t>(s.max_cluster_points))
+      out.push_back(std::move(cluster));
+  }
+  std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.size() > b.size(); });
+  return out;
+}
+
 std::vector<std::vector<Eigen::Vector3f>> clustersOf(const PointCloud::Ptr& cloud, const SegmentationSettings& s) {
   std::vector<std::vector<Eigen::Vector3f>> out;
   if (cloud->empty()) return out;
@@ -129,7 +187,8 @@ Segmentation segment(const Cloud& c, const SegmentationSettings& s) {
   const bool organised = c.height > 1 && static_cast<size_t>(c.width) * c.height == c.points.size();
   const bool stride = s.downsample == "stride" && organised;
   auto t0 = Clock::now();
-  PointCloud::Ptr cloud = filtered(c, s, stride ? s.pixel_stride : 1, r.finite_points);
+  SampleGrid grid;
+  PointCloud::Ptr cloud = filtered(c, s, stride ? s.pixel_stride : 1, r.finite_points, stride ? &grid : nullptr);
   r.times.filter_ms = msSince(t0);
   if (cloud->empty()) return r.status = "no finite points between z_min and z_max", r;
   t0 = Clock::now();
@@ -147,7 +206,7 @@ Segmentation segment(const Cloud& c, const SegmentationSettings& s) {
   r.planes = removePlanes(cloud, s);
   r.times.planes_ms = msSince(t0);
   t0 = Clock::now();
-  r.clusters = clustersOf(cloud, s);
+  r.clusters = stride ? organisedClusters(*cloud, grid, s) : clustersOf(cloud, s);
   r.times.clusters_ms = msSince(t0);
   r.status = r.clusters.empty() ? "no object-sized clusters" : "ok";
   return r;

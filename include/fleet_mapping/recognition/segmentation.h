@@ -1,7 +1,7 @@
 #pragma once
 // Objects out of a depth cloud, no colour: NaN and depth pass-through, downsampling (pixel stride on an
 // organised cloud, or a voxel grid), dominant planes removed by RANSAC until a share of the points remains,
-// the rest split into Euclidean clusters. Plain data in and out; PCL stays in the .cpp.
+// the rest split into Euclidean clusters (over the sample grid when organised, by kd-tree otherwise). Plain data in and out; PCL stays in the .cpp.
 #include <Eigen/Core>
 #include <string>
 #include <vector>
