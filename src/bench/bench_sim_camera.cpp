@@ -2,16 +2,16 @@
 // and (when ../shared/data is there) in the Willow Garage map extruded to walls. The per-ray renderer
 // is the baseline, measured in the same run.
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <vector>
 
+#include "bench_util.h"
 #include "fleet_mapping/sim/depth_camera.h"
 #include "fleet_mapping/sim/world_loader.h"
 
 namespace fm = fleet_mapping;
-using Clock = std::chrono::steady_clock;
+using fm_bench::Clock;
 
 namespace {
 
@@ -33,12 +33,11 @@ double medianMs(const std::vector<Eigen::Isometry3d>& poses, int repeats, Render
     for (size_t i = 0; i < poses.size(); ++i) {
       const auto t0 = Clock::now();
       const fm::DepthImage img = render(poses[i], r * 1000 + i);
-      ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+      ms.push_back(fm_bench::msSince(t0));
       if (img.validCount() == 0) std::fprintf(stderr, "warning: empty frame\n");
     }
   }
-  std::nth_element(ms.begin(), ms.begin() + ms.size() / 2, ms.end());
-  return ms[ms.size() / 2];
+  return fm_bench::median(ms);
 }
 
 void bench(const char* name, const fm::sim::World& world, const std::vector<Eigen::Isometry3d>& poses) {

@@ -1,16 +1,14 @@
 #pragma once
 // Timing helpers shared by the benchmark programs.
 #include <algorithm>
-#include <chrono>
 #include <vector>
+
+#include "fleet_mapping/common/stopwatch.h"
 
 namespace fm_bench {
 
-using Clock = std::chrono::steady_clock;
-
-inline double msSince(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
+using Clock = fleet_mapping::SteadyClock;
+using fleet_mapping::msSince;
 
 inline double median(std::vector<double> v) {
   std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());

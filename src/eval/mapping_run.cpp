@@ -1,12 +1,12 @@
 #include "fleet_mapping/eval/mapping_run.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
 #include "fleet_mapping/common/pose_lift.h"
 #include "fleet_mapping/common/settings_error.h"
+#include "fleet_mapping/common/stopwatch.h"
 #include "fleet_mapping/robot/robot_model.h"
 #include "fleet_mapping/sim/world_raster.h"
 
@@ -60,9 +60,9 @@ MappingRunResult runMappingInSim(const sim::World& world, const MappingRunOption
     const DepthImage img = sim.renderCamera(r);
     const std::vector<Eigen::Vector3f> pts = depthToPoints(img, sim.camera().intrinsics());
     const Eigen::Isometry3d odom_T_sensor = liftPose(sim.robot(r).odometry.pose()) * model.base_T_camera;
-    const auto t0 = std::chrono::steady_clock::now();
+    const auto t0 = SteadyClock::now();
     const mapping::InsertReport rep = res.mapper.insert(PointView::of(pts), odom_T_sensor);
-    ms_per_frame.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    ms_per_frame.push_back(msSince(t0));
     res.frames += rep.inserted;
     res.matches += rep.match.ok;
     if (!rep.match.ok && !rep.match.why.empty()) ++res.match_refusals[rep.match.why];

@@ -1,6 +1,8 @@
 #include "fleet_mapping/eval/merge_cases.h"
 
 #include <cmath>
+
+#include "fleet_mapping/common/pose_lift.h"
 #include <fstream>
 #include <opencv2/imgproc.hpp>
 
@@ -10,11 +12,6 @@
 namespace fleet_mapping {
 namespace eval {
 namespace {
-
-Eigen::Vector2d apply(const Pose2D& T, const Eigen::Vector2d& p) {
-  const double c = std::cos(T.yaw), s = std::sin(T.yaw);
-  return {T.x + c * p.x() - s * p.y(), T.y + s * p.x() + c * p.y()};
-}
 
 OccupancyGridData subGrid(const OccupancyGridData& g, int x0, int y0, int w, int h) {
   OccupancyGridData out;
@@ -32,7 +29,7 @@ OccupancyGridData regrid(const OccupancyGridData& g, const Pose2D& P) {
   const Pose2D F_T_S = inverse(P);
   Eigen::Vector2d lo = Eigen::Vector2d::Constant(1e18), hi = -lo;
   for (int k = 0; k < 4; ++k) {
-    const Eigen::Vector2d c = apply(F_T_S, g.origin + r * Eigen::Vector2d(k & 1 ? g.width : 0, k & 2 ? g.height : 0));
+    const Eigen::Vector2d c = transformPoint(F_T_S, g.origin + r * Eigen::Vector2d(k & 1 ? g.width : 0, k & 2 ? g.height : 0));
     lo = lo.cwiseMin(c), hi = hi.cwiseMax(c);
   }
   OccupancyGridData out;
@@ -42,7 +39,7 @@ OccupancyGridData regrid(const OccupancyGridData& g, const Pose2D& P) {
   out.data.assign(static_cast<size_t>(out.width) * out.height, -1);
   for (int y = 0; y < out.height; ++y)
     for (int x = 0; x < out.width; ++x) {
-      const Eigen::Vector2d s = (apply(P, out.origin + r * Eigen::Vector2d(x + 0.5, y + 0.5)) - g.origin) / r;
+      const Eigen::Vector2d s = (transformPoint(P, out.origin + r * Eigen::Vector2d(x + 0.5, y + 0.5)) - g.origin) / r;
       const int sx = static_cast<int>(std::floor(s.x())), sy = static_cast<int>(std::floor(s.y()));
       if (g.inside(sx, sy)) out.data[static_cast<size_t>(y) * out.width + x] = g.at(sx, sy);
     }
@@ -105,7 +102,7 @@ std::vector<MergeCase> realPairs(const std::string& dir) {
 void poseError(const MergeCase& c, const Pose2D& e, double& rotation, double& translation) {
   rotation = std::abs(wrapAngle(e.yaw - c.a_T_b.yaw));
   const Eigen::Vector2d centre = c.b.origin + 0.5 * c.b.resolution * Eigen::Vector2d(c.b.width, c.b.height);
-  translation = (apply(e, centre) - apply(c.a_T_b, centre)).norm();
+  translation = (transformPoint(e, centre) - transformPoint(c.a_T_b, centre)).norm();
 }
 
 }  // namespace eval

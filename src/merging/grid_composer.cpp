@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+
+#include "fleet_mapping/common/pose_lift.h"
 #include <limits>
 #include <opencv2/imgproc.hpp>
 
@@ -11,17 +13,12 @@ namespace fleet_mapping {
 namespace merging {
 namespace {
 
-Eigen::Vector2d apply(const Pose2D& T, const Eigen::Vector2d& p) {
-  const double c = std::cos(T.yaw), s = std::sin(T.yaw);
-  return {T.x + c * p.x() - s * p.y(), T.y + s * p.x() + c * p.y()};
-}
-
 // Global-frame bounds of a placed grid's corners.
 void extend(const PlacedGrid& pg, Eigen::Vector2d& lo, Eigen::Vector2d& hi) {
   const OccupancyGridData& g = *pg.grid;
   const Eigen::Vector2d size(g.width * g.resolution, g.height * g.resolution);
   for (int k = 0; k < 4; ++k) {
-    const Eigen::Vector2d c = apply(pg.global_T_grid, g.origin + Eigen::Vector2d(k & 1 ? size.x() : 0, k & 2 ? size.y() : 0));
+    const Eigen::Vector2d c = transformPoint(pg.global_T_grid, g.origin + Eigen::Vector2d(k & 1 ? size.x() : 0, k & 2 ? size.y() : 0));
     lo = lo.cwiseMin(c), hi = hi.cwiseMax(c);
   }
 }
@@ -32,7 +29,7 @@ cv::Matx23d outputToGrid(const PlacedGrid& pg, const Eigen::Vector2d& origin, do
   const Pose2D inv = inverse(pg.global_T_grid);
   const double c = std::cos(inv.yaw), s = std::sin(inv.yaw), k = r / g.resolution;
   // grid pixel = (inv(origin + r (u + 0.5)) - g.origin) / g.res - 0.5
-  const Eigen::Vector2d base = (apply(inv, origin + Eigen::Vector2d(0.5 * r, 0.5 * r)) - g.origin) / g.resolution -
+  const Eigen::Vector2d base = (transformPoint(inv, origin + Eigen::Vector2d(0.5 * r, 0.5 * r)) - g.origin) / g.resolution -
                                Eigen::Vector2d(0.5, 0.5);
   return {c * k, -s * k, base.x(), s * k, c * k, base.y()};
 }

@@ -1,14 +1,11 @@
 #include "fleet_mapping/recognition/recogniser.h"
 
-#include <chrono>
 #include <cmath>
+
+#include "fleet_mapping/common/stopwatch.h"
 
 namespace fleet_mapping {
 namespace recognition {
-namespace {
-using Clock = std::chrono::steady_clock;
-double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
-}  // namespace
 
 Eigen::Vector3d objectCentre(const Detection& d) {
   // Optical frame: z ahead, x right, y down; "level" is the x-z plane for a level camera.
@@ -22,7 +19,7 @@ Eigen::Vector3d objectCentre(const Detection& d) {
 
 FrameResult recogniseFrame(const Cloud& cloud, const SegmentationSettings& seg, const DescriptorSettings& desc,
                            const SignatureLibrary& library) {
-  const auto t0 = Clock::now();
+  const auto t0 = SteadyClock::now();
   FrameResult out;
   Segmentation s = segment(cloud, seg);
   out.times = s.times;
@@ -31,12 +28,12 @@ FrameResult recogniseFrame(const Cloud& cloud, const SegmentationSettings& seg, 
     Eigen::Vector3f lo = cluster.front(), hi = lo;
     for (const auto& p : cluster) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
     if ((hi - lo).maxCoeff() > desc.max_object_size) continue;  // furniture or wall
-    auto t1 = Clock::now();
+    auto t1 = SteadyClock::now();
     const Description d = describe(cluster, desc);
     out.describe_ms += msSince(t1);
     if (!d.ok) continue;
     Detection det;
-    t1 = Clock::now();
+    t1 = SteadyClock::now();
     det.match = library.match(d.vfh);
     out.match_ms += msSince(t1);
     for (const auto& p : cluster) det.centroid += p;

@@ -8,19 +8,17 @@
 #include <pcl/search/kdtree.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <unordered_map>
+
+#include "fleet_mapping/common/stopwatch.h"
 
 namespace fleet_mapping {
 namespace recognition {
 namespace {
 
 using PointCloud = pcl::PointCloud<pcl::PointXYZ>;
-using Clock = std::chrono::steady_clock;
-
-double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 
 bool inRange(const Eigen::Vector3f& p, const SegmentationSettings& s) {
   return std::isfinite(p.x()) && std::isfinite(p.y()) && std::isfinite(p.z()) && p.z() >= s.z_min && p.z() <= s.z_max;
@@ -186,12 +184,12 @@ Segmentation segment(const Cloud& c, const SegmentationSettings& s) {
   if (c.points.empty()) return r.status = "empty cloud", r;
   const bool organised = c.height > 1 && static_cast<size_t>(c.width) * c.height == c.points.size();
   const bool stride = s.downsample == "stride" && organised;
-  auto t0 = Clock::now();
+  auto t0 = SteadyClock::now();
   SampleGrid grid;
   PointCloud::Ptr cloud = filtered(c, s, stride ? s.pixel_stride : 1, r.finite_points, stride ? &grid : nullptr);
   r.times.filter_ms = msSince(t0);
   if (cloud->empty()) return r.status = "no finite points between z_min and z_max", r;
-  t0 = Clock::now();
+  t0 = SteadyClock::now();
   if (!stride) {  // a voxel grid: the classic pipeline, and the one for unorganised clouds
     pcl::VoxelGrid<pcl::PointXYZ> grid;
     grid.setInputCloud(cloud);
@@ -202,10 +200,10 @@ Segmentation segment(const Cloud& c, const SegmentationSettings& s) {
   }
   r.times.downsample_ms = msSince(t0);
   r.kept_points = cloud->size();
-  t0 = Clock::now();
+  t0 = SteadyClock::now();
   r.planes = removePlanes(cloud, s);
   r.times.planes_ms = msSince(t0);
-  t0 = Clock::now();
+  t0 = SteadyClock::now();
   r.clusters = stride ? organisedClusters(*cloud, grid, s) : clustersOf(cloud, s);
   r.times.clusters_ms = msSince(t0);
   r.status = r.clusters.empty() ? "no object-sized clusters" : "ok";

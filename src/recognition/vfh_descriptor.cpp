@@ -5,17 +5,12 @@
 #include <pcl/point_types.h>
 #include <pcl/search/kdtree.h>
 
-#include <chrono>
 #include <cmath>
+
+#include "fleet_mapping/common/stopwatch.h"
 
 namespace fleet_mapping {
 namespace recognition {
-namespace {
-
-using Clock = std::chrono::steady_clock;
-double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
-
-}  // namespace
 
 Description describe(const std::vector<Eigen::Vector3f>& cluster, const DescriptorSettings& s) {
   Description d;
@@ -23,7 +18,7 @@ Description describe(const std::vector<Eigen::Vector3f>& cluster, const Descript
   for (const auto& p : cluster)
     if (p.allFinite()) cloud->push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
   if (cloud->size() < 10) return d.why = "too few points for a signature (" + std::to_string(cloud->size()) + ")", d;
-  auto t0 = Clock::now();
+  auto t0 = SteadyClock::now();
   auto tree = pcl::search::KdTree<pcl::PointXYZ>::Ptr(new pcl::search::KdTree<pcl::PointXYZ>);
   auto normals = pcl::PointCloud<pcl::Normal>::Ptr(new pcl::PointCloud<pcl::Normal>);
   pcl::NormalEstimation<pcl::PointXYZ, pcl::Normal> ne;
@@ -33,7 +28,7 @@ Description describe(const std::vector<Eigen::Vector3f>& cluster, const Descript
   ne.setViewPoint(0.0f, 0.0f, 0.0f);
   ne.compute(*normals);
   d.normals_ms = msSince(t0);
-  t0 = Clock::now();
+  t0 = SteadyClock::now();
   pcl::VFHEstimation<pcl::PointXYZ, pcl::Normal, pcl::VFHSignature308> vfh;
   pcl::PointCloud<pcl::VFHSignature308> out;
   vfh.setInputCloud(cloud);

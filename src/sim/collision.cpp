@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "fleet_mapping/common/pose_lift.h"
+
 namespace fleet_mapping {
 namespace sim {
 namespace {
@@ -17,12 +19,8 @@ bool blocks(const std::vector<Prism>& prisms, const Eigen::Vector2d& p, double r
 bool footprintCollides(const World& world, const std::vector<Prism>& extra,
                        const std::vector<Eigen::Vector2d>& footprint, const Pose2D& pose, double robot_height,
                        double spacing) {
-  const double c = std::cos(pose.yaw), s = std::sin(pose.yaw);
-  auto toWorld = [&](const Eigen::Vector2d& b) {
-    return Eigen::Vector2d(pose.x + c * b.x() - s * b.y(), pose.y + s * b.x() + c * b.y());
-  };
   for (size_t i = 0; i < footprint.size(); ++i) {
-    const Eigen::Vector2d a = toWorld(footprint[i]), b = toWorld(footprint[(i + 1) % footprint.size()]);
+    const Eigen::Vector2d a = transformPoint(pose, footprint[i]), b = transformPoint(pose, footprint[(i + 1) % footprint.size()]);
     const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / spacing)));
     for (int k = 0; k < n; ++k) {
       const Eigen::Vector2d p = a + (b - a) * (static_cast<double>(k) / n);

@@ -14,9 +14,7 @@ std::vector<Pose2D> TrajectoryLog::odomInWorld() const {
   const Pose2D& t0 = samples_.front().truth;
   // world_T_odom = truth0 * odom0^-1
   const Pose2D& o0 = samples_.front().odom;
-  const double c = std::cos(-o0.yaw), s = std::sin(-o0.yaw);
-  const Pose2D inv{-(c * o0.x - s * o0.y), -(s * o0.x + c * o0.y), -o0.yaw};
-  const Pose2D world_T_odom = compose(t0, inv);
+  const Pose2D world_T_odom = compose(t0, inverse(o0));
   for (const auto& smp : samples_) out.push_back(compose(world_T_odom, smp.odom));
   return out;
 }
