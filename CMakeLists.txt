@@ -130,6 +130,10 @@ target_include_directories(fleet_mapping_pcd_io PUBLIC include ${EIGEN3_INCLUDE_
 target_compile_definitions(fleet_mapping_pcd_io PRIVATE ${PCL_DEFINITIONS})
 target_link_libraries(fleet_mapping_pcd_io PRIVATE ${PCL_LIBRARIES})
 
+# The real VFH views described as the recogniser does: evaluation and benchmark.
+add_library(fleet_mapping_recognition_eval src/eval/vfh_views.cpp)
+target_link_libraries(fleet_mapping_recognition_eval PUBLIC fleet_mapping_recognition fleet_mapping_pcd_io)
+
 # ---- ROS layer: conversions, params, node classes ----
 add_library(fleet_mapping_ros
   src/ros/conversions.cpp
@@ -174,7 +178,7 @@ target_link_libraries(bench_merging fleet_mapping_merge_eval)
 target_compile_definitions(bench_merging PRIVATE FM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(bench_recogniser src/bench/bench_recogniser.cpp)
-target_link_libraries(bench_recogniser fleet_mapping_recognition fleet_mapping_pcd_io)
+target_link_libraries(bench_recogniser fleet_mapping_recognition_eval)
 target_compile_definitions(bench_recogniser PRIVATE FM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # ---- evaluation programs ----
@@ -187,7 +191,7 @@ target_link_libraries(eval_merging fleet_mapping_merge_eval)
 target_compile_definitions(eval_merging PRIVATE FM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(eval_recogniser src/eval/eval_recogniser.cpp)
-target_link_libraries(eval_recogniser fleet_mapping_recognition fleet_mapping_pcd_io)
+target_link_libraries(eval_recogniser fleet_mapping_recognition_eval)
 target_compile_definitions(eval_recogniser PRIVATE FM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(merge_maps src/tools/merge_maps.cpp)

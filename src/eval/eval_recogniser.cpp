@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "fleet_mapping/eval/vfh_views.h"
 #include "fleet_mapping/io/pcd_file.h"
 #include "fleet_mapping/recognition/segmentation.h"
 #include "fleet_mapping/recognition/signature_library.h"
@@ -14,23 +15,6 @@
 namespace fr = fleet_mapping::recognition;
 
 namespace {
-
-std::vector<fr::View> loadViews(const std::string& dir) {
-  std::vector<fr::View> views;
-  for (const auto& o : std::filesystem::directory_iterator(dir))
-    for (const auto& f : std::filesystem::directory_iterator(o.path())) {
-      fleet_mapping::io::XyzCloud c;
-      std::string why;
-      if (!fleet_mapping::io::loadPcdXyz(f.path().string(), c, why)) {
-        std::printf("# skipped %s: %s\n", f.path().c_str(), why.c_str());
-        continue;
-      }
-      const fr::Description d = fr::describe(c.points, fr::DescriptorSettings{});
-      if (d.ok) views.push_back({o.path().filename().string(), f.path().string(), d.vfh});
-      else std::printf("# skipped %s: %s\n", f.path().c_str(), d.why.c_str());
-    }
-  return views;
-}
 
 // threshold < 0: each library's own spacing threshold.
 void score(const std::vector<fr::View>& views, double fixed, bool print) {
@@ -101,7 +85,9 @@ void tableScene(const std::string& path) {
 int main() {
   const std::string data = std::string(FM_SOURCE_DIR) + "/../shared/data/pcd/";
   if (!std::filesystem::exists(data + "vfh_views")) return std::printf("skipped: no %svfh_views\n", data.c_str()), 0;
-  const auto views = loadViews(data + "vfh_views");
+  std::vector<std::string> problems;
+  const auto views = fleet_mapping::eval::loadVfhViews(data + "vfh_views", &problems);
+  for (const auto& p : problems) std::printf("# skipped %s\n", p.c_str());
   score(views, -1.0, true);
   for (const double t : {0.1, 0.15, 0.2, 0.25, 0.3}) score(views, t, false);
   tableScene(data + "pcl_test/table_scene_mug_stereo_textured.pcd");

@@ -30,7 +30,7 @@ FrameResult recogniseFrame(const Cloud& cloud, const SegmentationSettings& seg, 
     if ((hi - lo).maxCoeff() > desc.max_object_size) continue;  // furniture or wall
     auto t1 = SteadyClock::now();
     const Description d = describe(cluster, desc);
-    out.describe_ms += msSince(t1);
+    out.describe_ms += msSince(t1), out.normals_ms += d.normals_ms, out.vfh_ms += d.vfh_ms;
     if (!d.ok) continue;
     Detection det;
     t1 = SteadyClock::now();

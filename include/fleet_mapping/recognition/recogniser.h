@@ -21,7 +21,7 @@ struct Detection {
 struct FrameResult {
   std::vector<Detection> detections;  // one per cluster with a signature, largest cluster first
   StageTimes times;
-  double describe_ms = 0, match_ms = 0, total_ms = 0;
+  double describe_ms = 0, normals_ms = 0, vfh_ms = 0, match_ms = 0, total_ms = 0;  // describe = normals + vfh + copies
   std::string status;  // segmentation status, or "no signatures recorded" when the library is empty
 };
 
