@@ -83,10 +83,7 @@ int main(int argc, char** argv) {
     try {
       const auto t = tf.lookupTransform(map_frame, base_frame, ros::Time(0));
       if ((ros::Time::now() - t.header.stamp).toSec() > pose_timeout) throw tf2::TransformException("pose is stale");
-      geometry_msgs::Pose pose;
-      pose.position.x = t.transform.translation.x, pose.position.y = t.transform.translation.y;
-      pose.orientation = t.transform.rotation;
-      c = follower->step(fm::ros_conv::toPose2D(pose), t.header.stamp.toSec());
+      c = follower->step(fm::ros_conv::toPose2D(t.transform), t.header.stamp.toSec());
     } catch (const tf2::TransformException& e) {
       c = fm::planning::FollowCommand{};
       c.status = std::string("stopped: no fresh pose (") + e.what() + ")";

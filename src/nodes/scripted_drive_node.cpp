@@ -60,13 +60,18 @@ std::string driveToGoal(ros::NodeHandle& nh, const std::string& frame, const std
   return "timed out (" + status + ")";
 }
 
-// The merger's map (merged_map.{pgm,yaml}, merged_map_overlay.png) and its status (merge_status.txt).
-void saveMerged(const std::string& service, const std::string& dir) {
+// Asks a save_map service (fleet_mapping/SaveMap) to write path; an error is logged, the drive goes on.
+void saveVia(const std::string& service, const std::string& path) {
   fleet_mapping::SaveMap save;
-  save.request.path = dir + "/merged_map";
+  save.request.path = path;
   if (!ros::service::waitForService(service, ros::Duration(5.0)) || !ros::service::call(service, save) ||
       !save.response.success)
-    ROS_ERROR("scripted_drive: could not save the merged map via %s: %s", service.c_str(), save.response.message.c_str());
+    ROS_ERROR("scripted_drive: could not save %s via %s: %s", path.c_str(), service.c_str(), save.response.message.c_str());
+}
+
+// The merger's map (merged_map.{pgm,yaml}, merged_map_overlay.png) and its status (merge_status.txt).
+void saveMerged(const std::string& service, const std::string& dir) {
+  saveVia(service, dir + "/merged_map");
   const auto status = ros::topic::waitForMessage<std_msgs::String>("/map_merge/status", ros::Duration(3.0));
   std::ofstream(dir + "/merge_status.txt") << (status ? status->data : std::string("no status from the merger\n"));
 }
@@ -137,22 +142,11 @@ int main(int argc, char** argv) {
   if (!goal_text.empty()) std::ofstream(results_dir + "/goal_summary.txt") << goal_text;
   std::vector<std::string> more;  // other robots' maps: [service, file name, ...]
   pnh.getParam("save_more_maps", more);
-  for (size_t k = 0; k + 1 < more.size(); k += 2) {
-    fleet_mapping::SaveMap save;
-    save.request.path = results_dir + "/" + more[k + 1];
-    if (!ros::service::waitForService(more[k], ros::Duration(5.0)) || !ros::service::call(more[k], save) || !save.response.success)
-      ROS_ERROR("scripted_drive: could not save a map via %s: %s", more[k].c_str(), save.response.message.c_str());
-  }
+  for (size_t k = 0; k + 1 < more.size(); k += 2) saveVia(more[k], results_dir + "/" + more[k + 1]);
   const std::string merged_service = pnh.param<std::string>("save_merged_map_service", "");
   if (!merged_service.empty()) saveMerged(merged_service, results_dir);
   const std::string save_service = pnh.param<std::string>("save_map_service", "");
-  if (!save_service.empty()) {  // the mapper's map of this drive
-    fleet_mapping::SaveMap save;
-    save.request.path = results_dir + "/map";
-    if (!ros::service::waitForService(save_service, ros::Duration(5.0)) || !ros::service::call(save_service, save) ||
-        !save.response.success)
-      ROS_ERROR("scripted_drive: could not save the map via %s: %s", save_service.c_str(), save.response.message.c_str());
-  }
+  if (!save_service.empty()) saveVia(save_service, results_dir + "/map");  // the mapper's map of this drive
   try {
     const auto model = fm::ros_conv::robotModelOf(nh);
     const double height = model ? model->height : 0.5;

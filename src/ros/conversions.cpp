@@ -179,6 +179,13 @@ Pose2D toPose2D(const geometry_msgs::Pose& p) {
   return {p.position.x, p.position.y, yaw};
 }
 
+Pose2D toPose2D(const geometry_msgs::Transform& t) {
+  geometry_msgs::Pose p;
+  p.position.x = t.translation.x, p.position.y = t.translation.y, p.position.z = t.translation.z;
+  p.orientation = t.rotation;
+  return toPose2D(p);
+}
+
 geometry_msgs::TransformStamped toTransform(const Pose2D& p, const std::string& parent, const std::string& child,
                                             const ros::Time& stamp) {
   geometry_msgs::TransformStamped t;

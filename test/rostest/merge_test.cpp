@@ -56,12 +56,7 @@ TEST(Merge, KnownPosesPlaceEachRobotsMapExactly) {
     ASSERT_TRUE(expected) << robot;
     std::string err;
     ASSERT_TRUE(fm_rostest::spinUntil([&] { return tf.canTransform("map", robot + "/map", ros::Time(0), &err); }, 20.0)) << err;
-    const fm::Pose2D got = fm::ros_conv::toPose2D([&] {
-      const auto t = tf.lookupTransform("map", robot + "/map", ros::Time(0)).transform;
-      geometry_msgs::Pose p;
-      p.position.x = t.translation.x, p.position.y = t.translation.y, p.orientation = t.rotation;
-      return p;
-    }());
+    const fm::Pose2D got = fm::ros_conv::toPose2D(tf.lookupTransform("map", robot + "/map", ros::Time(0)).transform);
     EXPECT_NEAR(got.x, expected->x, 1e-6) << robot;
     EXPECT_NEAR(got.y, expected->y, 1e-6) << robot;
     EXPECT_NEAR(std::remainder(got.yaw - expected->yaw, 2 * M_PI), 0.0, 1e-6) << robot;

@@ -76,6 +76,10 @@ TEST(Conversions, PoseAndTransformRoundTrip) {
   EXPECT_EQ(t.header.frame_id, "robot1/odom");
   EXPECT_EQ(t.child_frame_id, "robot1/base_link");
   EXPECT_NEAR(t.transform.rotation.z, std::sin(1.4), 1e-12);
+  const auto from_tf = rc::toPose2D(t.transform);
+  EXPECT_NEAR(from_tf.x, 1.5, 1e-12);
+  EXPECT_NEAR(from_tf.y, -2.0, 1e-12);
+  EXPECT_NEAR(from_tf.yaw, 2.8, 1e-12);
 }
 
 TEST(Conversions, DepthImageAndCameraInfoFollowRep118) {

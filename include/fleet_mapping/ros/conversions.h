@@ -49,6 +49,7 @@ std_msgs::Header header(const std::string& frame, const ros::Time& stamp);
 
 geometry_msgs::Pose toPose(const Pose2D& p);
 Pose2D toPose2D(const geometry_msgs::Pose& p);
+Pose2D toPose2D(const geometry_msgs::Transform& t);  // a TF lookup's planar part
 geometry_msgs::TransformStamped toTransform(const Pose2D& p, const std::string& parent, const std::string& child,
                                             const ros::Time& stamp);
 
