@@ -155,44 +155,31 @@ foreach(node sim_node depth_view_node scripted_drive_node mapper_node planner_no
   target_link_libraries(${node} fleet_mapping_ros)
 endforeach()
 
-# ---- benchmarks (run with no arguments) ----
-add_executable(bench_sim_camera src/bench/bench_sim_camera.cpp)
-target_link_libraries(bench_sim_camera fleet_mapping_sim)
-target_compile_definitions(bench_sim_camera PRIVATE FM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# A benchmark or evaluation program: run with no arguments, it reads ../shared/data next to the source.
+function(fm_data_program name source)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} ${ARGN})
+  target_compile_definitions(${name} PRIVATE FM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endfunction()
 
-add_executable(bench_mapper src/bench/bench_mapper.cpp)
-target_link_libraries(bench_mapper fleet_mapping_eval fleet_mapping_pcd_io)
-target_compile_definitions(bench_mapper PRIVATE FM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# ---- benchmarks (run with no arguments) ----
+fm_data_program(bench_sim_camera src/bench/bench_sim_camera.cpp fleet_mapping_sim)
+
+fm_data_program(bench_mapper src/bench/bench_mapper.cpp fleet_mapping_eval fleet_mapping_pcd_io)
 if(octomap_FOUND)
   target_include_directories(bench_mapper PRIVATE ${OCTOMAP_INCLUDE_DIRS})
   target_link_libraries(bench_mapper ${OCTOMAP_LIBRARIES})
   target_compile_definitions(bench_mapper PRIVATE FM_HAVE_OCTOMAP)
 endif()
 
-add_executable(bench_planner src/bench/bench_planner.cpp)
-target_link_libraries(bench_planner fleet_mapping_planning fleet_mapping_planning_ompl)
-target_compile_definitions(bench_planner PRIVATE FM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-
-add_executable(bench_merging src/bench/bench_merging.cpp)
-target_link_libraries(bench_merging fleet_mapping_merge_eval)
-target_compile_definitions(bench_merging PRIVATE FM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-
-add_executable(bench_recogniser src/bench/bench_recogniser.cpp)
-target_link_libraries(bench_recogniser fleet_mapping_recognition_eval)
-target_compile_definitions(bench_recogniser PRIVATE FM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+fm_data_program(bench_planner src/bench/bench_planner.cpp fleet_mapping_planning fleet_mapping_planning_ompl)
+fm_data_program(bench_merging src/bench/bench_merging.cpp fleet_mapping_merge_eval)
+fm_data_program(bench_recogniser src/bench/bench_recogniser.cpp fleet_mapping_recognition_eval)
 
 # ---- evaluation programs ----
-add_executable(eval_mapping src/eval/eval_mapping.cpp)
-target_link_libraries(eval_mapping fleet_mapping_eval)
-target_compile_definitions(eval_mapping PRIVATE FM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-
-add_executable(eval_merging src/eval/eval_merging.cpp)
-target_link_libraries(eval_merging fleet_mapping_merge_eval)
-target_compile_definitions(eval_merging PRIVATE FM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-
-add_executable(eval_recogniser src/eval/eval_recogniser.cpp)
-target_link_libraries(eval_recogniser fleet_mapping_recognition_eval)
-target_compile_definitions(eval_recogniser PRIVATE FM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+fm_data_program(eval_mapping src/eval/eval_mapping.cpp fleet_mapping_eval)
+fm_data_program(eval_merging src/eval/eval_merging.cpp fleet_mapping_merge_eval)
+fm_data_program(eval_recogniser src/eval/eval_recogniser.cpp fleet_mapping_recognition_eval)
 
 add_executable(merge_maps src/tools/merge_maps.cpp)
 target_link_libraries(merge_maps fleet_mapping_merge_eval)

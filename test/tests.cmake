@@ -34,12 +34,10 @@ target_include_directories(test_mapping_sim PRIVATE test)
 # Map merging: real maps from ../shared/data (skipped when absent) and hand-made grids.
 catkin_add_gtest(test_merging test/unit/test_merging.cpp)
 target_link_libraries(test_merging fleet_mapping_merge_eval GTest::gtest_main)
-target_compile_definitions(test_merging PRIVATE FM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Recognition: real clouds from ../shared/data (skipped when absent) and hand-made input.
 catkin_add_gtest(test_recognition test/unit/test_recognition.cpp)
 target_link_libraries(test_recognition fleet_mapping_recognition fleet_mapping_pcd_io GTest::gtest_main)
-target_compile_definitions(test_recognition PRIVATE FM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 catkin_add_gtest(test_recognition_sim test/unit/test_recognition_sim.cpp)
 target_link_libraries(test_recognition_sim fleet_mapping_recognition fleet_mapping_sim GTest::gtest_main)
