@@ -82,6 +82,7 @@ void RecogniserNode::onCloud(const sensor_msgs::PointCloud2::ConstPtr& msg) {
   cloud.points.resize(view.count);
   for (size_t i = 0; i < view.count; ++i) cloud.points[i] = view.at(i);
   last_ = recognition::recogniseFrame(cloud, seg_, desc_, *library_);
+  last_camera_frame_ = msg->header.frame_id;
   selected_ = last_.detections.empty() ? 0 : std::min<int>(selected_, static_cast<int>(last_.detections.size()) - 1);
   place(last_, msg->header.frame_id, msg->header.stamp);
   publishMarkers(msg->header.frame_id, msg->header.stamp);
@@ -171,7 +172,7 @@ bool RecogniserNode::onSelect(int step, std_srvs::Trigger::Response& res) {
   if (!res.success) return res.message = "no clusters in view", true;
   selected_ = ((selected_ + step) % n + n) % n;
   res.message = "selected cluster " + std::to_string(selected_) + " of " + std::to_string(n);
-  publishMarkers(last_.detections.empty() ? "" : map_frame_, ros::Time::now());
+  publishMarkers(last_camera_frame_, ros::Time::now());  // the cluster boxes are in the camera frame
   return true;
 }
 

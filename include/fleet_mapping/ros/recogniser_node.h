@@ -46,6 +46,7 @@ class RecogniserNode {
   float left_ = 0.0f, right_ = 0.0f;
   ros::Time last_motor_, last_frame_;
   recognition::FrameResult last_;  // the clusters in view, for the record UX
+  std::string last_camera_frame_;  // the frame they are in
   int selected_ = 0;
   tf2_ros::Buffer tf_;
   tf2_ros::TransformListener listener_{tf_};
