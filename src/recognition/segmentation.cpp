@@ -86,6 +86,19 @@ PointCloud::Ptr split(const PointCloud::Ptr& cloud, const pcl::PointIndices::Ptr
   return out;
 }
 
+// The points farther than distance from every plane. A set-aside object side includes the strip of floor
+// along its own plane's line; the floor found later must take that strip too.
+PointCloud::Ptr withoutPlanes(const PointCloud::Ptr& cloud, const std::vector<Plane>& planes, double distance) {
+  auto out = PointCloud::Ptr(new PointCloud);
+  out->reserve(cloud->size());
+  for (const auto& p : *cloud) {
+    const Eigen::Vector4f h(p.x, p.y, p.z, 1.0f);
+    if (std::none_of(planes.begin(), planes.end(), [&](const Plane& pl) { return std::abs(pl.coefficients.dot(h)) <= distance; }))
+      out->push_back(p);
+  }
+  return out;
+}
+
 // Removes dominant planes in place until keep_fraction of the points remain or no plane is big enough. A
 // planar set too small to be a table, floor or wall (an object's flat side) is set aside, not removed, and
 // the search goes on without it; a few attempts at most.
@@ -113,7 +126,7 @@ std::vector<Plane> removePlanes(PointCloud::Ptr& cloud, const SegmentationSettin
       *aside += *split(cloud, inliers, false);  // an object's side: back for clustering
     cloud = split(cloud, inliers, true);
   }
-  *cloud += *aside;
+  *cloud += *withoutPlanes(aside, planes, s.plane_distance);
   return planes;
 }
 

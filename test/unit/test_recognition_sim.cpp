@@ -2,6 +2,9 @@
 // comes out whole from robot1's (west) and robot2's (south-west) viewpoint, the bin as one cluster.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "fleet_mapping/common/pinhole.h"
 #include "fleet_mapping/recognition/segmentation.h"
 #include "fleet_mapping/robot/robot_model.h"
@@ -13,6 +16,19 @@ namespace fr = fleet_mapping::recognition;
 namespace fs = fleet_mapping::sim;
 
 namespace {
+
+// The largest cluster whose centroid lies within 0.3 m of `at` (world frame), in the world frame.
+std::vector<Eigen::Vector3d> worldClusterNear(const fr::Segmentation& r, const Eigen::Isometry3d& world_T_optical,
+                                              const Eigen::Vector3d& at) {
+  std::vector<Eigen::Vector3d> best;
+  for (const auto& c : r.clusters) {
+    std::vector<Eigen::Vector3d> w;
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    for (const auto& p : c) w.push_back(world_T_optical * p.cast<double>()), mean += w.back();
+    if ((mean.head<2>() / static_cast<double>(c.size()) - at.head<2>()).norm() < 0.3 && w.size() > best.size()) best = w;
+  }
+  return best;
+}
 
 // Points of the cluster whose centroid lies within 0.3 m of `at` (world frame), or 0.
 size_t clusterNear(const fr::Segmentation& r, const Eigen::Isometry3d& world_T_optical, const Eigen::Vector3d& at) {
@@ -40,5 +56,26 @@ TEST(RecognitionSim, TheCrateIsWholeFromBothSidesAndTheBinIsOneCluster) {
     std::printf("robot %zu: %zu clusters, %zu planes, crate cluster %zu points\n", r, seg.clusters.size(), seg.planes.size(), crate);
     EXPECT_GT(crate, 1000u) << "robot " << r;
     if (r == r1) EXPECT_GT(clusterNear(seg, sim.cameraPose(r), Eigen::Vector3d(3.6, 2.4, 0.0)), 300u);  // the bin
+  }
+}
+
+// A crate face found (and set aside) before the floor brings the strip of floor along its own plane's line;
+// that strip must go with the floor, not stick to the crate (it did: 300-400 floor points per view).
+TEST(RecognitionSim, NoFloorStripSticksToTheCrateFromAnySide) {
+  const auto model = fleet_mapping::robot::parseRobotModel(fm_test::readFile(fm_test::sourcePath("urdf/tracked_robot.urdf")));
+  fs::SimSettings settings;
+  settings.robots_visible = false;
+  fs::Simulation sim(fs::loadWorldFile(fm_test::sourcePath("config/worlds/objects_room.yaml")), settings);
+  for (double deg = 180; deg <= 260; deg += 20) {
+    const double a = deg * M_PI / 180.0;
+    const size_t r = sim.addRobot("r" + std::to_string(static_cast<int>(deg)), model,
+                                  {3.0 + 1.2 * std::cos(a), 3.0 + 1.2 * std::sin(a), a - M_PI});
+    const auto depth = sim.renderCamera(r);
+    const fr::Cloud cloud{depth.width, depth.height, fleet_mapping::depthToPoints(depth, sim.camera().intrinsics())};
+    const auto crate = worldClusterNear(fr::segment(cloud, fr::SegmentationSettings{}), sim.cameraPose(r), {3.0, 3.0, 0.0});
+    const auto on_floor = std::count_if(crate.begin(), crate.end(), [](const Eigen::Vector3d& p) { return p.z() < 0.01; });
+    std::printf("from %.0f deg: crate cluster %zu points, %ld on the floor\n", deg, crate.size(), static_cast<long>(on_floor));
+    EXPECT_GT(crate.size(), 1000u) << deg << " deg";
+    EXPECT_EQ(on_floor, 0) << deg << " deg";
   }
 }
