@@ -13,7 +13,8 @@ min_plane_size: 0.3         # m: a plane narrower than this both ways is an obje
 min_wall_size: 0.5          # is not level (normal over 35 deg from the camera's up) must also be this long.
                             # Such sets go back to clustering. (The thesis' keep-30 % rule alone cut a bin in
                             # two, its front strip looking planar, and ate a crate's front face.)
-cluster_tolerance: 0.03     # thesis 0.04; at 2 cm a crate side seen at a grazing angle fell apart into columns
+cluster_tolerance: 0.04     # thesis: same. At 3 cm the last column of samples on a 0.34 m bin's silhouette (1.2 m
+                            # away, 1 cm apart, 2.9 cm deeper than the next) split off; at 2 cm a grazing crate side fell apart
 min_cluster_points: 40      # thesis: same
 max_cluster_points: 8000    # thesis 600: with its 1 cm leaf that dropped a 684-point carton. The count of an
                             # object grows with 1/(stride * depth)^2: a 0.34 m bin at 0.65 m is ~4000 samples

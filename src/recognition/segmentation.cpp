@@ -55,24 +55,69 @@ PointCloud::Ptr filtered(const Cloud& c, const SegmentationSettings& s, int stri
   return out;
 }
 
+// The 5..95 % range of values: a patch also holds stray strips where its plane cuts other surfaces.
+float spread(std::vector<float>& v) {
+  if (v.empty()) return 0.0f;
+  const size_t lo = v.size() / 20, hi = v.size() - 1 - v.size() / 20;
+  std::nth_element(v.begin(), v.begin() + lo, v.end());
+  const float a = v[lo];
+  std::nth_element(v.begin(), v.begin() + hi, v.end());
+  return v[hi] - a;
+}
+
+// In-plane extents (smaller, larger) of the inliers' largest connected patch (most points; the inliers
+// rasterised on the plane in kPatchCell cells, 8-connected). A plane's inliers also include far pieces of
+// other surfaces that happen to lie on it (a crate's face and a bin's strip 0.6 m apart): not one wall.
+constexpr float kPatchCell = 0.05f;
+
+Eigen::Vector2f largestPatch(const PointCloud& cloud, const std::vector<int>& inliers, const Eigen::Vector3f& n) {
+  const Eigen::Vector3f e = std::abs(n.y()) < 0.9f ? Eigen::Vector3f::UnitY() : Eigen::Vector3f::UnitX();
+  const Eigen::Vector3f u = n.cross(e).normalized(), v = n.cross(u);
+  auto key = [](int a, int b) { return (static_cast<int64_t>(a) << 32) ^ static_cast<uint32_t>(b); };
+  std::vector<Eigen::Vector2f> at(inliers.size());
+  std::vector<int64_t> cell_of(inliers.size());
+  std::unordered_map<int64_t, int> label;  // cell -> patch (-1 until labelled)
+  for (size_t k = 0; k < inliers.size(); ++k) {
+    const Eigen::Vector3f p = cloud[inliers[k]].getVector3fMap();
+    at[k] = Eigen::Vector2f(p.dot(u), p.dot(v));
+    cell_of[k] = key(static_cast<int>(std::floor(at[k].x() / kPatchCell)), static_cast<int>(std::floor(at[k].y() / kPatchCell)));
+    label.emplace(cell_of[k], -1);
+  }
+  int patches = 0;
+  std::vector<int64_t> stack;
+  for (auto& start : label) {
+    if (start.second >= 0) continue;
+    start.second = patches;
+    stack.assign(1, start.first);
+    while (!stack.empty()) {
+      const int64_t c = stack.back();
+      stack.pop_back();
+      const int cu = static_cast<int>(c >> 32), cv = static_cast<int>(static_cast<uint32_t>(c));
+      for (int du = -1; du <= 1; ++du)
+        for (int dv = -1; dv <= 1; ++dv) {
+          const auto it = label.find(key(cu + du, cv + dv));
+          if (it != label.end() && it->second < 0) it->second = patches, stack.push_back(it->first);
+        }
+    }
+    ++patches;
+  }
+  std::vector<int> count(patches, 0);
+  for (const int64_t c : cell_of) ++count[label[c]];
+  const int best = static_cast<int>(std::max_element(count.begin(), count.end()) - count.begin());
+  std::vector<float> along_u, along_v;
+  for (size_t k = 0; k < at.size(); ++k)
+    if (label[cell_of[k]] == best) along_u.push_back(at[k].x()), along_v.push_back(at[k].y());
+  const float a = spread(along_u), b = spread(along_v);
+  return Eigen::Vector2f(std::min(a, b), std::max(a, b));
+}
+
 // Tables and floors (normal within 35 deg of the camera's up, -y) must be min_plane_size wide both ways;
-// walls and other planes also min_wall_size long (the inliers' box sides). Smaller is an object's side.
+// walls and other planes also min_wall_size long (the largest connected patch). Smaller is an object's side.
 bool planeSized(const PointCloud& cloud, const std::vector<int>& inliers, const Eigen::Vector4f& plane,
                 const SegmentationSettings& s) {
-  // The 5..95 % range per axis: a plane's inliers include stray strips where it cuts other surfaces.
-  Eigen::Vector3f size;
-  std::vector<float> v(inliers.size());
-  for (int axis = 0; axis < 3; ++axis) {
-    for (size_t k = 0; k < inliers.size(); ++k) v[k] = cloud[inliers[k]].getVector3fMap()[axis];
-    const size_t lo = v.size() / 20, hi = v.size() - 1 - v.size() / 20;
-    std::nth_element(v.begin(), v.begin() + lo, v.end());
-    const float a = v[lo];
-    std::nth_element(v.begin(), v.begin() + hi, v.end());
-    size[axis] = v[hi] - a;
-  }
-  std::sort(size.data(), size.data() + 3);
+  const Eigen::Vector2f size = largestPatch(cloud, inliers, plane.head<3>().normalized());
   const bool support = std::abs(plane[1]) >= std::cos(35.0 * M_PI / 180.0);
-  return size[1] >= s.min_plane_size && (support || size[2] >= s.min_wall_size);
+  return size.x() >= s.min_plane_size && (support || size.y() >= s.min_wall_size);
 }
 
 // The cloud without the inliers (or only them, with negative false).

@@ -4,8 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 
 #include "fleet_mapping/common/pinhole.h"
+#include "fleet_mapping/recognition/recogniser.h"
 #include "fleet_mapping/recognition/segmentation.h"
 #include "fleet_mapping/robot/robot_model.h"
 #include "fleet_mapping/sim/simulation.h"
@@ -78,4 +80,45 @@ TEST(RecognitionSim, NoFloorStripSticksToTheCrateFromAnySide) {
     EXPECT_GT(crate.size(), 1000u) << deg << " deg";
     EXPECT_EQ(on_floor, 0) << deg << " deg";
   }
+}
+
+// The bin recorded by robot3 (west-south-west) is recognised by robot4 from the other side (171 deg round) and
+// placed within 5 cm of its true centre; the crate in robot4's view is not taken for the bin. One frame each,
+// one recorded view (the library's default threshold).
+TEST(RecognitionSim, TheBinRecordedFromOneSideIsFoundFromTheOtherWithin5cm) {
+  const auto model = fleet_mapping::robot::parseRobotModel(fm_test::readFile(fm_test::sourcePath("urdf/tracked_robot.urdf")));
+  const auto world = fs::loadWorldFile(fm_test::sourcePath("config/worlds/objects_room.yaml"));
+  fs::Simulation sim(world, fs::SimSettings{});
+  const size_t recorder = sim.addRobot("robot3", model, world.findRobot("robot3")->pose);
+  const size_t finder = sim.addRobot("robot4", model, world.findRobot("robot4")->pose);
+  const std::string dir = ::testing::TempDir() + "/bin_library";
+  std::filesystem::remove_all(dir);
+  fr::SignatureLibrary library(dir);
+  auto frame = [&](size_t r) {
+    const auto depth = sim.renderCamera(r);
+    const fr::Cloud cloud{depth.width, depth.height, fleet_mapping::depthToPoints(depth, sim.camera().intrinsics())};
+    return fr::recogniseFrame(cloud, fr::SegmentationSettings{}, fr::DescriptorSettings{}, library);
+  };
+  const fr::FrameResult seen = frame(recorder);
+  ASSERT_FALSE(seen.detections.empty()) << seen.status;
+  const Eigen::Vector3d bin(3.6, 2.4, 0.0), crate(3.0, 3.0, 0.0);
+  const Eigen::Vector3d recorded = sim.cameraPose(recorder) * fr::objectCentre(seen.detections[0]);  // largest first
+  ASSERT_LT((recorded - bin).head<2>().norm(), 0.1) << "robot3's largest cluster is not the bin";
+  std::string why;
+  ASSERT_TRUE(library.add("bin", seen.detections[0].vfh, why)) << why;
+
+  bool found = false;
+  for (const auto& d : frame(finder).detections) {
+    const Eigen::Vector3d at = sim.cameraPose(finder) * fr::objectCentre(d);
+    std::printf("robot4: cluster of %zu points at (%.3f, %.3f): %s, chi2 %.3f (threshold %.3f)\n", d.points.size(), at.x(),
+                at.y(), d.match.known ? d.match.object.c_str() : "unknown", d.match.distance, d.match.threshold);
+    if ((at - crate).head<2>().norm() < 0.3) EXPECT_FALSE(d.match.known) << "the crate was taken for the bin";
+    if ((at - bin).head<2>().norm() < 0.3) {
+      found = d.match.known;
+      EXPECT_TRUE(d.match.known);
+      EXPECT_LT((at - bin).head<2>().norm(), 0.05);
+    }
+  }
+  EXPECT_TRUE(found);
+  std::filesystem::remove_all(dir);
 }

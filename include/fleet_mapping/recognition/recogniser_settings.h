@@ -17,7 +17,7 @@ struct SegmentationSettings {
   int min_plane_points = 500;          // a smaller "plane" is left alone (it is likely an object's side)
   double min_plane_size = 0.3;         // m: a plane narrower than this both ways is an object's top or side;
   double min_wall_size = 0.5;          //   one not level (a wall) must also be this long
-  double cluster_tolerance = 0.03;     // m between neighbours of one cluster (thesis 0.04)
+  double cluster_tolerance = 0.04;     // m between neighbours of one cluster (thesis: same)
   int min_cluster_points = 40;         // (thesis: same)
   int max_cluster_points = 8000;       // (thesis 600 at its leaf size: dropped a 684-point carton)
   void validate() const;
