@@ -156,9 +156,13 @@ bool RecogniserNode::onList(std_srvs::Trigger::Request&, std_srvs::Trigger::Resp
   char line[200];
   for (size_t k = 0; k < last_.detections.size(); ++k) {
     const auto& d = last_.detections[k];
-    std::snprintf(line, sizeof line, "%s%zu: %zu points at (%.2f, %.2f, %.2f) m, %s %s (%.3f)\n", static_cast<int>(k) == selected_ ? "* " : "  ",
-                  k, d.points.size(), d.centroid.x(), d.centroid.y(), d.centroid.z(), d.match.known ? "is" : "unknown, nearest",
-                  d.match.object.empty() ? "-" : d.match.object.c_str(), d.match.distance);
+    const int n = std::snprintf(line, sizeof line, "%s%zu: %zu points at (%.2f, %.2f, %.2f) m, ", static_cast<int>(k) == selected_ ? "* " : "  ",
+                                k, d.points.size(), d.centroid.x(), d.centroid.y(), d.centroid.z());
+    if (d.match.object.empty())
+      std::snprintf(line + n, sizeof line - n, "unknown (nothing recorded)\n");
+    else
+      std::snprintf(line + n, sizeof line - n, "%s %s (chi2 %.3f, threshold %.3f)\n", d.match.known ? "is" : "unknown, nearest",
+                    d.match.object.c_str(), d.match.distance, d.match.threshold);
     out += line;
   }
   res.success = !last_.detections.empty();
