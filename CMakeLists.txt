@@ -72,7 +72,8 @@ add_library(fleet_mapping_mapping
   src/mapping/mapper.cpp
   src/mapping/map_accuracy.cpp
   src/mapping/mapper_params.cpp
-  src/mapping/voxel_point_map.cpp)
+  src/mapping/voxel_point_map.cpp
+  src/mapping/map_objects_file.cpp)
 target_link_libraries(fleet_mapping_mapping PUBLIC fleet_mapping_common)
 
 add_library(fleet_mapping_planning

@@ -27,3 +27,9 @@ belief_decay: 0.1
 same_place: 0.25            # m
 position_gain: 0.3
 forget_below: 0.02
+# node
+min_period: 0.5             # s between recognised frames: the node subscribes for one cloud each time (a
+                            # 640x480 cloud is ~10 MB: receiving all 15 a second would cost a core)
+motion_threshold: 0.02      # m/s: recognition pauses while either track command exceeds this
+motion_timeout: 0.5         # s: no track command for this long counts as standing
+high_belief: 0.5            # places at or above this belief are drawn green, below red

@@ -53,7 +53,7 @@ int main() {
   const auto dir = std::filesystem::temp_directory_path() / ("bench_recogniser_" + std::to_string(::getpid()));
   {
     fr::SignatureLibrary library(dir.string());
-    for (const auto& v : fleet_mapping::eval::loadVfhViews(data + "vfh_views")) library.add(v.object, v.vfh, why);
+    for (const auto& v : fleet_mapping::eval::loadVfhViews(data + "vfh_views")) library.add(v.object, v.vfh, v.size, why);
     std::printf("# %dx%d cloud, %zu library views\n", c.width, c.height, library.views().size());
     bench("organised_stride", cloud, library, "stride");
     bench("classic_voxel", cloud, library, "voxel");

@@ -25,10 +25,10 @@ void score(const std::vector<fr::View>& views, double fixed, bool print) {
     for (size_t j = 0; j < views.size(); ++j)
       if (j != i) lib.push_back(views[j]);
     const double thr = fixed >= 0 ? fixed : fr::spacingThreshold(lib);
-    const fr::Match m = fr::matchViews(lib, views[i].vfh, thr);
+    const fr::Match m = fr::matchViews(lib, views[i].vfh, thr, views[i].size);
     top1 += m.object == views[i].object, accepted += m.known && m.object == views[i].object, thr_sum += thr;
-    if (print) std::printf("# view %s of %s: nearest %s at %.3f (threshold %.3f)%s\n", views[i].file.c_str(),
-                           views[i].object.c_str(), m.object.c_str(), m.distance, thr, m.known ? "" : " unknown");
+    if (print) std::printf("# view %s of %s (%.2f m): nearest %s at %.3f (threshold %.3f)%s\n", views[i].file.c_str(),
+                           views[i].object.c_str(), views[i].size, m.object.c_str(), m.distance, thr, m.known ? "" : " unknown");
   }
   std::vector<std::string> objects;
   for (const auto& v : views)
@@ -40,7 +40,7 @@ void score(const std::vector<fr::View>& views, double fixed, bool print) {
     const double thr = fixed >= 0 ? fixed : fr::spacingThreshold(lib);
     for (const auto& v : views)
       if (v.object == o) {
-        const fr::Match m = fr::matchViews(lib, v.vfh, thr);
+        const fr::Match m = fr::matchViews(lib, v.vfh, thr, v.size);
         ++unseen, false_pos += m.known;
         if (print) std::printf("# unseen %s: nearest %s at %.3f (threshold %.3f)%s\n", o.c_str(), m.object.c_str(),
                                m.distance, thr, m.known ? " FALSE POSITIVE" : " unknown");

@@ -17,7 +17,10 @@ std::vector<recognition::View> loadVfhViews(const std::string& dir, std::vector<
       if (io::loadPcdXyz(f.path().string(), c, why)) {
         const recognition::Description d = recognition::describe(c.points, {});
         if (d.ok) {
-          views.push_back({o.path().filename().string(), f.path().string(), d.vfh});
+          Eigen::Vector3f lo = Eigen::Vector3f::Constant(1e9f), hi = -lo;
+          for (const auto& p : c.points)
+            if (p.allFinite()) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+          views.push_back({o.path().filename().string(), f.path().string(), d.vfh, (hi - lo).norm()});
           continue;
         }
         why = d.why;

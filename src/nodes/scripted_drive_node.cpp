@@ -1,6 +1,9 @@
-// Drives a robot along a scripted route of track speeds, then (with ~goal set) sends it to that goal through
+// Drives a robot along a scripted route of track speeds (with ~record_at set, asking the recogniser to record
+// the object in view then, as a user would during a stop), then (with ~goal set) sends it to that goal through
 // the planner and mission nodes and waits for it to arrive; logs ground truth against odometry, writes the
-// run (trajectory.csv, drive_summary.txt, goal_summary.txt, topdown.png) to ~results_dir, then exits.
+// run (trajectory.csv, drive_summary.txt, goal_summary.txt, topdown.png; with a record, record.txt and
+// objects_seen.csv: what the recogniser placed, when) to ~results_dir, then exits.
+#include <geometry_msgs/PointStamped.h>
 #include <geometry_msgs/PoseStamped.h>
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
@@ -12,6 +15,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "fleet_mapping/MapObject.h"
+#include "fleet_mapping/ObjectName.h"
 #include "fleet_mapping/SaveMap.h"
 
 #include "fleet_mapping/common/depth_colormap.h"
@@ -76,6 +81,26 @@ void saveMerged(const std::string& service, const std::string& dir) {
   std::ofstream(dir + "/merge_status.txt") << (status ? status->data : std::string("no status from the merger\n"));
 }
 
+// The demo's user at the recogniser: clicks the object (a point on /clicked_point, as rviz's Publish Point
+// tool does) when ~record_point is set, then asks the record service to record the selected cluster as name.
+// Returns the answer, for the log.
+std::string recordVia(ros::NodeHandle& pnh, const std::string& service, const std::string& name) {
+  std::vector<double> at;
+  if (pnh.getParam("record_point", at) && at.size() == 3) {
+    static ros::Publisher click = ros::NodeHandle().advertise<geometry_msgs::PointStamped>("/clicked_point", 1, true);
+    geometry_msgs::PointStamped p;
+    p.header.frame_id = pnh.param<std::string>("record_point_frame", "map"), p.header.stamp = ros::Time::now();
+    p.point.x = at[0], p.point.y = at[1], p.point.z = at[2];
+    click.publish(p);
+    ros::WallDuration(0.5).sleep();  // the recogniser's subscription connects and selects
+  }
+  fleet_mapping::ObjectName record;
+  record.request.name = name;
+  if (!ros::service::waitForService(service, ros::Duration(2.0))) return "no " + service;
+  if (!ros::service::call(service, record)) return service + " failed";
+  return (record.response.success ? "" : "refused: ") + record.response.message;
+}
+
 std::string goalSummary(const std::vector<double>& goal, const std::string& status, const fm::Pose2D& truth) {
   std::ostringstream ss;
   ss << "goal: " << goal[0] << " " << goal[1] << " m (map frame = world frame here)\n"
@@ -106,6 +131,12 @@ int main(int argc, char** argv) {
   auto onTruth = [&](const geometry_msgs::PoseStamped::ConstPtr& m) {
     if (odom) log.add({m->header.stamp.toSec(), fm::ros_conv::toPose2D(m->pose), fm::ros_conv::toPose2D(odom->pose.pose)});
   };
+  std::ostringstream seen;  // every object the recogniser placed: sim time, name, map position, belief
+  seen << "t,name,x,y,belief\n";
+  ros::Subscriber s3 = nh.subscribe<fm::MapObject>("objects_in", 50, [&](const fm::MapObject::ConstPtr& o) {
+    seen << o->pose.header.stamp.toSec() << "," << o->name << "," << o->pose.pose.position.x << ","
+         << o->pose.pose.position.y << "," << o->belief << "\n";
+  });
   ros::Subscriber s1 = nh.subscribe<nav_msgs::Odometry>("odom", 20, onOdom);
   ros::Subscriber s2 = nh.subscribe<geometry_msgs::PoseStamped>("ground_truth/pose", 20, onTruth);
   while (ros::ok() && (ros::Time::now().isZero() || log.empty())) {  // wait for the clock and the robot
@@ -114,8 +145,14 @@ int main(int argc, char** argv) {
   }
   const ros::Time start = ros::Time::now() + ros::Duration(start_delay);
   ROS_INFO("scripted_drive: %zu segments, %.1f s", route.segments().size(), route.duration());
+  const double record_at = pnh.param("record_at", -1.0);  // s into the route; < 0: nothing to record
+  std::string recorded;
   for (ros::Rate r(rate); ros::ok(); r.sleep()) {
     ros::spinOnce();
+    if (record_at >= 0.0 && recorded.empty() && (ros::Time::now() - start).toSec() >= record_at) {
+      recorded = recordVia(pnh, pnh.param<std::string>("record_service", "recogniser/record"), pnh.param<std::string>("record_name", "object"));
+      ROS_INFO("scripted_drive: record: %s", recorded.c_str());
+    }
     std_msgs::Float32 l, rr;
     double lv, rv;
     const bool going = route.commandAt((ros::Time::now() - start).toSec(), lv, rv);
@@ -140,6 +177,8 @@ int main(int argc, char** argv) {
   }
   if (results_dir.empty()) return 0;
   if (!goal_text.empty()) std::ofstream(results_dir + "/goal_summary.txt") << goal_text;
+  if (!recorded.empty()) std::ofstream(results_dir + "/record.txt") << "record: " << recorded << "\n";
+  if (!recorded.empty()) std::ofstream(results_dir + "/objects_seen.csv") << seen.str();
   std::vector<std::string> more;  // other robots' maps: [service, file name, ...]
   pnh.getParam("save_more_maps", more);
   for (size_t k = 0; k + 1 < more.size(); k += 2) saveVia(more[k], results_dir + "/" + more[k + 1]);

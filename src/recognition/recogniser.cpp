@@ -34,7 +34,7 @@ FrameResult recogniseFrame(const Cloud& cloud, const SegmentationSettings& seg, 
     if (!d.ok) continue;
     Detection det;
     t1 = SteadyClock::now();
-    det.match = library.match(d.vfh);
+    det.match = library.match(d.vfh, (hi - lo).norm());
     out.match_ms += msSince(t1);
     for (const auto& p : cluster) det.centroid += p;
     det.centroid /= static_cast<float>(cluster.size());

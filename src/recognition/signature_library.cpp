@@ -20,7 +20,8 @@ bool validName(const std::string& n) {
   return std::all_of(n.begin(), n.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.'; });
 }
 
-bool readView(const fsys::path& file, Signature& vfh, std::string& why) {
+// The header, 308 bins, then optionally "size <metres>".
+bool readView(const fsys::path& file, Signature& vfh, double& size, std::string& why) {
   std::ifstream in(file);
   std::string header;
   if (!std::getline(in, header) || header != kHeader) return why = "not a signature file (header)", false;
@@ -30,7 +31,9 @@ bool readView(const fsys::path& file, Signature& vfh, std::string& why) {
     sum += vfh[k];
   }
   std::string extra;
-  if (in >> extra) return why = "more than 308 numbers", false;
+  if (in >> extra && (extra != "size" || !(in >> size) || !std::isfinite(size) || size < 0.0))
+    return why = "more than 308 numbers, or a bad size line", false;
+  if (in >> extra) return why = "text after the size line", false;
   if (std::abs(sum - 1.0) > 1e-3) return why = "bins do not sum to 1", false;
   return true;
 }
@@ -47,7 +50,7 @@ SignatureLibrary::SignatureLibrary(std::string root) : root_(std::move(root)) {
       if (f.path().extension() != ".vfh") continue;
       View v{dir.path().filename().string(), f.path().string(), {}};
       std::string why;
-      if (readView(f.path(), v.vfh, why)) views_.push_back(v);
+      if (readView(f.path(), v.vfh, v.size, why)) views_.push_back(v);
       else problems_.push_back(f.path().string() + ": " + why);
     }
   }
@@ -55,7 +58,8 @@ SignatureLibrary::SignatureLibrary(std::string root) : root_(std::move(root)) {
   updateThreshold();
 }
 
-bool SignatureLibrary::add(const std::string& object, const Signature& vfh, std::string& why) {
+bool SignatureLibrary::add(const std::string& object, const Signature& vfh, double size, std::string& why) {
+  if (!std::isfinite(size) || size < 0.0) return why = "bad view size", false;
   if (!validName(object)) return why = "bad object name '" + object + "' (letters, digits, _ - . only)", false;
   const fsys::path dir = fsys::path(root_) / object;
   std::error_code ec;
@@ -68,11 +72,12 @@ bool SignatureLibrary::add(const std::string& object, const Signature& vfh, std:
     out << kHeader << "\n";
     out.precision(9);
     for (float b : vfh) out << b << "\n";
+    if (size > 0.0) out << "size " << size << "\n";
     if (!out.flush()) return fsys::remove(tmp, ec), why = "cannot write " + tmp.string(), false;
   }
   fsys::rename(tmp, file, ec);
   if (ec) return fsys::remove(tmp, ec), why = "cannot rename into " + file.string(), false;
-  views_.push_back({object, file.string(), vfh});
+  views_.push_back({object, file.string(), vfh, size});
   updateThreshold();
   return true;
 }
@@ -90,16 +95,21 @@ bool SignatureLibrary::remove(const std::string& object, std::string& why) {
   return true;
 }
 
-Match SignatureLibrary::match(const Signature& vfh) const { return matchViews(views_, vfh, threshold_); }
+Match SignatureLibrary::match(const Signature& vfh, double size) const { return matchViews(views_, vfh, threshold_, size); }
 
-Match matchViews(const std::vector<View>& views, const Signature& vfh, double threshold) {
+bool similarSize(double a, double b) {
+  return a <= 0.0 || b <= 0.0 || std::max(a, b) <= SignatureLibrary::kMaxSizeRatio * std::min(a, b);
+}
+
+Match matchViews(const std::vector<View>& views, const Signature& vfh, double threshold, double size) {
   Match m;
   m.threshold = threshold;
   for (const View& v : views) {  // a few hundred views: a linear scan is faster than building an index
+    if (!similarSize(size, v.size)) continue;
     const double d = signatureDistance(vfh, v.vfh);
     if (d < m.distance) m.distance = d, m.object = v.object;
   }
-  m.known = !views.empty() && m.distance <= threshold;
+  m.known = !m.object.empty() && m.distance <= threshold;
   m.confidence = m.known ? 1.0 - m.distance / threshold : 0.0;
   return m;
 }

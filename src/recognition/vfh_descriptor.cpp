@@ -11,6 +11,24 @@
 
 namespace fleet_mapping {
 namespace recognition {
+namespace {
+
+// Points with too few neighbours get a NaN normal; one of them makes VFH's mean normal NaN and throws every
+// angle into one bin (same view, consecutive frames: chi-square 1.5 instead of 0.01). Drop them.
+size_t dropUndefinedNormals(pcl::PointCloud<pcl::PointXYZ>& cloud, pcl::PointCloud<pcl::Normal>& normals) {
+  const size_t before = cloud.size();
+  size_t kept = 0;
+  for (size_t i = 0; i < cloud.size(); ++i) {
+    const auto& n = normals[i];
+    if (!std::isfinite(n.normal_x) || !std::isfinite(n.normal_y) || !std::isfinite(n.normal_z)) continue;
+    cloud[kept] = cloud[i], normals[kept] = n, ++kept;
+  }
+  cloud.resize(kept), normals.resize(kept);
+  cloud.width = normals.width = static_cast<uint32_t>(kept), cloud.height = normals.height = 1;
+  return before - kept;
+}
+
+}  // namespace
 
 Description describe(const std::vector<Eigen::Vector3f>& cluster, const DescriptorSettings& s) {
   Description d;
@@ -27,7 +45,10 @@ Description describe(const std::vector<Eigen::Vector3f>& cluster, const Descript
   ne.setRadiusSearch(s.normal_radius);
   ne.setViewPoint(0.0f, 0.0f, 0.0f);
   ne.compute(*normals);
+  const bool dropped = dropUndefinedNormals(*cloud, *normals) > 0;
   d.normals_ms = msSince(t0);
+  if (cloud->size() < 10) return d.why = "too few points with a normal (" + std::to_string(cloud->size()) + ")", d;
+  if (dropped) tree->setInputCloud(cloud);
   t0 = SteadyClock::now();
   pcl::VFHEstimation<pcl::PointXYZ, pcl::Normal, pcl::VFHSignature308> vfh;
   pcl::PointCloud<pcl::VFHSignature308> out;

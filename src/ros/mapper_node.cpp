@@ -6,6 +6,7 @@
 #include <visualization_msgs/MarkerArray.h>
 
 #include "fleet_mapping/common/map_file.h"
+#include "fleet_mapping/mapping/map_objects_file.h"
 #include "fleet_mapping/common/pose_lift.h"
 #include "fleet_mapping/common/settings_error.h"
 #include "fleet_mapping/mapping/mapper_params.h"
@@ -205,7 +206,8 @@ void MapperNode::publishObjectsAndPoints() {
 bool MapperNode::onSave(SaveMap::Request& req, SaveMap::Response& res) {
   try {
     std::lock_guard<std::mutex> lock(mutex_);
-    res.message = saveMapFile(mapper_->occupancy(), req.path);
+    res.message = saveMapFile(mapper_->occupancy(), req.path) + ", " + mapping::saveMapObjects(mapper_->objects(), req.path) +
+                  " (" + std::to_string(mapper_->objects().size()) + " objects)";
     res.success = true;
   } catch (const std::exception& e) {
     res.success = false;

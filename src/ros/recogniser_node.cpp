@@ -2,6 +2,7 @@
 
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include <tf2_eigen/tf2_eigen.h>
+#include <tf2_geometry_msgs/tf2_geometry_msgs.h>
 #include <visualization_msgs/MarkerArray.h>
 
 #include <cstdio>
@@ -44,12 +45,15 @@ RecogniserNode::RecogniserNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh
   params.read("motion_timeout", motion_timeout_);
   params.read("min_period", min_period_);
   params.read("high_belief", high_belief_);
-  cloud_sub_ = nh_.subscribe("camera/depth/points", 1, &RecogniserNode::onCloud, this);
+  // One cloud per min_period, and none while moving: a 640x480 cloud is ~10 MB, and at 15 Hz receiving them
+  // all costs a core even when they are dropped.
+  frame_timer_ = nh_.createTimer(ros::Duration(min_period_), [this](const ros::TimerEvent&) { askForFrame(); });
   left_sub_ = nh_.subscribe<std_msgs::Float32>("robot/motor/left/speed", 5, [this](const auto& m) { left_ = m->data, last_motor_ = ros::Time::now(); });
   right_sub_ = nh_.subscribe<std_msgs::Float32>("robot/motor/right/speed", 5, [this](const auto& m) { right_ = m->data, last_motor_ = ros::Time::now(); });
   objects_pub_ = nh_.advertise<MapObject>("objects_in", 10);
   markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("recognised_objects", 2);
   timings_pub_ = pnh_.advertise<diagnostic_msgs::DiagnosticArray>("timings", 2);
+  click_sub_ = nh_.subscribe(pnh_.param<std::string>("select_point_topic", "/clicked_point"), 5, &RecogniserNode::onClicked, this);
   services_.push_back(pnh_.advertiseService("list_clusters", &RecogniserNode::onList, this));
   services_.push_back(pnh_.advertiseService<std_srvs::Trigger::Request, std_srvs::Trigger::Response>(
       "select_next", [this](auto&, auto& res) { return onSelect(+1, res); }));
@@ -67,10 +71,14 @@ bool RecogniserNode::moving() const {
   return std::abs(left_) > motion_threshold_ || std::abs(right_) > motion_threshold_;
 }
 
+void RecogniserNode::askForFrame() {
+  if (moving()) return cloud_sub_.shutdown(), publishTimings({}, "paused: the robot is moving");
+  if (!cloud_sub_) cloud_sub_ = nh_.subscribe("camera/depth/points", 1, &RecogniserNode::onCloud, this);
+}
+
 void RecogniserNode::onCloud(const sensor_msgs::PointCloud2::ConstPtr& msg) {
+  cloud_sub_.shutdown();  // until the timer asks for the next frame
   if (moving()) return publishTimings({}, "paused: the robot is moving");
-  if (!last_frame_.isZero() && (msg->header.stamp - last_frame_).toSec() < min_period_ && msg->header.stamp >= last_frame_) return;
-  last_frame_ = msg->header.stamp;
   PointView view;
   std::string why;
   if (!ros_conv::pointViewOf(*msg, view, why)) {
@@ -83,7 +91,9 @@ void RecogniserNode::onCloud(const sensor_msgs::PointCloud2::ConstPtr& msg) {
   for (size_t i = 0; i < view.count; ++i) cloud.points[i] = view.at(i);
   last_ = recognition::recogniseFrame(cloud, seg_, desc_, *library_);
   last_camera_frame_ = msg->header.frame_id;
-  selected_ = last_.detections.empty() ? 0 : std::min<int>(selected_, static_cast<int>(last_.detections.size()) - 1);
+  const int kept = nearestDetection(selected_at_, kKeepSelection);  // the selected cluster in the new frame
+  selected_ = kept >= 0 ? kept : 0;
+  if (!last_.detections.empty()) selected_at_ = last_.detections[selected_].centroid;
   place(last_, msg->header.frame_id, msg->header.stamp);
   publishMarkers(msg->header.frame_id, msg->header.stamp);
   publishTimings(last_, last_.status);
@@ -159,7 +169,7 @@ bool RecogniserNode::onList(std_srvs::Trigger::Request&, std_srvs::Trigger::Resp
     const int n = std::snprintf(line, sizeof line, "%s%zu: %zu points at (%.2f, %.2f, %.2f) m, ", static_cast<int>(k) == selected_ ? "* " : "  ",
                                 k, d.points.size(), d.centroid.x(), d.centroid.y(), d.centroid.z());
     if (d.match.object.empty())
-      std::snprintf(line + n, sizeof line - n, "unknown (nothing recorded)\n");
+      std::snprintf(line + n, sizeof line - n, library_->views().empty() ? "unknown (nothing recorded)\n" : "unknown (no recorded view of its size)\n");
     else
       std::snprintf(line + n, sizeof line - n, "%s %s (chi2 %.3f, threshold %.3f)\n", d.match.known ? "is" : "unknown, nearest",
                     d.match.object.c_str(), d.match.distance, d.match.threshold);
@@ -170,11 +180,47 @@ bool RecogniserNode::onList(std_srvs::Trigger::Request&, std_srvs::Trigger::Resp
   return true;
 }
 
+int RecogniserNode::nearestDetection(const Eigen::Vector3f& p, float within) const {
+  int best = -1;
+  for (size_t k = 0; k < last_.detections.size(); ++k)
+    if ((last_.detections[k].centroid - p).norm() <= within &&
+        (best < 0 || (last_.detections[k].centroid - p).norm() < (last_.detections[best].centroid - p).norm()))
+      best = static_cast<int>(k);
+  return best;
+}
+
+void RecogniserNode::onClicked(const geometry_msgs::PointStamped::ConstPtr& msg) {
+  if (last_.detections.empty()) {
+    ROS_WARN("recogniser: clicked point ignored: no clusters in view");
+    return;
+  }
+  geometry_msgs::PointStamped in_camera;
+  try {
+    geometry_msgs::PointStamped latest = *msg;
+    latest.header.stamp = ros::Time(0);  // the robot stands while it records: the latest transform will do
+    in_camera = tf_.transform(latest, last_camera_frame_, ros::Duration(0.2));
+  } catch (const tf2::TransformException& e) {
+    ROS_WARN("recogniser: clicked point in %s not usable: %s", msg->header.frame_id.c_str(), e.what());
+    return;
+  }
+  const Eigen::Vector3f p(in_camera.point.x, in_camera.point.y, in_camera.point.z);
+  const int k = nearestDetection(p, kClickReach);
+  if (k < 0) {
+    ROS_WARN("recogniser: no cluster within %.1f m of the clicked point", kClickReach);
+    return;
+  }
+  selected_ = k, selected_at_ = last_.detections[k].centroid;
+  ROS_INFO("recogniser: selected cluster %d of %zu (%zu points) at the clicked point", k, last_.detections.size(),
+           last_.detections[k].points.size());
+  publishMarkers(last_camera_frame_, ros::Time::now());
+}
+
 bool RecogniserNode::onSelect(int step, std_srvs::Trigger::Response& res) {
   const int n = static_cast<int>(last_.detections.size());
   res.success = n > 0;
   if (!res.success) return res.message = "no clusters in view", true;
   selected_ = ((selected_ + step) % n + n) % n;
+  selected_at_ = last_.detections[selected_].centroid;
   res.message = "selected cluster " + std::to_string(selected_) + " of " + std::to_string(n);
   publishMarkers(last_camera_frame_, ros::Time::now());  // the cluster boxes are in the camera frame
   return true;
@@ -183,7 +229,8 @@ bool RecogniserNode::onSelect(int step, std_srvs::Trigger::Response& res) {
 bool RecogniserNode::onRecord(ObjectName::Request& req, ObjectName::Response& res) {
   if (last_.detections.empty()) return res.success = false, res.message = "no clusters in view", true;
   std::string why;
-  res.success = library_->add(req.name, last_.detections[selected_].vfh, why);
+  const auto& d = last_.detections[selected_];
+  res.success = library_->add(req.name, d.vfh, d.extent.norm(), why);
   res.message = res.success ? "recorded a view of '" + req.name + "' (" + std::to_string(library_->views().size()) +
                                   " views, threshold " + std::to_string(library_->threshold()) + ")" : why;
   ROS_INFO("recogniser: record %s: %s", req.name.c_str(), res.message.c_str());

@@ -1,4 +1,5 @@
 // Records an object with one robot's recogniser and finds it with another's, from the other side.
+#include <geometry_msgs/PointStamped.h>
 #include <gtest/gtest.h>
 #include <std_srvs/Trigger.h>
 
@@ -39,6 +40,16 @@ TEST(Recognition, AnObjectRecordedFromOneSideIsFoundFromTheOtherWithin5cm) {
   std_srvs::Trigger list;
   ASSERT_TRUE(queryUntilSuccess("robot3/recogniser/list_clusters", list, 40.0)) << list.response.message;
   std::printf("robot3 sees:\n%s", list.response.message.c_str());
+  std_srvs::Trigger next;  // away from the largest cluster (the bin), then back to it by a click on the bin
+  ASSERT_TRUE(ros::service::call("robot3/recogniser/select_next", next) && next.response.success) << next.response.message;
+  ros::Publisher click = nh.advertise<geometry_msgs::PointStamped>("/clicked_point", 1, true);
+  geometry_msgs::PointStamped p;
+  p.header.frame_id = "robot3/map", p.header.stamp = ros::Time::now();
+  p.point.x = bin.x(), p.point.y = bin.y(), p.point.z = 0.2;
+  click.publish(p);
+  ros::WallDuration(1.0).sleep();
+  ASSERT_TRUE(ros::service::call("robot3/recogniser/list_clusters", list)) << "list_clusters";
+  std::printf("robot3 after select_next and a click on the bin:\n%s", list.response.message.c_str());
   fm::ObjectName record;
   record.request.name = "bin";
   ASSERT_TRUE(ros::service::call("robot3/recogniser/record", record) && record.response.success) << record.response.message;

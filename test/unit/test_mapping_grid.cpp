@@ -1,9 +1,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 
 #include "fleet_mapping/mapping/band_scan.h"
 #include "fleet_mapping/mapping/grid_inserter.h"
+#include "fleet_mapping/mapping/map_objects_file.h"
+#include "fleet_mapping/common/map_file.h"
 #include "fleet_mapping/mapping/mapper.h"
 #include "fleet_mapping/mapping/voxel_point_map.h"
 #include "fleet_mapping/mapping/tiled_grid.h"
@@ -164,4 +167,28 @@ TEST(Mapper, ObjectsSeenAgainNearbyAreTheSameObject) {
   ASSERT_EQ(m.objects().size(), 3u);
   EXPECT_DOUBLE_EQ(m.objects()[0].belief, 0.6);
   EXPECT_NEAR(m.objects()[0].position.x(), 1.1, 1e-12);
+}
+
+// The objects kept on a map survive a save and a load; a damaged file is refused with its name.
+TEST(MapObjectsFile, SaveThenLoadKeepsNamesPositionsAndBeliefs) {
+  namespace fmm = fleet_mapping::mapping;
+  const std::string base = ::testing::TempDir() + "/objects_map";
+  const std::vector<fmm::MapObject> objects = {{"bin", Eigen::Vector3d(3.6, 2.4, 0.2), 0.82}, {"crate", Eigen::Vector3d(-1.25, 0.5, 0.1), 0.3}};
+  EXPECT_EQ(fmm::saveMapObjects(objects, base), base + "_objects.yaml");
+  const auto back = fmm::loadMapObjects(base + "_objects.yaml");
+  ASSERT_EQ(back.size(), 2u);
+  for (size_t i = 0; i < 2; ++i) {
+    EXPECT_EQ(back[i].name, objects[i].name);
+    EXPECT_LT((back[i].position - objects[i].position).norm(), 1e-4);
+    EXPECT_NEAR(back[i].belief, objects[i].belief, 1e-3);
+  }
+  fmm::saveMapObjects({}, base);
+  EXPECT_TRUE(fmm::loadMapObjects(base + "_objects.yaml").empty());
+  std::ofstream(base + "_objects.yaml") << "objects:\n  - {name: bin, position: [1, 2], belief: 0.5}\n";
+  try {
+    fmm::loadMapObjects(base + "_objects.yaml");
+    ADD_FAILURE() << "a two-number position was accepted";
+  } catch (const fleet_mapping::MapFileError& e) {
+    EXPECT_NE(std::string(e.what()).find("object 1"), std::string::npos) << e.what();
+  }
 }

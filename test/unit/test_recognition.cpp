@@ -101,7 +101,7 @@ TEST(SignatureLibrary, RealViewsAreRecognisedFromTheOtherViews) {
       ASSERT_TRUE(d.ok) << d.why;
       std::string why;
       if (first) held_out.emplace_back(o.path().filename().string(), d.vfh), first = false;
-      else ASSERT_TRUE(lib.add(o.path().filename().string(), d.vfh, why)) << why;
+      else ASSERT_TRUE(lib.add(o.path().filename().string(), d.vfh, 0.0, why)) << why;
     }
   }
   ASSERT_EQ(lib.objects().size(), 3u);
@@ -115,10 +115,10 @@ TEST(SignatureLibrary, CorruptFilesAreSkippedAndLeftAloneAndNothingIsHalfWritten
   {
     fr::SignatureLibrary lib(dir.path.string());
     EXPECT_FALSE(lib.match(peak(3)).known);  // nothing recorded: unknown
-    ASSERT_TRUE(lib.add("mug", peak(3), why)) << why;
-    ASSERT_TRUE(lib.add("mug", peak(4), why)) << why;
-    EXPECT_FALSE(lib.add("../escape", peak(5), why));
-    EXPECT_FALSE(lib.add("", peak(5), why));
+    ASSERT_TRUE(lib.add("mug", peak(3), 0.0, why)) << why;
+    ASSERT_TRUE(lib.add("mug", peak(4), 0.0, why)) << why;
+    EXPECT_FALSE(lib.add("../escape", peak(5), 0.0, why));
+    EXPECT_FALSE(lib.add("", peak(5), 0.0, why));
   }
   const fsys::path bad = dir.path / "mug" / "view_broken.vfh";
   std::ofstream(bad) << "# fleet_mapping VFH signature, 308 bins\n0.5\nnan\n";
@@ -135,6 +135,32 @@ TEST(SignatureLibrary, CorruptFilesAreSkippedAndLeftAloneAndNothingIsHalfWritten
   EXPECT_FALSE(fsys::exists(dir.path / "mug"));
   EXPECT_TRUE(lib.views().empty());
   EXPECT_FALSE(lib.remove("mug", why));
+}
+
+// VFH is blind to scale: a view is only compared with clusters of a similar size; its size is kept on disk,
+// and a view written without one (older files) still matches any size.
+TEST(SignatureLibrary, OnlyViewsOfASimilarSizeMatchAndTheSizeIsKept) {
+  TempDir dir;
+  std::string why;
+  {
+    fr::SignatureLibrary lib(dir.path.string());
+    ASSERT_TRUE(lib.add("bin", peak(7), 0.6, why)) << why;
+    EXPECT_FALSE(lib.add("bin", peak(7), -1.0, why));
+    EXPECT_TRUE(lib.match(peak(7), 0.5).known);
+    EXPECT_FALSE(lib.match(peak(7), 0.3).known);  // a table leg's size: not the bin, however alike the shape
+    EXPECT_TRUE(lib.match(peak(7), 0.0).known);   // size unknown: shape alone
+  }
+  fr::SignatureLibrary reloaded(dir.path.string());
+  ASSERT_EQ(reloaded.views().size(), 1u);
+  EXPECT_NEAR(reloaded.views()[0].size, 0.6, 1e-6);
+  EXPECT_FALSE(reloaded.match(peak(7), 0.3).known);
+  std::ofstream old_file(dir.path / "bin" / "view_old.vfh");  // the format before sizes
+  old_file << "# fleet_mapping VFH signature, 308 bins\n";
+  for (int k = 0; k < fr::kVfhBins; ++k) old_file << (k == 7 ? 1.0 : 0.0) << "\n";
+  old_file.close();
+  fr::SignatureLibrary mixed(dir.path.string());
+  EXPECT_TRUE(mixed.problems().empty());
+  EXPECT_TRUE(mixed.match(peak(7), 0.3).known);  // the old view has no size to object
 }
 
 TEST(SignatureLibrary, TheThresholdFollowsTheSpacingOfRecordedViews) {
@@ -191,7 +217,7 @@ TEST(Recogniser, RecordTheMugThenFindItAgainAndSayWhenNothingIsRecorded) {
     if ((d.centroid - Eigen::Vector3f(0.064f, 0.063f, 0.755f)).norm() < 0.05f) mug = &d;
   ASSERT_NE(mug, nullptr);
   std::string why;
-  ASSERT_TRUE(lib.add("mug", mug->vfh, why)) << why;
+  ASSERT_TRUE(lib.add("mug", mug->vfh, mug->extent.norm(), why)) << why;
   const fr::FrameResult again = fr::recogniseFrame(cloud, {}, {}, lib);
   int mugs = 0;
   for (const auto& d : again.detections) mugs += d.match.known && d.match.object == "mug";

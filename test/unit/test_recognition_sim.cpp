@@ -105,7 +105,7 @@ TEST(RecognitionSim, TheBinRecordedFromOneSideIsFoundFromTheOtherWithin5cm) {
   const Eigen::Vector3d recorded = sim.cameraPose(recorder) * fr::objectCentre(seen.detections[0]);  // largest first
   ASSERT_LT((recorded - bin).head<2>().norm(), 0.1) << "robot3's largest cluster is not the bin";
   std::string why;
-  ASSERT_TRUE(library.add("bin", seen.detections[0].vfh, why)) << why;
+  ASSERT_TRUE(library.add("bin", seen.detections[0].vfh, seen.detections[0].extent.norm(), why)) << why;
 
   bool found = false;
   for (const auto& d : frame(finder).detections) {
@@ -121,4 +121,39 @@ TEST(RecognitionSim, TheBinRecordedFromOneSideIsFoundFromTheOtherWithin5cm) {
   }
   EXPECT_TRUE(found);
   std::filesystem::remove_all(dir);
+}
+
+// The office's bin 2.4-2.6 m away from two stops of the demo drive: consecutive frames from one pose must
+// give nearly the same signature. (Points whose normal was undefined once made VFH's mean normal NaN and
+// threw every angle into one bin: chi-square 1.5 between two frames.)
+TEST(RecognitionSim, TheBinsSignatureIsSteadyFromFrameToFrame) {
+  const auto model = fleet_mapping::robot::parseRobotModel(fm_test::readFile(fm_test::sourcePath("urdf/tracked_robot.urdf")));
+  const auto world = fs::loadWorldFile(fm_test::sourcePath("config/worlds/office.yaml"));
+  const fleet_mapping::Pose2D poses[] = {{7.37, 3.69, 128 * M_PI / 180}, {4.66, 3.76, 84 * M_PI / 180}};
+  double worst = 0.0;
+  for (const int stride : {3, 4, 5}) {
+    fs::SimSettings settings;
+    settings.robots_visible = false;
+    fs::Simulation sim(world, settings);
+    fr::SegmentationSettings seg;
+    seg.pixel_stride = stride;
+    for (const auto& pose : poses) {
+      const size_t r = sim.addRobot("r" + std::to_string(sim.robotCount()), model, pose);
+      fr::Signature previous{};
+      for (int frame = 0; frame < 4; ++frame) {
+        const auto depth = sim.renderCamera(r);
+        const fr::Cloud cloud{depth.width, depth.height, fleet_mapping::depthToPoints(depth, sim.camera().intrinsics())};
+        const auto bin = worldClusterNear(fr::segment(cloud, seg), sim.cameraPose(r), {5.5, 6.0, 0.0});
+        ASSERT_GT(bin.size(), 200u) << "stride " << stride;
+        std::vector<Eigen::Vector3f> in_camera;
+        for (const auto& p : bin) in_camera.push_back((sim.cameraPose(r).inverse() * p).cast<float>());
+        const fr::Description d = fr::describe(in_camera, fr::DescriptorSettings{});
+        ASSERT_TRUE(d.ok) << d.why;
+        if (frame > 0) worst = std::max(worst, fr::signatureDistance(previous, d.vfh));
+        previous = d.vfh;
+      }
+    }
+  }
+  std::printf("worst frame-to-frame chi-square of the bin: %.3f\n", worst);
+  EXPECT_LT(worst, 0.15);
 }
