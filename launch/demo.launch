@@ -1,7 +1,5 @@
 <!-- The demo: robot1 drives a scripted route through the office world while its band mapper builds a
-     1 cm map, records the bin at a stop and finds it again from elsewhere (its recogniser's library is
-     results_dir/object_library; the mapper keeps the placed objects and saves them as map_objects.yaml),
-     then the planner and mission take it to a goal behind obstacles (config/demo_route.yaml);
+     1 cm map, then the planner and mission take it to a goal behind obstacles (config/demo_route.yaml);
      the run and the map are written to results_dir. The mapper starts at robot1's spawn pose
      from the world file (initial_pose), so its map frame is the world frame. With rviz:=true it opens
      config/demo.rviz and keeps running after the route. -->
@@ -19,8 +17,6 @@
     <arg name="ns" value="robot1"/>
     <arg name="initial_pose" value="[1.5, 3.0, 0.0]"/>
     <arg name="mission" value="true"/>
-    <arg name="recognition" value="true"/>
-    <arg name="object_library" value="$(arg results_dir)/object_library"/>
   </include>
   <!-- robot2 maps room 2 from its own frame (its mapper starts at identity: robot2/map is where it was
        spawned); the merger places it by its known spawn pose (config/merger_demo.yaml) -->

@@ -22,6 +22,7 @@ TEST(ConfigFiles, EveryNodeConfigHasAReaderAndValidates) {
       {"sim_bag.yaml", [](const YamlParamSource& p) { fs::readSimSettings(p); }},
       {"demo_route.yaml", [](const YamlParamSource& p) { EXPECT_GT(fs::readRoute(p).duration(), 0.0); }},
       {"demo_route_robot2.yaml", [](const YamlParamSource& p) { EXPECT_GT(fs::readRoute(p).duration(), 0.0); }},
+      {"demo_recognition_route.yaml", [](const YamlParamSource& p) { EXPECT_GT(fs::readRoute(p).duration(), 0.0); }},
       {"mission.yaml", [](const YamlParamSource& p) { fleet_mapping::planning::readFollowerSettings(p); }},
       {"planner.yaml", [](const YamlParamSource& p) { fleet_mapping::planning::readPlannerSettings(p); }},
       {"merger.yaml",
