@@ -70,3 +70,8 @@ add_dependencies(recognition_test ${PROJECT_NAME}_generate_messages_cpp)
 
 find_package(roslaunch REQUIRED)
 roslaunch_add_file_check(launch)
+
+# The rosserial wire header shared with the firmware (firmware/protocol), checked against roscpp.
+catkin_add_gtest(test_rosserial_wire test/unit/test_rosserial_wire.cpp)
+target_include_directories(test_rosserial_wire PRIVATE firmware/protocol ${catkin_INCLUDE_DIRS})
+target_link_libraries(test_rosserial_wire ${catkin_LIBRARIES} GTest::gtest_main)
