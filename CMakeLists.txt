@@ -188,6 +188,21 @@ target_link_libraries(merge_maps fleet_mapping_merge_eval)
 add_executable(map_accuracy src/eval/map_accuracy_tool.cpp)
 target_link_libraries(map_accuracy fleet_mapping_eval)
 
+# ---- firmware (firmware/, ATmega2560): its own project with the AVR toolchain, when avr-g++ is there ----
+find_program(FM_AVR_GXX avr-g++)
+if(FM_AVR_GXX)
+  include(ExternalProject)
+  ExternalProject_Add(firmware
+    SOURCE_DIR ${PROJECT_SOURCE_DIR}/firmware
+    BINARY_DIR ${CMAKE_BINARY_DIR}/firmware
+    CMAKE_ARGS -DCMAKE_TOOLCHAIN_FILE=${PROJECT_SOURCE_DIR}/firmware/cmake/avr-gcc.cmake -DCMAKE_BUILD_TYPE=Release
+    INSTALL_COMMAND ""
+    BUILD_ALWAYS ON)
+  set(FM_FIRMWARE_ELF ${CMAKE_BINARY_DIR}/firmware/tracked_robot.elf)
+else()
+  message(STATUS "avr-g++ not found: the firmware is not built (scripts/test installs gcc-avr)")
+endif()
+
 # ---- tests ----
 if(CATKIN_ENABLE_TESTING)
   find_package(GTest REQUIRED)

@@ -75,3 +75,9 @@ roslaunch_add_file_check(launch)
 catkin_add_gtest(test_rosserial_wire test/unit/test_rosserial_wire.cpp)
 target_include_directories(test_rosserial_wire PRIVATE firmware/protocol ${catkin_INCLUDE_DIRS})
 target_link_libraries(test_rosserial_wire ${catkin_LIBRARIES} GTest::gtest_main)
+
+# The firmware's behaviour (firmware/logic), compiled for the laptop.
+catkin_add_gtest(test_firmware_logic test/unit/test_firmware_logic.cpp firmware/logic/robot_logic.cpp
+  firmware/logic/serial_node.cpp)
+target_include_directories(test_firmware_logic PRIVATE firmware/logic firmware/protocol)
+target_link_libraries(test_firmware_logic GTest::gtest_main)

@@ -1,0 +1,132 @@
+#include "board.h"
+
+#include <avr/interrupt.h>
+#include <avr/io.h>
+#include <util/atomic.h>
+
+// Pins: motor PWM OC1A (PB5, D11) left, OC1B (PB6, D12) right; direction PA0 (D22) left, PA1 (D23) right;
+// LEDs OC4A/B/C (PH3..PH5, D6..D8) red, green, blue; current sensors ADC0 (A0) left, ADC1 (A1) right;
+// R/C channels PK0..PK5 (A8..A13) by pin change; button PE4 (D2) to ground. UART0 (USB) to the laptop.
+namespace board {
+namespace {
+
+volatile uint32_t g_millis = 0;
+volatile uint8_t g_rx[256], g_rx_head = 0, g_rx_tail = 0;  // ring buffers: uint8_t indices wrap at 256
+volatile uint8_t g_tx[256], g_tx_head = 0, g_tx_tail = 0;
+volatile uint16_t g_rc_rise[firmware::kRcChannels], g_rc_width[firmware::kRcChannels];
+volatile uint32_t g_rc_at[firmware::kRcChannels];
+volatile uint8_t g_rc_last = 0;
+
+// ACS712-05B: 185 mV per A about Vcc / 2, read against AVcc (5 V) in 10 bits.
+float amps(uint16_t adc) { return (static_cast<float>(adc) - 512.0f) * (5.0f / 1023.0f) / 0.185f; }
+
+uint16_t readAdc(uint8_t channel) {
+  ADMUX = static_cast<uint8_t>(_BV(REFS0) | (channel & 0x07));
+  ADCSRA |= _BV(ADSC);
+  while (ADCSRA & _BV(ADSC)) {
+  }
+  return ADC;
+}
+
+}  // namespace
+
+ISR(TIMER0_COMPA_vect) { ++g_millis; }
+
+ISR(USART0_RX_vect) {
+  const uint8_t b = UDR0, next = static_cast<uint8_t>(g_rx_head + 1);
+  if (next != g_rx_tail) g_rx[g_rx_head] = b, g_rx_head = next;  // full: the byte is lost (the parser resyncs)
+}
+
+ISR(USART0_UDRE_vect) {
+  if (g_tx_tail == g_tx_head) {
+    UCSR0B &= static_cast<uint8_t>(~_BV(UDRIE0));
+    return;
+  }
+  UDR0 = g_tx[g_tx_tail];
+  g_tx_tail = static_cast<uint8_t>(g_tx_tail + 1);
+}
+
+// R/C pulses: the width of each high pulse on PK0..PK5, timed by Timer5 at 0.5 us per tick.
+ISR(PCINT2_vect) {
+  const uint16_t now = TCNT5;
+  const uint8_t pins = PINK, changed = static_cast<uint8_t>(pins ^ g_rc_last);
+  g_rc_last = pins;
+  for (uint8_t ch = 0; ch < firmware::kRcChannels; ++ch) {
+    if (!(changed & _BV(ch))) continue;
+    if (pins & _BV(ch)) g_rc_rise[ch] = now;
+    else g_rc_width[ch] = static_cast<uint16_t>((now - g_rc_rise[ch]) / 2), g_rc_at[ch] = g_millis;
+  }
+}
+
+void init() {
+  // millis: Timer0 CTC, 16 MHz / 64 / 250 = 1 kHz
+  TCCR0A = _BV(WGM01), TCCR0B = _BV(CS01) | _BV(CS00), OCR0A = 249, TIMSK0 = _BV(OCIE0A);
+  // UART0: U2X first, then the baud register (simavr ignores U2X set after it)
+  UCSR0A = _BV(U2X0);
+  UBRR0 = static_cast<uint16_t>((F_CPU + 4UL * BAUD) / (8UL * BAUD) - 1UL);
+  UCSR0C = _BV(UCSZ01) | _BV(UCSZ00);
+  UCSR0B = _BV(RXEN0) | _BV(TXEN0) | _BV(RXCIE0);
+  // motors: Timer1 fast PWM 8 bit on OC1A/OC1B, 16 MHz / 64 / 256 = 977 Hz; direction pins
+  DDRB |= _BV(PB5) | _BV(PB6), DDRA |= _BV(PA0) | _BV(PA1);
+  TCCR1A = _BV(COM1A1) | _BV(COM1B1) | _BV(WGM10), TCCR1B = _BV(WGM12) | _BV(CS11) | _BV(CS10);
+  OCR1A = 0, OCR1B = 0;
+  // LEDs: Timer4 fast PWM 8 bit on OC4A..C
+  DDRH |= _BV(PH3) | _BV(PH4) | _BV(PH5);
+  TCCR4A = _BV(COM4A1) | _BV(COM4B1) | _BV(COM4C1) | _BV(WGM40), TCCR4B = _BV(WGM42) | _BV(CS41) | _BV(CS40);
+  // ADC: AVcc reference, 16 MHz / 128 = 125 kHz
+  ADCSRA = _BV(ADEN) | _BV(ADPS2) | _BV(ADPS1) | _BV(ADPS0);
+  // R/C: Timer5 free running at 2 MHz; pin change interrupts on PK0..PK5
+  TCCR5A = 0, TCCR5B = _BV(CS51);
+  DDRK = 0, PCMSK2 = 0x3F, PCICR = _BV(PCIE2);
+  // button: input with pull-up
+  DDRE &= static_cast<uint8_t>(~_BV(PE4)), PORTE |= _BV(PE4);
+}
+
+uint32_t millis() {
+  uint32_t t;
+  ATOMIC_BLOCK(ATOMIC_RESTORESTATE) { t = g_millis; }
+  return t;
+}
+
+bool uartAvailable() { return g_rx_head != g_rx_tail; }
+
+uint8_t uartRead() {
+  const uint8_t b = g_rx[g_rx_tail];
+  g_rx_tail = static_cast<uint8_t>(g_rx_tail + 1);
+  return b;
+}
+
+void uartWrite(const uint8_t* data, uint16_t n) {
+  for (uint16_t i = 0; i < n; ++i) {
+    const uint8_t next = static_cast<uint8_t>(g_tx_head + 1);
+    while (next == g_tx_tail) {  // full: wait for the transmitter
+    }
+    g_tx[g_tx_head] = data[i];
+    g_tx_head = next;
+    UCSR0B |= _BV(UDRIE0);
+  }
+}
+
+firmware::Inputs readInputs() {
+  firmware::Inputs in;
+  in.now_ms = millis();
+  in.current_amps[firmware::kLeft] = amps(readAdc(0));
+  in.current_amps[firmware::kRight] = amps(readAdc(1));
+  ATOMIC_BLOCK(ATOMIC_RESTORESTATE) {
+    for (uint8_t ch = 0; ch < firmware::kRcChannels; ++ch) in.rc_us[ch] = g_rc_width[ch], in.rc_at_ms[ch] = g_rc_at[ch];
+  }
+  in.button_down = !(PINE & _BV(PE4));
+  return in;
+}
+
+void apply(const firmware::Outputs& out) {
+  const int16_t l = out.duty[firmware::kLeft], r = out.duty[firmware::kRight];
+  OCR1A = static_cast<uint8_t>(l < 0 ? -l : l), OCR1B = static_cast<uint8_t>(r < 0 ? -r : r);
+  if (l < 0) PORTA |= _BV(PA0);
+  else PORTA &= static_cast<uint8_t>(~_BV(PA0));
+  if (r < 0) PORTA |= _BV(PA1);
+  else PORTA &= static_cast<uint8_t>(~_BV(PA1));
+  OCR4A = out.led[0], OCR4B = out.led[1], OCR4C = out.led[2];
+}
+
+}  // namespace board

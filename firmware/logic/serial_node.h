@@ -1,0 +1,66 @@
+// The firmware's end of the rosserial link: answers the host's topic request with its publishers and
+// subscribers, asks for the time every few seconds (rosserial hosts drop a device that stops), turns frames
+// on the subscribed topics into RobotLogic calls, and publishes currents, R/C channels, mode and status.
+// Host-testable: bytes in by onByte, bytes out through a Link.
+#ifndef FIRMWARE_SERIAL_NODE_H
+#define FIRMWARE_SERIAL_NODE_H
+
+#include <stdint.h>
+
+#include "robot_logic.h"
+#include "rosserial_wire.h"
+
+namespace firmware {
+
+class Link {
+ public:
+  virtual void write(const uint8_t* data, uint16_t n) = 0;
+};
+
+struct TopicDef {
+  uint16_t id;
+  const char* name;
+  const char* type;
+  const char* md5;
+};
+
+enum TopicId : uint16_t {  // subscribers (host -> robot), then publishers (robot -> host)
+  kLeftSpeed = 100, kRightSpeed, kMotorCap, kModeCommand, kLedRed, kLedGreen, kLedBlue,
+  kCurrentLeft = 120, kCurrentRight, kRcTopic, kModeState, kStatus
+};
+
+constexpr uint16_t kRxBytes = 160, kTxBytes = 160;
+constexpr uint32_t kTimeRequestMs = 5000, kLinkLostMs = 12000;
+
+class SerialNode {
+ public:
+  SerialNode(RobotLogic& logic, Link& link);
+  void onByte(uint8_t b, uint32_t now_ms);
+  void onQuiet();                                                  // no byte for a while: flush the parser
+  void publish(const Inputs& in, const Outputs& out, uint32_t now_ms);  // call every tick; rates inside
+  bool linkUp(uint32_t now_ms) const { return synced_ && now_ms - last_host_ms_ < kLinkLostMs; }
+  const rsw_counters& counters() const { return parser_.count; }
+
+  static const TopicDef kSubscribers[7], kPublishers[5];
+
+ private:
+  static void frameThunk(void* self, uint16_t topic, const uint8_t* payload, uint16_t len);
+  void onFrame(uint16_t topic, const uint8_t* payload, uint16_t len);
+  void sendTopics();
+  void requestTime(uint32_t now_ms);
+  void send(uint16_t topic, const rsw_writer& w);
+  void sendFloat(uint16_t topic, float v);
+
+  RobotLogic& logic_;
+  Link& link_;
+  uint8_t rx_[kRxBytes], tx_[kTxBytes], payload_[kTxBytes];
+  rsw_parser parser_;
+  uint32_t now_ms_ = 0, last_host_ms_ = 0, last_time_request_ms_ = 0;
+  uint32_t last_current_ms_ = 0, last_rc_ms_ = 0, last_mode_ms_ = 0, last_status_ms_ = 0;
+  bool synced_ = false, time_asked_ = false;
+  const char* last_status_ = nullptr;
+};
+
+}  // namespace firmware
+
+#endif
