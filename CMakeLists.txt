@@ -203,6 +203,17 @@ else()
   message(STATUS "avr-g++ not found: the firmware is not built (scripts/test installs gcc-avr)")
 endif()
 
+# The firmware in simavr (libsimavr-dev), for firmware-in-the-loop runs.
+find_path(SIMAVR_INCLUDE_DIR sim_avr.h PATH_SUFFIXES simavr)
+find_library(SIMAVR_LIBRARY simavr)
+if(SIMAVR_INCLUDE_DIR AND SIMAVR_LIBRARY)
+  add_library(fleet_mapping_firmware_sim src/firmware_sim/avr_rig.cpp)
+  target_include_directories(fleet_mapping_firmware_sim PRIVATE ${SIMAVR_INCLUDE_DIR})
+  target_link_libraries(fleet_mapping_firmware_sim PUBLIC fleet_mapping_common PRIVATE ${SIMAVR_LIBRARY} util pthread)
+else()
+  message(STATUS "libsimavr not found: no firmware-in-the-loop (scripts/test installs libsimavr-dev)")
+endif()
+
 # ---- tests ----
 if(CATKIN_ENABLE_TESTING)
   find_package(GTest REQUIRED)

@@ -6,7 +6,8 @@
 
 // Pins: motor PWM OC1A (PB5, D11) left, OC1B (PB6, D12) right; direction PA0 (D22) left, PA1 (D23) right;
 // LEDs OC4A/B/C (PH3..PH5, D6..D8) red, green, blue; current sensors ADC0 (A0) left, ADC1 (A1) right;
-// R/C channels PK0..PK5 (A8..A13) by pin change; button PE4 (D2) to ground. UART0 (USB) to the laptop.
+// R/C channels 0..5 on the external interrupts INT0..INT5 (PD0..PD3 = D21..D18, PE4, PE5 = D2, D3; simavr
+// raises no pin-change interrupts on port K); button PG5 (D4) to ground. UART0 (USB) to the laptop.
 namespace board {
 namespace {
 
@@ -15,7 +16,6 @@ volatile uint8_t g_rx[256], g_rx_head = 0, g_rx_tail = 0;  // ring buffers: uint
 volatile uint8_t g_tx[256], g_tx_head = 0, g_tx_tail = 0;
 volatile uint16_t g_rc_rise[firmware::kRcChannels], g_rc_width[firmware::kRcChannels];
 volatile uint32_t g_rc_at[firmware::kRcChannels];
-volatile uint8_t g_rc_last = 0;
 
 // ACS712-05B: 185 mV per A about Vcc / 2, read against AVcc (5 V) in 10 bits.
 float amps(uint16_t adc) { return (static_cast<float>(adc) - 512.0f) * (5.0f / 1023.0f) / 0.185f; }
@@ -46,17 +46,18 @@ ISR(USART0_UDRE_vect) {
   g_tx_tail = static_cast<uint8_t>(g_tx_tail + 1);
 }
 
-// R/C pulses: the width of each high pulse on PK0..PK5, timed by Timer5 at 0.5 us per tick.
-ISR(PCINT2_vect) {
+// R/C pulses: the width of each high pulse, timed by Timer5 at 0.5 us per tick; INTn fires on both edges.
+inline void rcEdge(uint8_t ch, bool high) {
   const uint16_t now = TCNT5;
-  const uint8_t pins = PINK, changed = static_cast<uint8_t>(pins ^ g_rc_last);
-  g_rc_last = pins;
-  for (uint8_t ch = 0; ch < firmware::kRcChannels; ++ch) {
-    if (!(changed & _BV(ch))) continue;
-    if (pins & _BV(ch)) g_rc_rise[ch] = now;
-    else g_rc_width[ch] = static_cast<uint16_t>((now - g_rc_rise[ch]) / 2), g_rc_at[ch] = g_millis;
-  }
+  if (high) g_rc_rise[ch] = now;
+  else g_rc_width[ch] = static_cast<uint16_t>((now - g_rc_rise[ch]) / 2), g_rc_at[ch] = g_millis;
 }
+ISR(INT0_vect) { rcEdge(0, PIND & _BV(PD0)); }
+ISR(INT1_vect) { rcEdge(1, PIND & _BV(PD1)); }
+ISR(INT2_vect) { rcEdge(2, PIND & _BV(PD2)); }
+ISR(INT3_vect) { rcEdge(3, PIND & _BV(PD3)); }
+ISR(INT4_vect) { rcEdge(4, PINE & _BV(PE4)); }
+ISR(INT5_vect) { rcEdge(5, PINE & _BV(PE5)); }
 
 void init() {
   // millis: Timer0 CTC, 16 MHz / 64 / 250 = 1 kHz
@@ -75,11 +76,13 @@ void init() {
   TCCR4A = _BV(COM4A1) | _BV(COM4B1) | _BV(COM4C1) | _BV(WGM40), TCCR4B = _BV(WGM42) | _BV(CS41) | _BV(CS40);
   // ADC: AVcc reference, 16 MHz / 128 = 125 kHz
   ADCSRA = _BV(ADEN) | _BV(ADPS2) | _BV(ADPS1) | _BV(ADPS0);
-  // R/C: Timer5 free running at 2 MHz; pin change interrupts on PK0..PK5
+  // R/C: Timer5 free running at 2 MHz; INT0..INT5 on any edge
   TCCR5A = 0, TCCR5B = _BV(CS51);
-  DDRK = 0, PCMSK2 = 0x3F, PCICR = _BV(PCIE2);
+  DDRD &= static_cast<uint8_t>(~0x0F), DDRE &= static_cast<uint8_t>(~(_BV(PE4) | _BV(PE5)));
+  EICRA = _BV(ISC00) | _BV(ISC10) | _BV(ISC20) | _BV(ISC30), EICRB = _BV(ISC40) | _BV(ISC50);
+  EIMSK = 0x3F;
   // button: input with pull-up
-  DDRE &= static_cast<uint8_t>(~_BV(PE4)), PORTE |= _BV(PE4);
+  DDRG &= static_cast<uint8_t>(~_BV(PG5)), PORTG |= _BV(PG5);
 }
 
 uint32_t millis() {
@@ -115,7 +118,7 @@ firmware::Inputs readInputs() {
   ATOMIC_BLOCK(ATOMIC_RESTORESTATE) {
     for (uint8_t ch = 0; ch < firmware::kRcChannels; ++ch) in.rc_us[ch] = g_rc_width[ch], in.rc_at_ms[ch] = g_rc_at[ch];
   }
-  in.button_down = !(PINE & _BV(PE4));
+  in.button_down = !(PING & _BV(PG5));
   return in;
 }
 

@@ -13,7 +13,7 @@ enum Side : uint8_t { kLeft = 0, kRight = 1 };
 constexpr uint8_t kRcChannels = 6;
 
 struct Settings {
-  uint16_t speed_timeout_ms = 250;      // auto: no speed command for this long stops the motors
+  uint16_t speed_timeout_ms = 200;      // auto: no speed command for this long stops the motors (ROS sends at 10-20 Hz)
   float max_track_speed = 0.5f;         // m/s at full PWM
   float default_cap = 1.0f;             // motor cap (0..1 of full PWM) until /robot/motor/cap sets one
   float over_current_amps = 4.0f;       // either motor above this ...

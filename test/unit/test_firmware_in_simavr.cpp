@@ -1,0 +1,111 @@
+// The real firmware (build/firmware/tracked_robot.elf) in simavr through the rig, no ROS: it answers the
+// topic request, drives its PWM from speed frames, stops within 250 ms of simulated time when they stop,
+// and hands driving to the R/C when the override switch is on.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <thread>
+#include <vector>
+
+#include "fleet_mapping/firmware_sim/avr_rig.h"
+#include "rosserial_wire.h"
+
+namespace fs = fleet_mapping::firmware_sim;
+
+namespace {
+
+struct Frames {
+  Frames() { rsw_parser_init(&parser, buf, sizeof buf, &Frames::onFrame, this); }
+  static void onFrame(void* self, uint16_t topic, const uint8_t*, uint16_t) { static_cast<Frames*>(self)->topics.push_back(topic); }
+  void feed(const std::vector<uint8_t>& bytes) {
+    for (uint8_t b : bytes) rsw_feed(&parser, b);
+    rsw_parser_flush(&parser);
+  }
+  size_t count(uint16_t topic) const {
+    size_t n = 0;
+    for (uint16_t t : topics) n += t == topic;
+    return n;
+  }
+  uint8_t buf[256];
+  rsw_parser parser;
+  std::vector<uint16_t> topics;
+};
+
+void waitUntil(const fs::AvrRig& rig, double sim_seconds) {
+  while (rig.simulatedSeconds() < sim_seconds) std::this_thread::sleep_for(std::chrono::microseconds(200));
+}
+
+void send(fs::AvrRig& rig, uint16_t topic, const std::vector<uint8_t>& payload) {
+  uint8_t out[64];
+  const uint16_t n = rsw_encode(out, sizeof out, topic, payload.data(), static_cast<uint16_t>(payload.size()));
+  rig.sendToAvr(out, n);
+}
+
+std::vector<uint8_t> f32(float v) {
+  uint8_t b[4];
+  rsw_writer w = rsw_writer_on(b, 4);
+  rsw_put_f32(&w, v);
+  return std::vector<uint8_t>(b, b + 4);
+}
+
+fs::AvrRigSettings fast() {
+  fs::AvrRigSettings s;
+  s.elf = FM_FIRMWARE_ELF;
+  s.real_time_factor = 0.0;  // as fast as it goes: the test follows simulated time
+  return s;
+}
+
+}  // namespace
+
+TEST(FirmwareInSimavr, AnswersTheTopicRequestAndAsksForTheTime) {
+  fs::AvrRig rig(fast());
+  rig.start();
+  waitUntil(rig, 0.3);
+  send(rig, RSW_ID_PUBLISHER, {});
+  waitUntil(rig, 0.6);
+  Frames f;
+  f.feed(rig.takeFromAvr());
+  EXPECT_EQ(f.count(RSW_ID_PUBLISHER), 5u);
+  EXPECT_EQ(f.count(RSW_ID_SUBSCRIBER), 7u);
+  EXPECT_GE(f.count(RSW_ID_TIME), 1u);
+  EXPECT_EQ(f.parser.count.checksum_errors, 0u);
+}
+
+TEST(FirmwareInSimavr, SpeedFramesDriveThePwmAndItStopsWithin250msWhenTheyStop) {
+  fs::AvrRig rig(fast());
+  rig.start();
+  waitUntil(rig, 2.2);  // past the boot window
+  send(rig, RSW_ID_TIME, std::vector<uint8_t>(8, 0));
+  double t = 2.2, last_sent = 0.0;
+  for (; t < 2.7; t += 0.05) {  // 20 Hz for 0.5 s
+    waitUntil(rig, t);
+    send(rig, 100, f32(0.25f)), send(rig, 101, f32(-0.5f));
+    last_sent = rig.simulatedSeconds();
+  }
+  waitUntil(rig, t);
+  const fs::RigOutputs driving = rig.outputs();
+  EXPECT_NEAR(driving.duty[0], 0.5, 0.01);
+  EXPECT_NEAR(driving.duty[1], -1.0, 0.01);
+  double stopped_at = -1.0;
+  while (rig.simulatedSeconds() < last_sent + 0.6 && stopped_at < 0.0) {
+    if (rig.outputs().duty[0] == 0.0 && rig.outputs().duty[1] == 0.0) stopped_at = rig.simulatedSeconds();
+    std::this_thread::sleep_for(std::chrono::microseconds(100));
+  }
+  ASSERT_GT(stopped_at, 0.0) << "the motors never stopped";
+  std::printf("motors stopped %.0f ms (simulated) after the last speed frame\n", (stopped_at - last_sent) * 1000.0);
+  EXPECT_LE(stopped_at - last_sent, 0.25);
+  EXPECT_GE(stopped_at - last_sent, 0.2);  // not before the firmware's 200 ms timeout either
+}
+
+TEST(FirmwareInSimavr, TheRcOverrideDrivesFromTheReceiverPulses) {
+  fs::AvrRig rig(fast());
+  rig.setRcPulse(0, 1750), rig.setRcPulse(1, 1500), rig.setRcPulse(4, 2000);  // half throttle, override on
+  rig.start();
+  waitUntil(rig, 2.5);
+  EXPECT_NEAR(rig.outputs().duty[0], 0.5, 0.03);
+  EXPECT_NEAR(rig.outputs().duty[1], 0.5, 0.03);
+  EXPECT_EQ(rig.outputs().led[2], 255);  // blue: the R/C drives
+  rig.setRcPulse(0, 0), rig.setRcPulse(1, 0);  // the receiver goes quiet
+  waitUntil(rig, 2.7);
+  EXPECT_EQ(rig.outputs().duty[0], 0.0);
+}
