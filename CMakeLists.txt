@@ -12,7 +12,8 @@ add_compile_options(-Wall -Wextra)
 
 find_package(catkin REQUIRED COMPONENTS
   roscpp rosgraph_msgs std_msgs geometry_msgs sensor_msgs nav_msgs visualization_msgs
-  tf2 tf2_ros tf2_geometry_msgs tf2_eigen rosbag message_generation std_srvs diagnostic_msgs)
+  tf2 tf2_ros tf2_geometry_msgs tf2_eigen rosbag message_generation std_srvs diagnostic_msgs diagnostic_updater
+  topic_tools)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(urdfdom REQUIRED)
@@ -149,6 +150,14 @@ target_link_libraries(fleet_mapping_ros PUBLIC fleet_mapping_sim fleet_mapping_m
   fleet_mapping_planning_ompl fleet_mapping_merging fleet_mapping_recognition ${catkin_LIBRARIES})
 add_dependencies(fleet_mapping_ros ${catkin_EXPORTED_TARGETS} ${PROJECT_NAME}_generate_messages_cpp)
 
+# The rosserial host for the robot's microcontroller: ROS-free core (protocol session, asio serial port).
+add_library(fleet_mapping_serial_bridge src/serial_bridge/rosserial_host.cpp src/serial_bridge/serial_port_link.cpp)
+target_include_directories(fleet_mapping_serial_bridge PUBLIC include firmware/protocol)
+target_link_libraries(fleet_mapping_serial_bridge PUBLIC pthread)
+add_executable(serial_bridge_node src/nodes/serial_bridge_node.cpp)
+target_include_directories(serial_bridge_node PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(serial_bridge_node fleet_mapping_serial_bridge ${catkin_LIBRARIES})
+
 # ---- nodes ----
 foreach(node sim_node depth_view_node scripted_drive_node mapper_node planner_node mission_node map_merge_node
     recogniser_node)
@@ -210,6 +219,10 @@ if(SIMAVR_INCLUDE_DIR AND SIMAVR_LIBRARY)
   add_library(fleet_mapping_firmware_sim src/firmware_sim/avr_rig.cpp)
   target_include_directories(fleet_mapping_firmware_sim PRIVATE ${SIMAVR_INCLUDE_DIR})
   target_link_libraries(fleet_mapping_firmware_sim PUBLIC fleet_mapping_common PRIVATE ${SIMAVR_LIBRARY} util pthread)
+  add_executable(firmware_sim_node src/nodes/firmware_sim_node.cpp)
+  target_include_directories(firmware_sim_node PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(firmware_sim_node fleet_mapping_firmware_sim ${catkin_LIBRARIES})
+  target_compile_definitions(firmware_sim_node PRIVATE FM_FIRMWARE_ELF="${FM_FIRMWARE_ELF}")
 else()
   message(STATUS "libsimavr not found: no firmware-in-the-loop (scripts/test installs libsimavr-dev)")
 endif()

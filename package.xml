@@ -22,6 +22,8 @@
   <depend>visualization_msgs</depend>
   <depend>std_srvs</depend>
   <depend>diagnostic_msgs</depend>
+  <depend>diagnostic_updater</depend>
+  <depend>topic_tools</depend>
   <depend>tf2</depend>
   <depend>tf2_ros</depend>
   <depend>tf2_geometry_msgs</depend>

@@ -7,6 +7,8 @@ real_time_factor: 1.0     # 0 = as fast as possible
 odom_rate_hz: 50.0
 clock_start: 1.0          # sim time of the first step (s); 0 is "no time" to ROS
 publish_depth_image: false  # also camera/depth/image_raw (32FC1) + camera_info
+motor_topic: robot/motor   # <robot>/<motor_topic>/{left,right}/speed (m/s) drive the tracks; hardware/motor when
+                           # the firmware in simavr drives them (launch/firmware_sim.launch)
 world_frame: world        # frame of ground_truth/pose
 publish_world_tf: false   # true: world -> <robot>/odom on /tf_static (only when no mapper publishes map -> odom)
 camera:                   # Kinect-like structured-light sensor

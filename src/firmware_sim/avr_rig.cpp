@@ -61,6 +61,8 @@ struct AvrRig::Impl {
   void fromAvr(uint8_t b) {
     std::lock_guard<std::mutex> lock(m);
     ++count.from_avr;
+    const unsigned every = self->corrupt_every_.load();
+    if (every && count.from_avr % every == 0) b ^= static_cast<uint8_t>(1u << (count.from_avr / every % 8)), ++count.corrupted;
     if (master >= 0) {
       if (::write(master, &b, 1) != 1) ++count.dropped;
     } else if (!pty_wanted) {

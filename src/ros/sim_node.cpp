@@ -26,6 +26,7 @@ SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {
   params.read("odom_rate_hz", odom_rate_hz_);
   params.read("clock_start", clock_start_);
   params.read("publish_depth_image", publish_depth_image_);
+  params.read("motor_topic", motor_topic_);
   params.read("world_frame", world_frame_);
   params.read("publish_world_tf", publish_world_tf_);
   require(real_time_factor_ >= 0.0, "~real_time_factor", "must be >= 0 (0 = as fast as possible)");
@@ -59,9 +60,9 @@ void SimNode::addRobot(const std::string& name) {
     io.depth = rn.advertise<sensor_msgs::Image>("camera/depth/image_raw", 2);
     io.info = rn.advertise<sensor_msgs::CameraInfo>("camera/depth/camera_info", 2);
   }
-  io.subs.push_back(rn.subscribe<std_msgs::Float32>("robot/motor/left/speed", 10,
+  io.subs.push_back(rn.subscribe<std_msgs::Float32>(motor_topic_ + "/left/speed", 10,
                                                     [this, i](const auto& m) { onTrack(i, true, m); }));
-  io.subs.push_back(rn.subscribe<std_msgs::Float32>("robot/motor/right/speed", 10,
+  io.subs.push_back(rn.subscribe<std_msgs::Float32>(motor_topic_ + "/right/speed", 10,
                                                     [this, i](const auto& m) { onTrack(i, false, m); }));
   io.subs.push_back(rn.subscribe<geometry_msgs::Twist>("cmd_vel", 10, [this, i](const auto& m) { onTwist(i, m); }));
   io_.push_back(std::move(io));

@@ -40,7 +40,7 @@ class AvrRig {
   // The line, when there is no pty: bytes as the wire carries them.
   void sendToAvr(const uint8_t* data, size_t n);
   std::vector<uint8_t> takeFromAvr();
-  // Line faults: flip one bit in every n-th byte towards the AVR (0: none); the pty vanishes / comes back.
+  // Line faults: flip one bit in every n-th byte each way (0: none); the pty vanishes / comes back.
   void corruptEvery(unsigned n) { corrupt_every_ = n; }
   void dropPty();
   void restorePty();

@@ -44,6 +44,8 @@ class SimNode {
   tf2_ros::StaticTransformBroadcaster static_tf_;
   double real_time_factor_ = 1.0, odom_rate_hz_ = 50.0, clock_start_ = 1.0;
   bool publish_depth_image_ = false;
+  std::string motor_topic_ = "robot/motor";  // <robot>/<motor_topic>/{left,right}/speed drive the tracks
+                                             // (hardware/motor when the firmware in simavr drives them)
   bool publish_world_tf_ = false;  // world -> <robot>/odom from ground truth (no mapper running)
   std::string world_frame_ = "world";
 };

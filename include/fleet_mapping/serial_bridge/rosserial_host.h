@@ -1,0 +1,74 @@
+#pragma once
+// The host's end of a rosserial session, without ROS or a port: asks the device for its topics (at once on
+// connect, again every second until they come), answers its time requests, hands its messages on, and
+// checks what goes to it against the buffer it declared (an oversize message is refused with an error,
+// not sent). Bytes in by feed(), bytes out through the write callback. Any rosserial device, ours or stock.
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "rosserial_wire.h"
+
+namespace fleet_mapping {
+namespace serial_bridge {
+
+struct DeviceTopic {
+  uint16_t id = 0;
+  std::string name, type, md5;
+  int32_t buffer_size = 0;  // the device's buffer for this topic's messages
+};
+
+struct HostCounters {
+  rsw_counters line{};          // frames, checksum errors, resyncs, oversize, ...
+  uint64_t time_requests = 0, messages_in = 0, messages_out = 0, refused_out = 0, unknown_topic = 0;
+};
+
+class RosserialHost {
+ public:
+  struct Callbacks {
+    std::function<void(const uint8_t*, size_t)> write;                          // to the port
+    std::function<void(uint32_t& sec, uint32_t& nsec)> now;                      // the host clock
+    std::function<void(const DeviceTopic&, bool device_publishes)> on_topic;    // negotiated
+    std::function<void(const DeviceTopic&, const uint8_t*, size_t)> on_message; // from a device publisher
+    std::function<void(uint8_t level, const std::string&)> on_log;
+  };
+
+  explicit RosserialHost(Callbacks cb);
+  void connected(double now_s);     // the port opened: ask for topics
+  void disconnected();              // the port is gone: forget the topics
+  void feed(const uint8_t* data, size_t n, double now_s);
+  void quiet();                     // no bytes for a while: a held frame is delivered
+  void tick(double now_s);          // re-asks for topics while none came
+  // A message for a device subscriber; false with why when there is none of that name or it does not fit.
+  bool send(const std::string& topic, const uint8_t* payload, size_t n, std::string& why);
+  void stop();                      // tells the device the host goes away (TX stop)
+
+  bool negotiated() const { return !publishers_.empty() || !subscribers_.empty(); }
+  double lastFrameTime() const { return last_frame_s_; }
+  const HostCounters& counters();
+  const std::map<uint16_t, DeviceTopic>& publishers() const { return publishers_; }
+  const std::map<std::string, DeviceTopic>& subscribers() const { return subscribers_; }
+
+  static constexpr uint16_t kBufferBytes = 4096;  // the largest frame taken from a device
+
+ private:
+  static void frameThunk(void* self, uint16_t topic, const uint8_t* payload, uint16_t len);
+  void onFrame(uint16_t topic, const uint8_t* payload, uint16_t len);
+  void onTopicInfo(const uint8_t* payload, uint16_t len, bool device_publishes);
+  void sendFrame(uint16_t topic, const uint8_t* payload, size_t n);
+  void requestTopics(double now_s);
+
+  Callbacks cb_;
+  std::vector<uint8_t> rx_, tx_;
+  rsw_parser parser_;
+  HostCounters count_;
+  std::map<uint16_t, DeviceTopic> publishers_;
+  std::map<std::string, DeviceTopic> subscribers_;
+  double now_s_ = 0.0, last_request_s_ = -1e9, last_frame_s_ = -1e9;
+  bool connected_ = false;
+};
+
+}  // namespace serial_bridge
+}  // namespace fleet_mapping

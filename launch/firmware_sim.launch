@@ -1,0 +1,20 @@
+<!-- The robot's microcontroller in the loop: the real firmware ELF in simavr (firmware_sim_node) with its UART
+     on a pty, and serial_bridge_node talking rosserial to it, in the robot's namespace. The firmware's PWM
+     drives <ns>/hardware/motor/*/speed: start the simulator with motor_topic:=hardware/motor (sim.launch),
+     then robot/motor/*/speed from ROS (the mission, a teleop) reaches the tracks only through the firmware. -->
+<launch>
+  <arg name="ns" default="robot1"/>
+  <arg name="pty" default="/tmp/fleet_mapping_$(arg ns)_tty"/>
+  <arg name="baud" default="115200"/>
+  <arg name="corrupt_every" default="0"/>
+  <group ns="$(arg ns)">
+    <node pkg="fleet_mapping" type="firmware_sim_node" name="firmware_sim" output="screen" required="true">
+      <param name="pty" value="$(arg pty)"/>
+      <param name="corrupt_every" value="$(arg corrupt_every)"/>
+    </node>
+    <node pkg="fleet_mapping" type="serial_bridge_node" name="serial_bridge" output="screen">
+      <param name="port" value="$(arg pty)"/>
+      <param name="baud" value="$(arg baud)"/>
+    </node>
+  </group>
+</launch>

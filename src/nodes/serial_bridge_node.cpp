@@ -1,0 +1,190 @@
+// The laptop's end of the serial link to the robot's microcontroller: a rosserial host (protocol rev 2) for
+// this firmware or any stock rosserial client. Opens ~port at ~baud, asks for the device's topics, publishes
+// and subscribes them (any message type, as topic_tools::ShapeShifter), and keeps going through corrupt bytes,
+// oversize messages and the device vanishing (it reopens the port every ~retry s). Link state and counters go
+// to /diagnostics.
+#include <diagnostic_updater/diagnostic_updater.h>
+#include <ros/ros.h>
+#include <std_msgs/Bool.h>
+#include <std_msgs/Float32.h>
+#include <std_msgs/Float32MultiArray.h>
+#include <std_msgs/Float64.h>
+#include <std_msgs/Int16.h>
+#include <std_msgs/String.h>
+#include <std_msgs/UInt16MultiArray.h>
+#include <std_msgs/UInt8.h>
+#include <topic_tools/shape_shifter.h>
+
+#include <map>
+#include <mutex>
+
+#include "fleet_mapping/serial_bridge/rosserial_host.h"
+#include "fleet_mapping/serial_bridge/serial_port_link.h"
+
+namespace sb = fleet_mapping::serial_bridge;
+
+namespace {
+
+// Full definitions of the common std_msgs types, for tools (rosbag) that want them; others go without.
+std::string definitionOf(const std::string& type) {
+  static const std::map<std::string, std::string> known = {
+      {"std_msgs/Float32", ros::message_traits::definition<std_msgs::Float32>()},
+      {"std_msgs/Float64", ros::message_traits::definition<std_msgs::Float64>()},
+      {"std_msgs/UInt8", ros::message_traits::definition<std_msgs::UInt8>()},
+      {"std_msgs/Int16", ros::message_traits::definition<std_msgs::Int16>()},
+      {"std_msgs/Bool", ros::message_traits::definition<std_msgs::Bool>()},
+      {"std_msgs/String", ros::message_traits::definition<std_msgs::String>()},
+      {"std_msgs/UInt16MultiArray", ros::message_traits::definition<std_msgs::UInt16MultiArray>()},
+      {"std_msgs/Float32MultiArray", ros::message_traits::definition<std_msgs::Float32MultiArray>()}};
+  const auto it = known.find(type);
+  return it == known.end() ? std::string() : it->second;
+}
+
+class SerialBridge {
+ public:
+  explicit SerialBridge(ros::NodeHandle nh, ros::NodeHandle pnh)
+      : nh_(nh), port_name_(pnh.param<std::string>("port", "/dev/ttyACM0")),
+        host_(hostCallbacks()),
+        link_(port_name_, static_cast<unsigned>(pnh.param("baud", 115200)), pnh.param("retry", 0.5), linkCallbacks()) {
+    updater_.setHardwareID(port_name_);
+    updater_.add("serial link", this, &SerialBridge::diagnose);
+    timer_ = nh_.createWallTimer(ros::WallDuration(0.1), [this](const ros::WallTimerEvent&) {
+      {
+        std::lock_guard<std::mutex> lock(m_);
+        host_.tick(ros::WallTime::now().toSec());
+      }
+      updater_.update();
+    });
+    link_.start();
+    ROS_INFO("serial_bridge: %s at %d baud", port_name_.c_str(), pnh.param("baud", 115200));
+  }
+  ~SerialBridge() {
+    std::lock_guard<std::mutex> lock(m_);
+    host_.stop();
+  }
+
+ private:
+  sb::RosserialHost::Callbacks hostCallbacks() {
+    sb::RosserialHost::Callbacks cb;
+    cb.write = [this](const uint8_t* d, size_t n) { link_.write(d, n); };
+    cb.now = [](uint32_t& sec, uint32_t& nsec) {
+      const ros::Time t = ros::Time::now();
+      sec = t.sec, nsec = t.nsec;
+    };
+    cb.on_topic = [this](const sb::DeviceTopic& t, bool publishes) { publishes ? advertise(t) : subscribe(t); };
+    cb.on_message = [this](const sb::DeviceTopic& t, const uint8_t* p, size_t n) { republish(t, p, n); };
+    cb.on_log = [](uint8_t level, const std::string& text) {
+      if (level >= 3) ROS_ERROR("device: %s", text.c_str());
+      else if (level == 2) ROS_WARN("device: %s", text.c_str());
+      else ROS_INFO("device: %s", text.c_str());
+    };
+    return cb;
+  }
+
+  sb::SerialPortLink::Callbacks linkCallbacks() {
+    sb::SerialPortLink::Callbacks cb;
+    cb.opened = [this] {
+      std::lock_guard<std::mutex> lock(m_);
+      opened_at_ = ros::WallTime::now(), first_frame_logged_ = false;
+      host_.connected(opened_at_.toSec());
+      ROS_INFO("serial_bridge: %s open, asking for topics", port_name_.c_str());
+    };
+    cb.closed = [this](const std::string& why) {
+      std::lock_guard<std::mutex> lock(m_);
+      host_.disconnected();
+      pubs_.clear(), subs_.clear();
+      ROS_WARN("serial_bridge: %s closed (%s); retrying", port_name_.c_str(), why.c_str());
+    };
+    cb.bytes = [this](const uint8_t* d, size_t n) {
+      std::lock_guard<std::mutex> lock(m_);
+      host_.feed(d, n, ros::WallTime::now().toSec());
+      if (!first_frame_logged_ && host_.counters().line.frames > 0) {
+        first_frame_logged_ = true;
+        ROS_INFO("serial_bridge: first frame %.1f ms after opening", (ros::WallTime::now() - opened_at_).toSec() * 1e3);
+      }
+    };
+    cb.quiet = [this] {
+      std::lock_guard<std::mutex> lock(m_);
+      host_.quiet();
+    };
+    return cb;
+  }
+
+  // A device publisher: a ROS publisher of its type (called with m_ held).
+  void advertise(const sb::DeviceTopic& t) {
+    topic_tools::ShapeShifter shape;
+    shape.morph(t.md5, t.type, definitionOf(t.type), "false");
+    pubs_[t.id] = shape.advertise(nh_, t.name, 10);
+    ROS_INFO("serial_bridge: publishing %s [%s]", t.name.c_str(), t.type.c_str());
+  }
+
+  void republish(const sb::DeviceTopic& t, const uint8_t* payload, size_t n) {
+    const auto it = pubs_.find(t.id);
+    if (it == pubs_.end()) return;
+    boost::shared_ptr<topic_tools::ShapeShifter> msg(new topic_tools::ShapeShifter);
+    msg->morph(t.md5, t.type, definitionOf(t.type), "false");
+    std::vector<uint8_t> copy(payload, payload + n);
+    ros::serialization::IStream in(copy.data(), static_cast<uint32_t>(copy.size()));
+    msg->read(in);
+    it->second.publish(msg);
+  }
+
+  // A device subscriber: a ROS subscription of any type, checked against the device's md5 (m_ held).
+  void subscribe(const sb::DeviceTopic& t) {
+    const std::string name = t.name, md5 = t.md5;
+    subs_[name] = nh_.subscribe<topic_tools::ShapeShifter>(name, 10, [this, name, md5](const topic_tools::ShapeShifter::ConstPtr& m) {
+      if (md5 != "*" && m->getMD5Sum() != md5) {
+        ROS_WARN_THROTTLE(5.0, "serial_bridge: %s carries %s, the device expects md5 %s: dropped", name.c_str(),
+                          m->getDataType().c_str(), md5.c_str());
+        return;
+      }
+      std::vector<uint8_t> bytes(m->size());
+      ros::serialization::OStream out(bytes.data(), static_cast<uint32_t>(bytes.size()));
+      m->write(out);
+      std::string why;
+      std::lock_guard<std::mutex> lock(m_);
+      if (!host_.send(name, bytes.data(), bytes.size(), why)) ROS_ERROR_THROTTLE(5.0, "serial_bridge: not sent: %s", why.c_str());
+    });
+    ROS_INFO("serial_bridge: subscribing %s [%s]", t.name.c_str(), t.type.c_str());
+  }
+
+  void diagnose(diagnostic_updater::DiagnosticStatusWrapper& s) {
+    std::lock_guard<std::mutex> lock(m_);
+    const sb::HostCounters& c = host_.counters();
+    if (!link_.isOpen()) s.summary(diagnostic_msgs::DiagnosticStatus::ERROR, "port closed, retrying");
+    else if (!host_.negotiated()) s.summary(diagnostic_msgs::DiagnosticStatus::WARN, "open, no topics from the device yet");
+    else s.summary(diagnostic_msgs::DiagnosticStatus::OK, "connected");
+    s.add("frames", c.line.frames);
+    s.add("checksum errors", c.line.checksum_errors + c.line.length_errors);
+    s.add("resyncs", c.line.resyncs);
+    s.add("drops", c.line.oversize + c.refused_out + c.unknown_topic);
+    s.add("skipped bytes", c.line.skipped_bytes);
+    s.add("reconnects", link_.reconnects());
+    s.add("messages in", c.messages_in);
+    s.add("messages out", c.messages_out);
+    s.add("time requests", c.time_requests);
+  }
+
+  ros::NodeHandle nh_;
+  std::string port_name_;
+  std::mutex m_;
+  sb::RosserialHost host_;
+  sb::SerialPortLink link_;
+  diagnostic_updater::Updater updater_;
+  ros::WallTimer timer_;
+  std::map<uint16_t, ros::Publisher> pubs_;
+  std::map<std::string, ros::Subscriber> subs_;
+  ros::WallTime opened_at_;
+  bool first_frame_logged_ = false;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "serial_bridge");
+  ros::AsyncSpinner spinner(2);
+  spinner.start();
+  SerialBridge bridge{ros::NodeHandle(), ros::NodeHandle("~")};
+  ros::waitForShutdown();
+  return 0;
+}

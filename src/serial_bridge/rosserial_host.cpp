@@ -1,0 +1,105 @@
+#include "fleet_mapping/serial_bridge/rosserial_host.h"
+
+namespace fleet_mapping {
+namespace serial_bridge {
+
+RosserialHost::RosserialHost(Callbacks cb) : cb_(std::move(cb)), rx_(kBufferBytes), tx_(kBufferBytes + RSW_OVERHEAD) {
+  rsw_parser_init(&parser_, rx_.data(), kBufferBytes, &RosserialHost::frameThunk, this);
+}
+
+void RosserialHost::frameThunk(void* self, uint16_t topic, const uint8_t* payload, uint16_t len) {
+  static_cast<RosserialHost*>(self)->onFrame(topic, payload, len);
+}
+
+void RosserialHost::connected(double now_s) {
+  connected_ = true;
+  rsw_parser_reset(&parser_);
+  requestTopics(now_s);
+}
+
+void RosserialHost::disconnected() {
+  connected_ = false;
+  publishers_.clear(), subscribers_.clear();
+}
+
+void RosserialHost::requestTopics(double now_s) {
+  sendFrame(RSW_ID_PUBLISHER, nullptr, 0);
+  last_request_s_ = now_s;
+}
+
+void RosserialHost::tick(double now_s) {
+  if (connected_ && !negotiated() && now_s - last_request_s_ >= 1.0) requestTopics(now_s);
+}
+
+void RosserialHost::feed(const uint8_t* data, size_t n, double now_s) {
+  now_s_ = now_s;
+  for (size_t i = 0; i < n; ++i) rsw_feed(&parser_, data[i]);
+}
+
+void RosserialHost::quiet() { rsw_parser_flush(&parser_); }
+
+void RosserialHost::sendFrame(uint16_t topic, const uint8_t* payload, size_t n) {
+  const uint16_t size = rsw_encode(tx_.data(), static_cast<uint16_t>(tx_.size()), topic, payload, static_cast<uint16_t>(n));
+  if (size && cb_.write) cb_.write(tx_.data(), size);
+}
+
+void RosserialHost::onTopicInfo(const uint8_t* payload, uint16_t len, bool device_publishes) {
+  rsw_reader r = rsw_reader_on(payload, len);
+  char name[256], type[256], md5[64];
+  DeviceTopic t;
+  t.id = rsw_get_u16(&r);
+  rsw_get_string(&r, name, sizeof name), rsw_get_string(&r, type, sizeof type), rsw_get_string(&r, md5, sizeof md5);
+  t.buffer_size = rsw_get_i32(&r);
+  if (!r.ok) return;  // older clients leave buffer_size out; we need it to refuse oversize messages
+  t.name = name, t.type = type, t.md5 = md5;
+  if (device_publishes) publishers_[t.id] = t;
+  else subscribers_[t.name] = t;
+  if (cb_.on_topic) cb_.on_topic(t, device_publishes);
+}
+
+void RosserialHost::onFrame(uint16_t topic, const uint8_t* payload, uint16_t len) {
+  last_frame_s_ = now_s_;
+  if (topic == RSW_ID_PUBLISHER || topic == RSW_ID_SUBSCRIBER) return onTopicInfo(payload, len, topic == RSW_ID_PUBLISHER);
+  if (topic == RSW_ID_TIME) {
+    uint8_t out[8];
+    rsw_writer w = rsw_writer_on(out, sizeof out);
+    uint32_t sec = 0, nsec = 0;
+    if (cb_.now) cb_.now(sec, nsec);
+    rsw_put_time(&w, sec, nsec);
+    ++count_.time_requests;
+    return sendFrame(RSW_ID_TIME, out, w.len);
+  }
+  if (topic == RSW_ID_LOG) {
+    rsw_reader r = rsw_reader_on(payload, len);
+    char text[256];
+    const uint8_t level = rsw_get_u8(&r);
+    rsw_get_string(&r, text, sizeof text);
+    if (r.ok && cb_.on_log) cb_.on_log(level, text);
+    return;
+  }
+  const auto it = publishers_.find(topic);
+  if (it == publishers_.end()) return (void)++count_.unknown_topic;
+  ++count_.messages_in;
+  if (cb_.on_message) cb_.on_message(it->second, payload, len);
+}
+
+bool RosserialHost::send(const std::string& topic, const uint8_t* payload, size_t n, std::string& why) {
+  const auto it = subscribers_.find(topic);
+  if (it == subscribers_.end()) return ++count_.refused_out, why = "the device does not subscribe to " + topic, false;
+  if (n + RSW_OVERHEAD > static_cast<size_t>(it->second.buffer_size) || n + RSW_OVERHEAD > tx_.size())
+    return ++count_.refused_out, why = topic + ": " + std::to_string(n) + " bytes do not fit the device's " +
+                                       std::to_string(it->second.buffer_size) + "-byte buffer", false;
+  sendFrame(it->second.id, payload, n);
+  ++count_.messages_out;
+  return true;
+}
+
+void RosserialHost::stop() { sendFrame(RSW_ID_TX_STOP, nullptr, 0); }
+
+const HostCounters& RosserialHost::counters() {
+  count_.line = parser_.count;
+  return count_;
+}
+
+}  // namespace serial_bridge
+}  // namespace fleet_mapping
