@@ -106,7 +106,7 @@ struct AvrRig::Impl {
       to_avr.pop_front();
       const unsigned every = self->corrupt_every_.load();
       if (every && ++byte_index % every == 0) b ^= static_cast<uint8_t>(1u << (byte_index / every % 8)), ++count.corrupted;
-      ++count.to_avr;
+      ++count.to_avr, count.last_to_avr_s = static_cast<double>(avr->cycle) / s.frequency;
       avr_raise_irq(in, b);
     }
   }

@@ -29,6 +29,7 @@ struct RigOutputs {
 
 struct LineCounters {
   uint64_t to_avr = 0, from_avr = 0, corrupted = 0, dropped = 0;  // bytes
+  double last_to_avr_s = 0.0;  // simulated time of the last byte from the host
 };
 
 class AvrRig {
