@@ -8,17 +8,19 @@ set(MCU atmega2560 CACHE STRING "AVR part")
 set(F_CPU 16000000 CACHE STRING "clock, Hz")
 set(BAUD 115200 CACHE STRING "serial link, baud")
 
-add_executable(tracked_robot.elf
-  avr/main.cpp
-  avr/board.cpp
-  logic/robot_logic.cpp
-  logic/serial_node.cpp)
-target_include_directories(tracked_robot.elf PRIVATE logic protocol avr)
-target_compile_definitions(tracked_robot.elf PRIVATE F_CPU=${F_CPU}UL BAUD=${BAUD}UL)
-target_compile_options(tracked_robot.elf PRIVATE -mmcu=${MCU} -Os -std=gnu++14 -fno-exceptions -fno-rtti
-  -fno-threadsafe-statics -ffunction-sections -fdata-sections -Wall -Wextra)
-target_link_options(tracked_robot.elf PRIVATE -mmcu=${MCU} -Wl,--gc-sections)
-add_custom_command(TARGET tracked_robot.elf POST_BUILD
-  COMMAND ${AVR_OBJCOPY} -O ihex -R .eeprom tracked_robot.elf tracked_robot.hex
-  COMMAND ${AVR_SIZE} tracked_robot.elf
-  COMMENT "tracked_robot.hex for avrdude; flash and RAM use")
+# One image per line speed: tracked_robot.elf at BAUD, tracked_robot_57600.elf for the slower link.
+function(firmware_image name baud)
+  add_executable(${name}.elf avr/main.cpp avr/board.cpp logic/robot_logic.cpp logic/serial_node.cpp)
+  target_include_directories(${name}.elf PRIVATE logic protocol avr)
+  target_compile_definitions(${name}.elf PRIVATE F_CPU=${F_CPU}UL BAUD=${baud}UL)
+  target_compile_options(${name}.elf PRIVATE -mmcu=${MCU} -Os -std=gnu++14 -fno-exceptions -fno-rtti
+    -fno-threadsafe-statics -ffunction-sections -fdata-sections -Wall -Wextra)
+  target_link_options(${name}.elf PRIVATE -mmcu=${MCU} -Wl,--gc-sections)
+  add_custom_command(TARGET ${name}.elf POST_BUILD
+    COMMAND ${AVR_OBJCOPY} -O ihex -R .eeprom ${name}.elf ${name}.hex
+    COMMAND ${AVR_SIZE} ${name}.elf
+    COMMENT "${name}.hex for avrdude; flash and RAM use")
+endfunction()
+
+firmware_image(tracked_robot ${BAUD})
+firmware_image(tracked_robot_57600 57600)

@@ -2,21 +2,23 @@
 
 namespace firmware {
 
-const TopicDef SerialNode::kSubscribers[7] = {
+const TopicDef SerialNode::kSubscribers[8] = {
     {kLeftSpeed, "robot/motor/left/speed", "std_msgs/Float32", RSW_MD5_FLOAT32},
     {kRightSpeed, "robot/motor/right/speed", "std_msgs/Float32", RSW_MD5_FLOAT32},
     {kMotorCap, "robot/motor/cap", "std_msgs/Float32", RSW_MD5_FLOAT32},
     {kModeCommand, "robot/mode", "std_msgs/UInt8", RSW_MD5_UINT8},
     {kLedRed, "robot/led/red", "std_msgs/UInt8", RSW_MD5_UINT8},
     {kLedGreen, "robot/led/green", "std_msgs/UInt8", RSW_MD5_UINT8},
-    {kLedBlue, "robot/led/blue", "std_msgs/UInt8", RSW_MD5_UINT8}};
+    {kLedBlue, "robot/led/blue", "std_msgs/UInt8", RSW_MD5_UINT8},
+    {kPing, "robot/ping", "std_msgs/UInt8", RSW_MD5_UINT8}};
 
-const TopicDef SerialNode::kPublishers[5] = {
+const TopicDef SerialNode::kPublishers[6] = {
     {kCurrentLeft, "robot/current/left", "std_msgs/Float32", RSW_MD5_FLOAT32},
     {kCurrentRight, "robot/current/right", "std_msgs/Float32", RSW_MD5_FLOAT32},
     {kRcTopic, "robot/rc", "std_msgs/UInt16MultiArray", RSW_MD5_UINT16_MULTI_ARRAY},
     {kModeState, "robot/mode/state", "std_msgs/UInt8", RSW_MD5_UINT8},
-    {kStatus, "robot/status", "std_msgs/String", RSW_MD5_STRING}};
+    {kStatus, "robot/status", "std_msgs/String", RSW_MD5_STRING},
+    {kPong, "robot/pong", "std_msgs/UInt8", RSW_MD5_UINT8}};
 
 SerialNode::SerialNode(RobotLogic& logic, Link& link) : logic_(logic), link_(link) {
   rsw_parser_init(&parser_, rx_, kRxBytes, &SerialNode::frameThunk, this);
@@ -79,9 +81,14 @@ void SerialNode::onFrame(uint16_t topic, const uint8_t* payload, uint16_t len) {
     else logic_.onSpeed(topic == kLeftSpeed ? kLeft : kRight, v, now_ms_);
     return;
   }
-  if (topic >= kModeCommand && topic <= kLedBlue) {
+  if (topic >= kModeCommand && topic <= kPing) {
     const uint8_t v = rsw_get_u8(&r);
     if (!rsw_read_whole(&r)) return;
+    if (topic == kPing) {
+      rsw_writer w = rsw_writer_on(payload_, kTxBytes);
+      rsw_put_u8(&w, v);
+      return send(kPong, w);
+    }
     if (topic == kModeCommand) logic_.onMode(v);
     else logic_.onLed(static_cast<uint8_t>(topic - kLedRed), v);
   }

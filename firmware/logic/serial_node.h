@@ -1,6 +1,7 @@
 // The firmware's end of the rosserial link: answers the host's topic request with its publishers and
 // subscribers, asks for the time every few seconds (rosserial hosts drop a device that stops), turns frames
-// on the subscribed topics into RobotLogic calls, and publishes currents, R/C channels, mode and status.
+// on the subscribed topics into RobotLogic calls, and publishes currents, R/C channels, mode and status;
+// robot/ping comes straight back as robot/pong (to measure the link).
 // Host-testable: bytes in by onByte, bytes out through a Link.
 #ifndef FIRMWARE_SERIAL_NODE_H
 #define FIRMWARE_SERIAL_NODE_H
@@ -25,8 +26,8 @@ struct TopicDef {
 };
 
 enum TopicId : uint16_t {  // subscribers (host -> robot), then publishers (robot -> host)
-  kLeftSpeed = 100, kRightSpeed, kMotorCap, kModeCommand, kLedRed, kLedGreen, kLedBlue,
-  kCurrentLeft = 120, kCurrentRight, kRcTopic, kModeState, kStatus
+  kLeftSpeed = 100, kRightSpeed, kMotorCap, kModeCommand, kLedRed, kLedGreen, kLedBlue, kPing,
+  kCurrentLeft = 120, kCurrentRight, kRcTopic, kModeState, kStatus, kPong
 };
 
 constexpr uint16_t kRxBytes = 160, kTxBytes = 160;
@@ -41,7 +42,7 @@ class SerialNode {
   bool linkUp(uint32_t now_ms) const { return synced_ && now_ms - last_host_ms_ < kLinkLostMs; }
   const rsw_counters& counters() const { return parser_.count; }
 
-  static const TopicDef kSubscribers[7], kPublishers[5];
+  static const TopicDef kSubscribers[8], kPublishers[6];
 
  private:
   static void frameThunk(void* self, uint16_t topic, const uint8_t* payload, uint16_t len);

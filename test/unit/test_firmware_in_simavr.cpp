@@ -65,8 +65,8 @@ TEST(FirmwareInSimavr, AnswersTheTopicRequestAndAsksForTheTime) {
   waitUntil(rig, 0.6);
   Frames f;
   f.feed(rig.takeFromAvr());
-  EXPECT_EQ(f.count(RSW_ID_PUBLISHER), 5u);
-  EXPECT_EQ(f.count(RSW_ID_SUBSCRIBER), 7u);
+  EXPECT_EQ(f.count(RSW_ID_PUBLISHER), 6u);
+  EXPECT_EQ(f.count(RSW_ID_SUBSCRIBER), 8u);
   EXPECT_GE(f.count(RSW_ID_TIME), 1u);
   EXPECT_EQ(f.parser.count.checksum_errors, 0u);
 }

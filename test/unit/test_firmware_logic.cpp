@@ -188,8 +188,8 @@ TEST(FirmwareSerial, ATopicRequestIsAnsweredWithEveryTopicAndATimeRequest) {
   Host host;
   fw::SerialNode node(logic, host);
   send(node, RSW_ID_PUBLISHER, {}, 100);
-  EXPECT_EQ(host.count(RSW_ID_PUBLISHER), 5u);
-  EXPECT_EQ(host.count(RSW_ID_SUBSCRIBER), 7u);
+  EXPECT_EQ(host.count(RSW_ID_PUBLISHER), 6u);
+  EXPECT_EQ(host.count(RSW_ID_SUBSCRIBER), 8u);
   EXPECT_EQ(host.count(RSW_ID_TIME), 1u);
   // the first subscriber's TopicInfo, field by field
   for (const auto& f : host.frames)

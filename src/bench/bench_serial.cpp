@@ -1,0 +1,112 @@
+// The serial link with the real firmware in simavr (no arguments): for each line speed, the time from
+// opening the pty to the device's first answer (a TopicInfo) and to the whole topic negotiation, and the round trip of a 1-byte
+// message (robot/ping -> robot/pong, through the bridge's core: SerialPortLink + RosserialHost) over 300
+// pings, median / p95 / max; the wire time of the two 9-byte frames is printed as the floor in the same run.
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <condition_variable>
+#include <cstdio>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "bench_util.h"
+#include "fleet_mapping/firmware_sim/avr_rig.h"
+#include "fleet_mapping/serial_bridge/rosserial_host.h"
+#include "fleet_mapping/serial_bridge/serial_port_link.h"
+
+namespace fsim = fleet_mapping::firmware_sim;
+namespace sb = fleet_mapping::serial_bridge;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+double msBetween(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double, std::milli>(b - a).count(); }
+
+double percentile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, static_cast<size_t>(q * (v.size() - 1) + 0.5))];
+}
+
+void benchBaud(const std::string& elf, unsigned baud) {
+  fsim::AvrRigSettings s;
+  s.elf = elf;
+  s.pty_link = "/tmp/bench_serial_" + std::to_string(::getpid()) + "_" + std::to_string(baud);
+  fsim::AvrRig rig(s);
+  rig.start();
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // the firmware boots
+
+  std::mutex m;
+  std::condition_variable cv;
+  Clock::time_point opened, first_reply, negotiated;
+  bool got_first = false;
+  int pong = -1;
+  sb::SerialPortLink* link_ptr = nullptr;
+  sb::RosserialHost::Callbacks hc;
+  hc.write = [&](const uint8_t* d, size_t n) { link_ptr->write(d, n); };
+  hc.now = [](uint32_t& sec, uint32_t& nsec) { sec = 1, nsec = 0; };
+  hc.on_topic = [&](const sb::DeviceTopic&, bool) {  // the device's answer to the topic request
+    negotiated = Clock::now();
+    if (!got_first) got_first = true, first_reply = negotiated;
+  };
+  hc.on_message = [&](const sb::DeviceTopic& t, const uint8_t* p, size_t n) {
+    if (t.name == "robot/pong" && n == 1) pong = p[0], cv.notify_all();
+  };
+  sb::RosserialHost host(hc);
+  sb::SerialPortLink::Callbacks lc;
+  lc.opened = [&] {
+    std::lock_guard<std::mutex> lock(m);
+    opened = Clock::now();
+    host.connected(0.0);
+  };
+  lc.bytes = [&](const uint8_t* d, size_t n) {
+    std::lock_guard<std::mutex> lock(m);
+    host.feed(d, n, 0.0);
+  };
+  lc.quiet = [&] {
+    std::lock_guard<std::mutex> lock(m);
+    host.quiet();
+  };
+  sb::SerialPortLink link(s.pty_link, baud, 0.2, lc);
+  link_ptr = &link;
+  link.start();
+  {
+    std::unique_lock<std::mutex> lock(m);
+    cv.wait_for(lock, std::chrono::seconds(5), [&] { return host.subscribers().count("robot/ping") && host.publishers().size() >= 6; });
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));  // the time reply makes the firmware publish
+  std::vector<double> rtt;
+  int lost = 0;
+  for (int k = 0; k < 300; ++k) {
+    const uint8_t v = static_cast<uint8_t>(k);
+    std::unique_lock<std::mutex> lock(m);
+    std::string why;
+    pong = -1;
+    const Clock::time_point t0 = Clock::now();
+    if (!host.send("robot/ping", &v, 1, why)) return (void)std::printf("# %u baud: ping not sent: %s\n", baud, why.c_str());
+    if (cv.wait_for(lock, std::chrono::milliseconds(200), [&] { return pong == v; })) rtt.push_back(msBetween(t0, Clock::now()));
+    else ++lost;
+    lock.unlock();
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  std::printf("first_message_ms_%u: %.2f ms\n", baud, got_first ? msBetween(opened, first_reply) : -1.0);
+  std::printf("negotiated_ms_%u: %.2f ms\n", baud, msBetween(opened, negotiated));
+  std::printf("round_trip_ms_median_%u: %.2f ms\n", baud, percentile(rtt, 0.5));
+  std::printf("round_trip_ms_p95_%u: %.2f ms\n", baud, percentile(rtt, 0.95));
+  std::printf("round_trip_ms_max_%u: %.2f ms\n", baud, percentile(rtt, 1.0));
+  std::printf("round_trip_lost_%u: %d count\n", baud, lost);
+  std::printf("wire_floor_ms_%u: %.2f ms\n", baud, 2 * 9 * 10 * 1000.0 / baud);  // two 9-byte frames, 10 bits a byte
+}
+
+}  // namespace
+
+int main() {
+  const std::string dir = FM_FIRMWARE_DIR;
+  benchBaud(dir + "/tracked_robot_57600.elf", 57600);
+  benchBaud(dir + "/tracked_robot.elf", 115200);
+  return 0;
+}
