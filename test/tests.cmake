@@ -94,3 +94,8 @@ if(TARGET fleet_mapping_firmware_sim AND FM_FIRMWARE_ELF)
   target_link_libraries(test_firmware_in_simavr fleet_mapping_firmware_sim GTest::gtest_main)
   add_dependencies(test_firmware_in_simavr firmware)
 endif()
+
+# The bridge's rosserial session against the firmware's end, in memory.
+catkin_add_gtest(test_serial_bridge test/unit/test_serial_bridge.cpp firmware/logic/robot_logic.cpp firmware/logic/serial_node.cpp)
+target_include_directories(test_serial_bridge PRIVATE firmware/logic)
+target_link_libraries(test_serial_bridge fleet_mapping_serial_bridge GTest::gtest_main)
