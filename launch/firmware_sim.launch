@@ -7,6 +7,7 @@
   <arg name="pty" default="/tmp/fleet_mapping_$(arg ns)_tty"/>
   <arg name="baud" default="115200"/>
   <arg name="corrupt_every" default="0"/>
+  <arg name="speed_timeout_ms" default="200"/>  <!-- the firmware asks the bridge for it (rosserial parameter) -->
   <group ns="$(arg ns)">
     <node pkg="fleet_mapping" type="firmware_sim_node" name="firmware_sim" output="screen" required="true">
       <param name="pty" value="$(arg pty)"/>
@@ -15,6 +16,7 @@
     <node pkg="fleet_mapping" type="serial_bridge_node" name="serial_bridge" output="screen">
       <param name="port" value="$(arg pty)"/>
       <param name="baud" value="$(arg baud)"/>
+      <param name="speed_timeout_ms" value="$(arg speed_timeout_ms)"/>
     </node>
   </group>
 </launch>

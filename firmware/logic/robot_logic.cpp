@@ -1,5 +1,7 @@
 #include "robot_logic.h"
 
+#include <string.h>
+
 namespace firmware {
 namespace {
 
@@ -25,6 +27,14 @@ void RobotLogic::onCap(float cap) {
 
 void RobotLogic::onMode(uint8_t mode) {
   if (!headless_ && mode <= kModeStopped) mode_ = static_cast<Mode>(mode);
+}
+
+bool RobotLogic::setParameter(const char* name, float value) {
+  if (!(value == value)) return false;
+  if (strcmp(name, "speed_timeout_ms") == 0) return s_.speed_timeout_ms = static_cast<uint16_t>(clamp(value, 50, 250)), true;
+  if (strcmp(name, "over_current_amps") == 0) return s_.over_current_amps = clamp(value, 0.5f, 20.0f), true;
+  if (strcmp(name, "rc_timeout_ms") == 0) return s_.rc_timeout_ms = static_cast<uint16_t>(clamp(value, 20, 1000)), true;
+  return false;
 }
 
 void RobotLogic::onLed(uint8_t colour, uint8_t brightness) {

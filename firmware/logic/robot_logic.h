@@ -54,6 +54,9 @@ class RobotLogic {
   void onCap(float cap);                            // clamped to 0..1
   void onMode(uint8_t mode);                        // ignored in headless mode
   void onLed(uint8_t colour, uint8_t brightness);   // 0 red, 1 green, 2 blue; once set, the LEDs stop showing the state
+  // A setting from the host (rosserial parameters): speed_timeout_ms (50..250), over_current_amps (0.5..20),
+  // rc_timeout_ms (20..1000). False for another name; out-of-range values are clamped.
+  bool setParameter(const char* name, float value);
   // One control step: the outputs for these inputs.
   Outputs tick(const Inputs& in);
 

@@ -20,6 +20,8 @@ const TopicDef SerialNode::kPublishers[6] = {
     {kStatus, "robot/status", "std_msgs/String", RSW_MD5_STRING},
     {kPong, "robot/pong", "std_msgs/UInt8", RSW_MD5_UINT8}};
 
+const char* const SerialNode::kParameters[3] = {"speed_timeout_ms", "over_current_amps", "rc_timeout_ms"};
+
 SerialNode::SerialNode(RobotLogic& logic, Link& link) : logic_(logic), link_(link) {
   rsw_parser_init(&parser_, rx_, kRxBytes, &SerialNode::frameThunk, this);
 }
@@ -68,12 +70,40 @@ void SerialNode::requestTime(uint32_t now_ms) {
   last_time_request_ms_ = now_ms, time_asked_ = true;
 }
 
+// One parameter at a time; a host that does not answer within a second is not asked again for that one.
+void SerialNode::requestParameter(uint32_t now_ms) {
+  if (param_waiting_ && now_ms - param_asked_ms_ < 1000) return;
+  if (param_waiting_) ++param_next_, param_waiting_ = false;
+  if (param_next_ >= sizeof kParameters / sizeof kParameters[0]) return;
+  rsw_writer w = rsw_writer_on(payload_, kTxBytes);
+  rsw_put_string(&w, kParameters[param_next_]);
+  param_waiting_ = true, param_asked_ms_ = now_ms;  // before sending: the answer may come at once
+  send(RSW_ID_PARAMETER_REQUEST, w);
+}
+
+// The host's answer: the first int, else the first float, sets the parameter; empty arrays keep the default.
+void SerialNode::onParameter(const uint8_t* payload, uint16_t len) {
+  if (!param_waiting_) return;
+  rsw_reader r = rsw_reader_on(payload, len);
+  const uint32_t n_ints = rsw_get_u32(&r);
+  const int32_t first_int = n_ints ? rsw_get_i32(&r) : 0;
+  for (uint32_t i = 1; i < n_ints && r.ok; ++i) rsw_get_i32(&r);
+  const uint32_t n_floats = rsw_get_u32(&r);
+  const float first_float = n_floats ? rsw_get_f32(&r) : 0.0f;
+  if (r.ok && (n_ints || n_floats)) logic_.setParameter(kParameters[param_next_], n_ints ? static_cast<float>(first_int) : first_float);
+  param_waiting_ = false, ++param_next_;
+}
+
 void SerialNode::onFrame(uint16_t topic, const uint8_t* payload, uint16_t len) {
   last_host_ms_ = now_ms_;
   rsw_reader r = rsw_reader_on(payload, len);
-  if (topic == RSW_ID_PUBLISHER && len == 0) return sendTopics(), requestTime(now_ms_);
+  if (topic == RSW_ID_PUBLISHER && len == 0) {  // a (new) host: topics, time, and its parameters again
+    param_next_ = 0, param_waiting_ = false;
+    return sendTopics(), requestTime(now_ms_);
+  }
   if (topic == RSW_ID_TIME) return (void)(synced_ = true);
   if (topic == RSW_ID_TX_STOP) return (void)(synced_ = false);
+  if (topic == RSW_ID_PARAMETER_REQUEST) return onParameter(payload, len);
   if (topic == kLeftSpeed || topic == kRightSpeed || topic == kMotorCap) {
     const float v = rsw_get_f32(&r);
     if (!rsw_read_whole(&r)) return;  // a payload of the wrong size: not this type
@@ -97,6 +127,7 @@ void SerialNode::onFrame(uint16_t topic, const uint8_t* payload, uint16_t len) {
 void SerialNode::publish(const Inputs& in, const Outputs& out, uint32_t now_ms) {
   if (!time_asked_ || now_ms - last_time_request_ms_ >= kTimeRequestMs) requestTime(now_ms);
   if (!synced_) return;  // nobody listens before the topics are negotiated
+  requestParameter(now_ms);
   if (now_ms - last_current_ms_ >= 50) {  // 20 Hz
     sendFloat(kCurrentLeft, in.current_amps[kLeft]), sendFloat(kCurrentRight, in.current_amps[kRight]);
     last_current_ms_ = now_ms;

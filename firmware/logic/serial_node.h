@@ -43,12 +43,15 @@ class SerialNode {
   const rsw_counters& counters() const { return parser_.count; }
 
   static const TopicDef kSubscribers[8], kPublishers[6];
+  static const char* const kParameters[3];  // asked of the host once the link is up (rosserial parameters)
 
  private:
   static void frameThunk(void* self, uint16_t topic, const uint8_t* payload, uint16_t len);
   void onFrame(uint16_t topic, const uint8_t* payload, uint16_t len);
   void sendTopics();
   void requestTime(uint32_t now_ms);
+  void requestParameter(uint32_t now_ms);  // the next of kParameters, once synced
+  void onParameter(const uint8_t* payload, uint16_t len);
   void send(uint16_t topic, const rsw_writer& w);
   void sendFloat(uint16_t topic, float v);
 
@@ -59,6 +62,9 @@ class SerialNode {
   uint32_t now_ms_ = 0, last_host_ms_ = 0, last_time_request_ms_ = 0;
   uint32_t last_current_ms_ = 0, last_rc_ms_ = 0, last_mode_ms_ = 0, last_status_ms_ = 0;
   bool synced_ = false, time_asked_ = false;
+  uint8_t param_next_ = 0;        // the next of kParameters to ask for
+  bool param_waiting_ = false;
+  uint32_t param_asked_ms_ = 0;
   const char* last_status_ = nullptr;
 };
 

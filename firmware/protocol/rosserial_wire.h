@@ -276,6 +276,16 @@ static inline void rsw_put_u16_array(rsw_writer* w, const uint16_t* data, uint16
   for (uint16_t i = 0; i < n; ++i) rsw_put_u16(w, data[i]);
 }
 
+/* rosserial_msgs/RequestParam, on topic id 6: the device asks with "string name"; the host answers with
+ * "int32[] ints, float32[] floats, string[] strings" (empty arrays when it has no such parameter). */
+static inline void rsw_put_param_reply(rsw_writer* w, const int32_t* ints, uint16_t n_ints, const float* floats, uint16_t n_floats) {
+  rsw_put_u32(w, n_ints);
+  for (uint16_t i = 0; i < n_ints; ++i) rsw_put_i32(w, ints[i]);
+  rsw_put_u32(w, n_floats);
+  for (uint16_t i = 0; i < n_floats; ++i) rsw_put_f32(w, floats[i]);
+  rsw_put_u32(w, 0);  /* no strings */
+}
+
 /* rosserial_msgs/Log: uint8 level (0 debug, 1 info, 2 warn, 3 error, 4 fatal), string msg. */
 static inline void rsw_put_log(rsw_writer* w, uint8_t level, const char* text) { rsw_put_u8(w, level), rsw_put_string(w, text); }
 

@@ -43,7 +43,7 @@ std::string definitionOf(const std::string& type) {
 class SerialBridge {
  public:
   explicit SerialBridge(ros::NodeHandle nh, ros::NodeHandle pnh)
-      : nh_(nh), port_name_(pnh.param<std::string>("port", "/dev/ttyACM0")),
+      : nh_(nh), pnh_(pnh), port_name_(pnh.param<std::string>("port", "/dev/ttyACM0")),
         host_(hostCallbacks()),
         link_(port_name_, static_cast<unsigned>(pnh.param("baud", 115200)), pnh.param("retry", 0.5), linkCallbacks()) {
     updater_.setHardwareID(port_name_);
@@ -73,6 +73,20 @@ class SerialBridge {
     };
     cb.on_topic = [this](const sb::DeviceTopic& t, bool publishes) { publishes ? advertise(t) : subscribe(t); };
     cb.on_message = [this](const sb::DeviceTopic& t, const uint8_t* p, size_t n) { republish(t, p, n); };
+    cb.param = [this](const std::string& name, std::vector<int32_t>& ints, std::vector<float>& floats) {
+      XmlRpc::XmlRpcValue v;  // the bridge's private parameter of that name, else the namespace's
+      if (!pnh_.getParam(name, v) && !nh_.getParam(name, v)) return;
+      auto add = [&](XmlRpc::XmlRpcValue& x) {
+        if (x.getType() == XmlRpc::XmlRpcValue::TypeInt) ints.push_back(static_cast<int>(x));
+        else if (x.getType() == XmlRpc::XmlRpcValue::TypeBoolean) ints.push_back(static_cast<bool>(x) ? 1 : 0);
+        else if (x.getType() == XmlRpc::XmlRpcValue::TypeDouble) floats.push_back(static_cast<float>(static_cast<double>(x)));
+      };
+      if (v.getType() == XmlRpc::XmlRpcValue::TypeArray)
+        for (int i = 0; i < v.size(); ++i) add(v[i]);
+      else
+        add(v);
+      ROS_INFO("serial_bridge: the device asked for %s (%zu ints, %zu floats)", name.c_str(), ints.size(), floats.size());
+    };
     cb.on_log = [](uint8_t level, const std::string& text) {
       if (level >= 3) ROS_ERROR("device: %s", text.c_str());
       else if (level == 2) ROS_WARN("device: %s", text.c_str());
@@ -163,9 +177,10 @@ class SerialBridge {
     s.add("messages in", c.messages_in);
     s.add("messages out", c.messages_out);
     s.add("time requests", c.time_requests);
+    s.add("parameter requests", c.param_requests);
   }
 
-  ros::NodeHandle nh_;
+  ros::NodeHandle nh_, pnh_;
   std::string port_name_;
   std::mutex m_;
   sb::RosserialHost host_;

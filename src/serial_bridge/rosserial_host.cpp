@@ -57,6 +57,21 @@ void RosserialHost::onTopicInfo(const uint8_t* payload, uint16_t len, bool devic
   if (cb_.on_topic) cb_.on_topic(t, device_publishes);
 }
 
+void RosserialHost::onParamRequest(const uint8_t* payload, uint16_t len) {
+  rsw_reader r = rsw_reader_on(payload, len);
+  char name[256];
+  rsw_get_string(&r, name, sizeof name);
+  if (!r.ok) return;
+  std::vector<int32_t> ints;
+  std::vector<float> floats;
+  if (cb_.param) cb_.param(name, ints, floats);
+  std::vector<uint8_t> out(12 + 4 * (ints.size() + floats.size()));
+  rsw_writer w = rsw_writer_on(out.data(), static_cast<uint16_t>(out.size()));
+  rsw_put_param_reply(&w, ints.data(), static_cast<uint16_t>(ints.size()), floats.data(), static_cast<uint16_t>(floats.size()));
+  ++count_.param_requests;
+  if (w.ok) sendFrame(RSW_ID_PARAMETER_REQUEST, out.data(), w.len);
+}
+
 void RosserialHost::onFrame(uint16_t topic, const uint8_t* payload, uint16_t len) {
   last_frame_s_ = now_s_;
   if (topic == RSW_ID_PUBLISHER || topic == RSW_ID_SUBSCRIBER) return onTopicInfo(payload, len, topic == RSW_ID_PUBLISHER);
@@ -69,6 +84,7 @@ void RosserialHost::onFrame(uint16_t topic, const uint8_t* payload, uint16_t len
     ++count_.time_requests;
     return sendFrame(RSW_ID_TIME, out, w.len);
   }
+  if (topic == RSW_ID_PARAMETER_REQUEST) return onParamRequest(payload, len);
   if (topic == RSW_ID_LOG) {
     rsw_reader r = rsw_reader_on(payload, len);
     char text[256];

@@ -23,6 +23,10 @@ struct BackToBack : fw::Link {
       node.onQuiet();
     };
     cb.now = [](uint32_t& sec, uint32_t& nsec) { sec = 1797300000u, nsec = 5u; };
+    cb.param = [](const std::string& name, std::vector<int32_t>& ints, std::vector<float>& floats) {
+      if (name == "speed_timeout_ms") ints.push_back(150);
+      if (name == "over_current_amps") floats.push_back(99.0f);  // clamped to 20 by the firmware
+    };
     cb.on_topic = [this](const sb::DeviceTopic& t, bool publishes) { (publishes ? published : subscribed).push_back(t.name); };
     cb.on_message = [this](const sb::DeviceTopic& t, const uint8_t* p, size_t n) { messages.push_back({t.name, std::vector<uint8_t>(p, p + n)}); };
     return cb;
@@ -78,4 +82,20 @@ TEST(SerialBridge, OversizeAndUnknownMessagesAreRefusedWithAReason) {
   b.host.disconnected();  // the port went away: nothing is negotiated until it is back
   EXPECT_FALSE(b.host.negotiated());
   EXPECT_FALSE(b.host.send("robot/ping", big.data(), 1, why));
+}
+
+// The firmware asks for its fail-safe settings once the link is up; the host's values (clamped) take effect,
+// an unknown one keeps its default.
+TEST(SerialBridge, TheFirmwareTakesItsFailSafeSettingsFromHostParameters) {
+  BackToBack b;
+  b.host.connected(3.0);
+  fw::Inputs in;
+  for (uint32_t t = 3000; t < 3100; t += 10) {
+    b.now_ms = t, in.now_ms = t;
+    b.node.publish(in, b.logic.tick(in), t);
+  }
+  EXPECT_EQ(b.host.counters().param_requests, 3u);
+  EXPECT_EQ(b.logic.settings().speed_timeout_ms, 150u);
+  EXPECT_FLOAT_EQ(b.logic.settings().over_current_amps, 20.0f);
+  EXPECT_EQ(b.logic.settings().rc_timeout_ms, fw::Settings().rc_timeout_ms);  // the host has none: default
 }

@@ -22,7 +22,7 @@ struct DeviceTopic {
 
 struct HostCounters {
   rsw_counters line{};          // frames, checksum errors, resyncs, oversize, ...
-  uint64_t time_requests = 0, messages_in = 0, messages_out = 0, refused_out = 0, unknown_topic = 0;
+  uint64_t time_requests = 0, param_requests = 0, messages_in = 0, messages_out = 0, refused_out = 0, unknown_topic = 0;
 };
 
 class RosserialHost {
@@ -33,6 +33,8 @@ class RosserialHost {
     std::function<void(const DeviceTopic&, bool device_publishes)> on_topic;    // negotiated
     std::function<void(const DeviceTopic&, const uint8_t*, size_t)> on_message; // from a device publisher
     std::function<void(uint8_t level, const std::string&)> on_log;
+    // A parameter the device asks for (rosserial_msgs/RequestParam): fill ints/floats; nothing when unknown.
+    std::function<void(const std::string& name, std::vector<int32_t>& ints, std::vector<float>& floats)> param;
   };
 
   explicit RosserialHost(Callbacks cb);
@@ -57,6 +59,7 @@ class RosserialHost {
   static void frameThunk(void* self, uint16_t topic, const uint8_t* payload, uint16_t len);
   void onFrame(uint16_t topic, const uint8_t* payload, uint16_t len);
   void onTopicInfo(const uint8_t* payload, uint16_t len, bool device_publishes);
+  void onParamRequest(const uint8_t* payload, uint16_t len);
   void sendFrame(uint16_t topic, const uint8_t* payload, size_t n);
   void requestTopics(double now_s);
 
