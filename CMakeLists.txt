@@ -151,7 +151,8 @@ target_link_libraries(fleet_mapping_ros PUBLIC fleet_mapping_sim fleet_mapping_m
 add_dependencies(fleet_mapping_ros ${catkin_EXPORTED_TARGETS} ${PROJECT_NAME}_generate_messages_cpp)
 
 # The rosserial host for the robot's microcontroller: ROS-free core (protocol session, asio serial port).
-add_library(fleet_mapping_serial_bridge src/serial_bridge/rosserial_host.cpp src/serial_bridge/serial_port_link.cpp)
+add_library(fleet_mapping_serial_bridge src/serial_bridge/rosserial_host.cpp src/serial_bridge/serial_port_link.cpp
+  src/serial_bridge/rosserial_port.cpp)
 target_include_directories(fleet_mapping_serial_bridge PUBLIC include firmware/protocol)
 target_link_libraries(fleet_mapping_serial_bridge PUBLIC pthread)
 add_executable(serial_bridge_node src/nodes/serial_bridge_node.cpp)

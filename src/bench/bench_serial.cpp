@@ -1,6 +1,6 @@
 // The serial link with the real firmware in simavr (no arguments): for each line speed, the time from
 // opening the pty to the device's first answer (a TopicInfo) and to the whole topic negotiation, and the round trip of a 1-byte
-// message (robot/ping -> robot/pong, through the bridge's core: SerialPortLink + RosserialHost) over 300
+// message (robot/ping -> robot/pong, through the bridge's core: RosserialPort) over 300
 // pings, median / p95 / max; the wire time of the two 9-byte frames is printed as the floor in the same run.
 #include <unistd.h>
 
@@ -15,8 +15,7 @@
 
 #include "bench_util.h"
 #include "fleet_mapping/firmware_sim/avr_rig.h"
-#include "fleet_mapping/serial_bridge/rosserial_host.h"
-#include "fleet_mapping/serial_bridge/serial_port_link.h"
+#include "fleet_mapping/serial_bridge/rosserial_port.h"
 
 namespace fsim = fleet_mapping::firmware_sim;
 namespace sb = fleet_mapping::serial_bridge;
@@ -40,14 +39,11 @@ void benchBaud(const std::string& elf, unsigned baud) {
   rig.start();
   std::this_thread::sleep_for(std::chrono::milliseconds(300));  // the firmware boots
 
-  std::mutex m;
   std::condition_variable cv;
   Clock::time_point opened, first_reply, negotiated;
   bool got_first = false;
   int pong = -1;
-  sb::SerialPortLink* link_ptr = nullptr;
   sb::RosserialHost::Callbacks hc;
-  hc.write = [&](const uint8_t* d, size_t n) { link_ptr->write(d, n); };
   hc.now = [](uint32_t& sec, uint32_t& nsec) { sec = 1, nsec = 0; };
   hc.on_topic = [&](const sb::DeviceTopic&, bool) {  // the device's answer to the topic request
     negotiated = Clock::now();
@@ -56,38 +52,24 @@ void benchBaud(const std::string& elf, unsigned baud) {
   hc.on_message = [&](const sb::DeviceTopic& t, const uint8_t* p, size_t n) {
     if (t.name == "robot/pong" && n == 1) pong = p[0], cv.notify_all();
   };
-  sb::RosserialHost host(hc);
-  sb::SerialPortLink::Callbacks lc;
-  lc.opened = [&] {
-    std::lock_guard<std::mutex> lock(m);
-    opened = Clock::now();
-    host.connected(0.0);
-  };
-  lc.bytes = [&](const uint8_t* d, size_t n) {
-    std::lock_guard<std::mutex> lock(m);
-    host.feed(d, n, 0.0);
-  };
-  lc.quiet = [&] {
-    std::lock_guard<std::mutex> lock(m);
-    host.quiet();
-  };
-  sb::SerialPortLink link(s.pty_link, baud, 0.2, lc);
-  link_ptr = &link;
-  link.start();
+  sb::RosserialPort::Events ev;
+  ev.opened = [&] { opened = Clock::now(); };
+  sb::RosserialPort port(s.pty_link, baud, 0.2, hc, ev);
+  port.start();
   {
-    std::unique_lock<std::mutex> lock(m);
-    cv.wait_for(lock, std::chrono::seconds(5), [&] { return host.subscribers().count("robot/ping") && host.publishers().size() >= 6; });
+    std::unique_lock<std::mutex> lock(port.mutex());
+    cv.wait_for(lock, std::chrono::seconds(5), [&] { return port.host().subscribers().count("robot/ping") && port.host().publishers().size() >= 6; });
   }
   std::this_thread::sleep_for(std::chrono::milliseconds(200));  // the time reply makes the firmware publish
   std::vector<double> rtt;
   int lost = 0;
   for (int k = 0; k < 300; ++k) {
     const uint8_t v = static_cast<uint8_t>(k);
-    std::unique_lock<std::mutex> lock(m);
+    std::unique_lock<std::mutex> lock(port.mutex());
     std::string why;
     pong = -1;
     const Clock::time_point t0 = Clock::now();
-    if (!host.send("robot/ping", &v, 1, why)) return (void)std::printf("# %u baud: ping not sent: %s\n", baud, why.c_str());
+    if (!port.host().send("robot/ping", &v, 1, why)) return (void)std::printf("# %u baud: ping not sent: %s\n", baud, why.c_str());
     if (cv.wait_for(lock, std::chrono::milliseconds(200), [&] { return pong == v; })) rtt.push_back(msBetween(t0, Clock::now()));
     else ++lost;
     lock.unlock();

@@ -18,8 +18,7 @@
 #include <map>
 #include <mutex>
 
-#include "fleet_mapping/serial_bridge/rosserial_host.h"
-#include "fleet_mapping/serial_bridge/serial_port_link.h"
+#include "fleet_mapping/serial_bridge/rosserial_port.h"
 
 namespace sb = fleet_mapping::serial_bridge;
 
@@ -44,29 +43,21 @@ class SerialBridge {
  public:
   explicit SerialBridge(ros::NodeHandle nh, ros::NodeHandle pnh)
       : nh_(nh), pnh_(pnh), port_name_(pnh.param<std::string>("port", "/dev/ttyACM0")),
-        host_(hostCallbacks()),
-        link_(port_name_, static_cast<unsigned>(pnh.param("baud", 115200)), pnh.param("retry", 0.5), linkCallbacks()) {
+        port_(port_name_, static_cast<unsigned>(pnh.param("baud", 115200)), pnh.param("retry", 0.5), hostCallbacks(),
+              portEvents()) {
     updater_.setHardwareID(port_name_);
     updater_.add("serial link", this, &SerialBridge::diagnose);
     timer_ = nh_.createWallTimer(ros::WallDuration(0.1), [this](const ros::WallTimerEvent&) {
-      {
-        std::lock_guard<std::mutex> lock(m_);
-        host_.tick(ros::WallTime::now().toSec());
-      }
+      port_.tick();
       updater_.update();
     });
-    link_.start();
+    port_.start();
     ROS_INFO("serial_bridge: %s at %d baud", port_name_.c_str(), pnh.param("baud", 115200));
-  }
-  ~SerialBridge() {
-    std::lock_guard<std::mutex> lock(m_);
-    host_.stop();
   }
 
  private:
   sb::RosserialHost::Callbacks hostCallbacks() {
     sb::RosserialHost::Callbacks cb;
-    cb.write = [this](const uint8_t* d, size_t n) { link_.write(d, n); };
     cb.now = [](uint32_t& sec, uint32_t& nsec) {
       const ros::Time t = ros::Time::now();
       sec = t.sec, nsec = t.nsec;
@@ -95,36 +86,25 @@ class SerialBridge {
     return cb;
   }
 
-  sb::SerialPortLink::Callbacks linkCallbacks() {
-    sb::SerialPortLink::Callbacks cb;
-    cb.opened = [this] {
-      std::lock_guard<std::mutex> lock(m_);
+  sb::RosserialPort::Events portEvents() {
+    sb::RosserialPort::Events ev;
+    ev.opened = [this] {
       opened_at_ = ros::WallTime::now(), first_frame_logged_ = false;
-      host_.connected(opened_at_.toSec());
       ROS_INFO("serial_bridge: %s open, asking for topics", port_name_.c_str());
     };
-    cb.closed = [this](const std::string& why) {
-      std::lock_guard<std::mutex> lock(m_);
-      host_.disconnected();
+    ev.closed = [this](const std::string& why) {
       pubs_.clear(), subs_.clear();
       ROS_WARN("serial_bridge: %s closed (%s); retrying", port_name_.c_str(), why.c_str());
     };
-    cb.bytes = [this](const uint8_t* d, size_t n) {
-      std::lock_guard<std::mutex> lock(m_);
-      host_.feed(d, n, ros::WallTime::now().toSec());
-      if (!first_frame_logged_ && host_.counters().line.frames > 0) {
-        first_frame_logged_ = true;
-        ROS_INFO("serial_bridge: first frame %.1f ms after opening", (ros::WallTime::now() - opened_at_).toSec() * 1e3);
-      }
+    ev.bytes = [this] {
+      if (first_frame_logged_ || port_.host().counters().line.frames == 0) return;
+      first_frame_logged_ = true;
+      ROS_INFO("serial_bridge: first frame %.1f ms after opening", (ros::WallTime::now() - opened_at_).toSec() * 1e3);
     };
-    cb.quiet = [this] {
-      std::lock_guard<std::mutex> lock(m_);
-      host_.quiet();
-    };
-    return cb;
+    return ev;
   }
 
-  // A device publisher: a ROS publisher of its type (called with m_ held).
+  // A device publisher: a ROS publisher of its type (called with the port's lock held).
   void advertise(const sb::DeviceTopic& t) {
     topic_tools::ShapeShifter shape;
     shape.morph(t.md5, t.type, definitionOf(t.type), "false");
@@ -143,7 +123,7 @@ class SerialBridge {
     it->second.publish(msg);
   }
 
-  // A device subscriber: a ROS subscription of any type, checked against the device's md5 (m_ held).
+  // A device subscriber: a ROS subscription of any type, checked against the device's md5 (lock held).
   void subscribe(const sb::DeviceTopic& t) {
     const std::string name = t.name, md5 = t.md5;
     subs_[name] = nh_.subscribe<topic_tools::ShapeShifter>(name, 10, [this, name, md5](const topic_tools::ShapeShifter::ConstPtr& m) {
@@ -156,24 +136,24 @@ class SerialBridge {
       ros::serialization::OStream out(bytes.data(), static_cast<uint32_t>(bytes.size()));
       m->write(out);
       std::string why;
-      std::lock_guard<std::mutex> lock(m_);
-      if (!host_.send(name, bytes.data(), bytes.size(), why)) ROS_ERROR_THROTTLE(5.0, "serial_bridge: not sent: %s", why.c_str());
+      std::lock_guard<std::mutex> lock(port_.mutex());
+      if (!port_.host().send(name, bytes.data(), bytes.size(), why)) ROS_ERROR_THROTTLE(5.0, "serial_bridge: not sent: %s", why.c_str());
     });
     ROS_INFO("serial_bridge: subscribing %s [%s]", t.name.c_str(), t.type.c_str());
   }
 
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& s) {
-    std::lock_guard<std::mutex> lock(m_);
-    const sb::HostCounters& c = host_.counters();
-    if (!link_.isOpen()) s.summary(diagnostic_msgs::DiagnosticStatus::ERROR, "port closed, retrying");
-    else if (!host_.negotiated()) s.summary(diagnostic_msgs::DiagnosticStatus::WARN, "open, no topics from the device yet");
+    std::lock_guard<std::mutex> lock(port_.mutex());
+    const sb::HostCounters& c = port_.host().counters();
+    if (!port_.link().isOpen()) s.summary(diagnostic_msgs::DiagnosticStatus::ERROR, "port closed, retrying");
+    else if (!port_.host().negotiated()) s.summary(diagnostic_msgs::DiagnosticStatus::WARN, "open, no topics from the device yet");
     else s.summary(diagnostic_msgs::DiagnosticStatus::OK, "connected");
     s.add("frames", c.line.frames);
     s.add("checksum errors", c.line.checksum_errors + c.line.length_errors);
     s.add("resyncs", c.line.resyncs);
     s.add("drops", c.line.oversize + c.refused_out + c.unknown_topic);
     s.add("skipped bytes", c.line.skipped_bytes);
-    s.add("reconnects", link_.reconnects());
+    s.add("reconnects", port_.link().reconnects());
     s.add("messages in", c.messages_in);
     s.add("messages out", c.messages_out);
     s.add("time requests", c.time_requests);
@@ -182,15 +162,13 @@ class SerialBridge {
 
   ros::NodeHandle nh_, pnh_;
   std::string port_name_;
-  std::mutex m_;
-  sb::RosserialHost host_;
-  sb::SerialPortLink link_;
-  diagnostic_updater::Updater updater_;
-  ros::WallTimer timer_;
-  std::map<uint16_t, ros::Publisher> pubs_;
-  std::map<std::string, ros::Subscriber> subs_;
   ros::WallTime opened_at_;
   bool first_frame_logged_ = false;
+  std::map<uint16_t, ros::Publisher> pubs_;
+  std::map<std::string, ros::Subscriber> subs_;
+  sb::RosserialPort port_;  // after what its callbacks use
+  diagnostic_updater::Updater updater_;
+  ros::WallTimer timer_;
 };
 
 }  // namespace
