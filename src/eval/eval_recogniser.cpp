@@ -71,11 +71,12 @@ void tableScene(const std::string& path) {
     for (const auto& p : r.planes)
       std::printf("#   plane of %zu points, normal (%.2f, %.2f, %.2f)\n", p.points, p.coefficients[0], p.coefficients[1], p.coefficients[2]);
     for (const auto& cl : r.clusters) {
-      Eigen::Vector3f lo = cl[0], hi = cl[0], mean = Eigen::Vector3f::Zero();
-      for (const auto& p : cl) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p), mean += p;
+      Eigen::Vector3f mean = Eigen::Vector3f::Zero();
+      for (const auto& p : cl) mean += p;
       mean /= static_cast<float>(cl.size());
+      const Eigen::Vector3f e = fr::extentOf(cl);
       std::printf("#   cluster of %zu points at (%.3f, %.3f, %.3f) m, extent %.3f x %.3f x %.3f m\n", cl.size(), mean.x(),
-                  mean.y(), mean.z(), (hi - lo).x(), (hi - lo).y(), (hi - lo).z());
+                  mean.y(), mean.z(), e.x(), e.y(), e.z());
     }
   }
 }

@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "fleet_mapping/io/pcd_file.h"
+#include "fleet_mapping/recognition/segmentation.h"
 
 namespace fleet_mapping {
 namespace eval {
@@ -17,10 +18,7 @@ std::vector<recognition::View> loadVfhViews(const std::string& dir, std::vector<
       if (io::loadPcdXyz(f.path().string(), c, why)) {
         const recognition::Description d = recognition::describe(c.points, {});
         if (d.ok) {
-          Eigen::Vector3f lo = Eigen::Vector3f::Constant(1e9f), hi = -lo;
-          for (const auto& p : c.points)
-            if (p.allFinite()) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
-          views.push_back({o.path().filename().string(), f.path().string(), d.vfh, (hi - lo).norm()});
+          views.push_back({o.path().filename().string(), f.path().string(), d.vfh, recognition::extentOf(c.points).norm()});
           continue;
         }
         why = d.why;

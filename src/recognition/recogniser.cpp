@@ -25,20 +25,19 @@ FrameResult recogniseFrame(const Cloud& cloud, const SegmentationSettings& seg, 
   out.times = s.times;
   out.status = s.status;
   for (auto& cluster : s.clusters) {
-    Eigen::Vector3f lo = cluster.front(), hi = lo;
-    for (const auto& p : cluster) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
-    if ((hi - lo).maxCoeff() > desc.max_object_size) continue;  // furniture or wall
+    const Eigen::Vector3f extent = extentOf(cluster);
+    if (extent.maxCoeff() > desc.max_object_size) continue;  // furniture or wall
     auto t1 = SteadyClock::now();
     const Description d = describe(cluster, desc);
     out.describe_ms += msSince(t1), out.normals_ms += d.normals_ms, out.vfh_ms += d.vfh_ms;
     if (!d.ok) continue;
     Detection det;
     t1 = SteadyClock::now();
-    det.match = library.match(d.vfh, (hi - lo).norm());
+    det.match = library.match(d.vfh, extent.norm());
     out.match_ms += msSince(t1);
     for (const auto& p : cluster) det.centroid += p;
     det.centroid /= static_cast<float>(cluster.size());
-    det.extent = hi - lo;
+    det.extent = extent;
     det.vfh = d.vfh;
     det.points = std::move(cluster);
     out.detections.push_back(std::move(det));

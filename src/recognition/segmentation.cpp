@@ -268,5 +268,12 @@ Segmentation segment(const Cloud& c, const SegmentationSettings& s) {
   return r;
 }
 
+Eigen::Vector3f extentOf(const std::vector<Eigen::Vector3f>& points) {
+  Eigen::Vector3f lo = Eigen::Vector3f::Constant(INFINITY), hi = -lo;
+  for (const auto& p : points)
+    if (p.allFinite()) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  return (hi.array() >= lo.array()).all() ? Eigen::Vector3f(hi - lo) : Eigen::Vector3f::Zero();
+}
+
 }  // namespace recognition
 }  // namespace fleet_mapping

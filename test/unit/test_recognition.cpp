@@ -66,10 +66,9 @@ TEST_P(TableScene, TheMugIsOneClusterAndTheTableAPlane) {
   int near_mug = 0;
   const auto* mug = mugOf(r, near_mug);
   ASSERT_EQ(near_mug, 1) << "the mug split or is missing";
-  Eigen::Vector3f lo = mug->front(), hi = lo;
-  for (const auto& p : *mug) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
-  EXPECT_GT((hi - lo).minCoeff(), 0.07f);  // the whole mug: about 13 x 11 x 9 cm
-  EXPECT_LT((hi - lo).maxCoeff(), 0.16f);
+  const Eigen::Vector3f extent = fr::extentOf(*mug);
+  EXPECT_GT(extent.minCoeff(), 0.07f);  // the whole mug: about 13 x 11 x 9 cm
+  EXPECT_LT(extent.maxCoeff(), 0.16f);
   // The table: a plane whose normal points up in the camera frame (y down), holding the most points.
   bool table = false;
   for (const auto& p : r.planes) table |= p.coefficients[1] < -0.7f && p.points > 2000;

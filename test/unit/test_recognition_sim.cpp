@@ -57,7 +57,9 @@ TEST(RecognitionSim, TheCrateIsWholeFromBothSidesAndTheBinIsOneCluster) {
     const size_t crate = clusterNear(seg, sim.cameraPose(r), Eigen::Vector3d(3.0, 3.0, 0.0));
     std::printf("robot %zu: %zu clusters, %zu planes, crate cluster %zu points\n", r, seg.clusters.size(), seg.planes.size(), crate);
     EXPECT_GT(crate, 1000u) << "robot " << r;
-    if (r == r1) EXPECT_GT(clusterNear(seg, sim.cameraPose(r), Eigen::Vector3d(3.6, 2.4, 0.0)), 300u);  // the bin
+    if (r == r1) {
+      EXPECT_GT(clusterNear(seg, sim.cameraPose(r), Eigen::Vector3d(3.6, 2.4, 0.0)), 300u);  // the bin
+    }
   }
 }
 
@@ -112,7 +114,9 @@ TEST(RecognitionSim, TheBinRecordedFromOneSideIsFoundFromTheOtherWithin5cm) {
     const Eigen::Vector3d at = sim.cameraPose(finder) * fr::objectCentre(d);
     std::printf("robot4: cluster of %zu points at (%.3f, %.3f): %s, chi2 %.3f (threshold %.3f)\n", d.points.size(), at.x(),
                 at.y(), d.match.known ? d.match.object.c_str() : "unknown", d.match.distance, d.match.threshold);
-    if ((at - crate).head<2>().norm() < 0.3) EXPECT_FALSE(d.match.known) << "the crate was taken for the bin";
+    if ((at - crate).head<2>().norm() < 0.3) {
+      EXPECT_FALSE(d.match.known) << "the crate was taken for the bin";
+    }
     if ((at - bin).head<2>().norm() < 0.3) {
       found = d.match.known;
       EXPECT_TRUE(d.match.known);

@@ -35,5 +35,8 @@ struct Segmentation {
 
 Segmentation segment(const Cloud& cloud, const SegmentationSettings& s);
 
+// The axis-aligned size of the finite points (zero when there are none): a cluster's or a view's extent.
+Eigen::Vector3f extentOf(const std::vector<Eigen::Vector3f>& points);
+
 }  // namespace recognition
 }  // namespace fleet_mapping
