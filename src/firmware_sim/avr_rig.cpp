@@ -52,17 +52,20 @@ struct AvrRig::Impl {
   double amps[2] = {0.0, 0.0};
   uint16_t rc_us[6] = {0};
   bool button = false, inputs_dirty = true;
-  uint64_t byte_index = 0;
 
   static void onUartOut(avr_irq_t*, uint32_t value, void* param) { static_cast<Impl*>(param)->fromAvr(static_cast<uint8_t>(value)); }
   static void onXon(avr_irq_t*, uint32_t, void* param) { static_cast<Impl*>(param)->xon = true; }
   static void onXoff(avr_irq_t*, uint32_t, void* param) { static_cast<Impl*>(param)->xon = false; }
 
+  // The n-th byte one way: every corrupt_every-th gets one bit flipped (a different bit each time).
+  void corrupt(uint8_t& b, uint64_t n) {
+    const unsigned every = self->corrupt_every_.load();
+    if (every && n % every == 0) b ^= static_cast<uint8_t>(1u << (n / every % 8)), ++count.corrupted;
+  }
+
   void fromAvr(uint8_t b) {
     std::lock_guard<std::mutex> lock(m);
-    ++count.from_avr;
-    const unsigned every = self->corrupt_every_.load();
-    if (every && count.from_avr % every == 0) b ^= static_cast<uint8_t>(1u << (count.from_avr / every % 8)), ++count.corrupted;
+    corrupt(b, ++count.from_avr);
     if (master >= 0) {
       if (::write(master, &b, 1) != 1) ++count.dropped;
     } else if (!pty_wanted) {
@@ -104,9 +107,8 @@ struct AvrRig::Impl {
     while (xon && !to_avr.empty()) {
       uint8_t b = to_avr.front();
       to_avr.pop_front();
-      const unsigned every = self->corrupt_every_.load();
-      if (every && ++byte_index % every == 0) b ^= static_cast<uint8_t>(1u << (byte_index / every % 8)), ++count.corrupted;
-      ++count.to_avr, count.last_to_avr_s = static_cast<double>(avr->cycle) / s.frequency;
+      corrupt(b, ++count.to_avr);
+      count.last_to_avr_s = static_cast<double>(avr->cycle) / s.frequency;
       avr_raise_irq(in, b);
     }
   }
