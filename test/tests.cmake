@@ -77,19 +77,19 @@ roslaunch_add_file_check(launch)
 
 # The rosserial wire header shared with the firmware (firmware/protocol), checked against roscpp.
 catkin_add_gtest(test_rosserial_wire test/unit/test_rosserial_wire.cpp)
-target_include_directories(test_rosserial_wire PRIVATE firmware/protocol ${catkin_INCLUDE_DIRS})
+target_include_directories(test_rosserial_wire PRIVATE firmware/protocol test ${catkin_INCLUDE_DIRS})
 target_link_libraries(test_rosserial_wire ${catkin_LIBRARIES} GTest::gtest_main)
 
 # The firmware's behaviour (firmware/logic), compiled for the laptop.
 catkin_add_gtest(test_firmware_logic test/unit/test_firmware_logic.cpp firmware/logic/robot_logic.cpp
   firmware/logic/serial_node.cpp)
-target_include_directories(test_firmware_logic PRIVATE firmware/logic firmware/protocol)
+target_include_directories(test_firmware_logic PRIVATE firmware/logic firmware/protocol test)
 target_link_libraries(test_firmware_logic GTest::gtest_main)
 
 # The real firmware in simavr (needs avr-gcc for the ELF and libsimavr for the rig).
 if(TARGET fleet_mapping_firmware_sim AND FM_FIRMWARE_ELF)
   catkin_add_gtest(test_firmware_in_simavr test/unit/test_firmware_in_simavr.cpp)
-  target_include_directories(test_firmware_in_simavr PRIVATE firmware/protocol)
+  target_include_directories(test_firmware_in_simavr PRIVATE firmware/protocol test)
   target_compile_definitions(test_firmware_in_simavr PRIVATE FM_FIRMWARE_ELF="${FM_FIRMWARE_ELF}")
   target_link_libraries(test_firmware_in_simavr fleet_mapping_firmware_sim GTest::gtest_main)
   add_dependencies(test_firmware_in_simavr firmware)

@@ -8,45 +8,22 @@
 #include <vector>
 
 #include "fleet_mapping/firmware_sim/avr_rig.h"
-#include "rosserial_wire.h"
+#include "helpers/wire_helpers.h"
 
 namespace fs = fleet_mapping::firmware_sim;
 
 namespace {
-
-struct Frames {
-  Frames() { rsw_parser_init(&parser, buf, sizeof buf, &Frames::onFrame, this); }
-  static void onFrame(void* self, uint16_t topic, const uint8_t*, uint16_t) { static_cast<Frames*>(self)->topics.push_back(topic); }
-  void feed(const std::vector<uint8_t>& bytes) {
-    for (uint8_t b : bytes) rsw_feed(&parser, b);
-    rsw_parser_flush(&parser);
-  }
-  size_t count(uint16_t topic) const {
-    size_t n = 0;
-    for (uint16_t t : topics) n += t == topic;
-    return n;
-  }
-  uint8_t buf[256];
-  rsw_parser parser;
-  std::vector<uint16_t> topics;
-};
 
 void waitUntil(const fs::AvrRig& rig, double sim_seconds) {
   while (rig.simulatedSeconds() < sim_seconds) std::this_thread::sleep_for(std::chrono::microseconds(200));
 }
 
 void send(fs::AvrRig& rig, uint16_t topic, const std::vector<uint8_t>& payload) {
-  uint8_t out[64];
-  const uint16_t n = rsw_encode(out, sizeof out, topic, payload.data(), static_cast<uint16_t>(payload.size()));
-  rig.sendToAvr(out, n);
+  const fm_test::Bytes f = fm_test::frame(topic, payload);
+  rig.sendToAvr(f.data(), f.size());
 }
 
-std::vector<uint8_t> f32(float v) {
-  uint8_t b[4];
-  rsw_writer w = rsw_writer_on(b, 4);
-  rsw_put_f32(&w, v);
-  return std::vector<uint8_t>(b, b + 4);
-}
+using fm_test::f32;
 
 fs::AvrRigSettings fast() {
   fs::AvrRigSettings s;
@@ -63,8 +40,9 @@ TEST(FirmwareInSimavr, AnswersTheTopicRequestAndAsksForTheTime) {
   waitUntil(rig, 0.3);
   send(rig, RSW_ID_PUBLISHER, {});
   waitUntil(rig, 0.6);
-  Frames f;
+  fm_test::FrameCollector f;
   f.feed(rig.takeFromAvr());
+  rsw_parser_flush(&f.parser);
   EXPECT_EQ(f.count(RSW_ID_PUBLISHER), 6u);
   EXPECT_EQ(f.count(RSW_ID_SUBSCRIBER), 8u);
   EXPECT_GE(f.count(RSW_ID_TIME), 1u);

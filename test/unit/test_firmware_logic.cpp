@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "robot_logic.h"
+#include "helpers/wire_helpers.h"
 #include "serial_node.h"
 
 namespace fw = firmware;
@@ -150,36 +151,17 @@ TEST(FirmwareLogic, LedsShowTheStateUntilTheLinkSetsThem) {
 namespace {
 
 struct Host : fw::Link {  // collects what the robot sends, frame by frame
-  Host() { rsw_parser_init(&parser, buf, sizeof buf, &Host::onFrame, this); }
-  void write(const uint8_t* data, uint16_t n) override {
-    for (uint16_t i = 0; i < n; ++i) rsw_feed(&parser, data[i]);
-  }
-  static void onFrame(void* self, uint16_t topic, const uint8_t* p, uint16_t len) {
-    static_cast<Host*>(self)->frames.push_back({topic, std::vector<uint8_t>(p, p + len)});
-  }
-  size_t count(uint16_t topic) const {
-    size_t n = 0;
-    for (const auto& f : frames) n += f.first == topic;
-    return n;
-  }
-  uint8_t buf[256];
-  rsw_parser parser;
-  std::vector<std::pair<uint16_t, std::vector<uint8_t>>> frames;
+  void write(const uint8_t* data, uint16_t n) override { frames.feed(data, n); }
+  size_t count(uint16_t topic) const { return frames.count(topic); }
+  fm_test::FrameCollector frames;
 };
 
 void send(fw::SerialNode& node, uint16_t topic, const std::vector<uint8_t>& payload, uint32_t t) {
-  uint8_t out[64];
-  const uint16_t n = rsw_encode(out, sizeof out, topic, payload.data(), static_cast<uint16_t>(payload.size()));
-  for (uint16_t i = 0; i < n; ++i) node.onByte(out[i], t);
+  for (uint8_t b : fm_test::frame(topic, payload)) node.onByte(b, t);
   node.onQuiet();
 }
 
-std::vector<uint8_t> f32(float v) {
-  uint8_t b[4];
-  rsw_writer w = rsw_writer_on(b, 4);
-  rsw_put_f32(&w, v);
-  return std::vector<uint8_t>(b, b + 4);
-}
+using fm_test::f32;
 
 }  // namespace
 
@@ -192,9 +174,9 @@ TEST(FirmwareSerial, ATopicRequestIsAnsweredWithEveryTopicAndATimeRequest) {
   EXPECT_EQ(host.count(RSW_ID_SUBSCRIBER), 8u);
   EXPECT_EQ(host.count(RSW_ID_TIME), 1u);
   // the first subscriber's TopicInfo, field by field
-  for (const auto& f : host.frames)
-    if (f.first == RSW_ID_SUBSCRIBER) {
-      rsw_reader r = rsw_reader_on(f.second.data(), static_cast<uint16_t>(f.second.size()));
+  for (const auto& f : host.frames.got)
+    if (f.topic == RSW_ID_SUBSCRIBER) {
+      rsw_reader r = rsw_reader_on(f.payload.data(), static_cast<uint16_t>(f.payload.size()));
       char name[64], type[64], md5[40];
       EXPECT_EQ(rsw_get_u16(&r), fw::kLeftSpeed);
       rsw_get_string(&r, name, 64), rsw_get_string(&r, type, 64), rsw_get_string(&r, md5, 40);

@@ -14,17 +14,12 @@
 #include <random>
 #include <vector>
 
-#include "rosserial_wire.h"
+#include "helpers/wire_helpers.h"
 
 namespace {
 
-using Bytes = std::vector<uint8_t>;
-
-Bytes frame(uint16_t topic, const Bytes& payload) {
-  Bytes out(payload.size() + RSW_OVERHEAD);
-  out.resize(rsw_encode(out.data(), static_cast<uint16_t>(out.size()), topic, payload.data(), static_cast<uint16_t>(payload.size())));
-  return out;
-}
+using fm_test::Bytes;
+using fm_test::frame;
 
 template <class M>
 Bytes roscpp(const M& m) {
@@ -34,24 +29,7 @@ Bytes roscpp(const M& m) {
   return out;
 }
 
-struct Received {
-  uint16_t topic;
-  Bytes payload;
-};
-
-// A parser with a buffer of cap bytes that collects what it delivers.
-struct Collector {
-  explicit Collector(uint16_t cap) : buf(cap) { rsw_parser_init(&parser, buf.data(), cap, &Collector::onFrame, this); }
-  static void onFrame(void* self, uint16_t topic, const uint8_t* payload, uint16_t len) {
-    static_cast<Collector*>(self)->got.push_back({topic, Bytes(payload, payload + len)});
-  }
-  void feed(const Bytes& bytes) {
-    for (uint8_t b : bytes) rsw_feed(&parser, b);
-  }
-  Bytes buf;
-  rsw_parser parser;
-  std::vector<Received> got;
-};
+using Collector = fm_test::FrameCollector;
 
 Bytes operator+(Bytes a, const Bytes& b) { return a.insert(a.end(), b.begin(), b.end()), a; }
 
