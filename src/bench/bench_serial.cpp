@@ -19,17 +19,12 @@
 
 namespace fsim = fleet_mapping::firmware_sim;
 namespace sb = fleet_mapping::serial_bridge;
-using Clock = std::chrono::steady_clock;
+using fm_bench::Clock;
+using fm_bench::percentile;
 
 namespace {
 
 double msBetween(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double, std::milli>(b - a).count(); }
-
-double percentile(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, static_cast<size_t>(q * (v.size() - 1) + 0.5))];
-}
 
 void benchBaud(const std::string& elf, unsigned baud) {
   fsim::AvrRigSettings s;
@@ -70,7 +65,7 @@ void benchBaud(const std::string& elf, unsigned baud) {
     pong = -1;
     const Clock::time_point t0 = Clock::now();
     if (!port.host().send("robot/ping", &v, 1, why)) return (void)std::printf("# %u baud: ping not sent: %s\n", baud, why.c_str());
-    if (cv.wait_for(lock, std::chrono::milliseconds(200), [&] { return pong == v; })) rtt.push_back(msBetween(t0, Clock::now()));
+    if (cv.wait_for(lock, std::chrono::milliseconds(200), [&] { return pong == v; })) rtt.push_back(fm_bench::msSince(t0));
     else ++lost;
     lock.unlock();
     std::this_thread::sleep_for(std::chrono::milliseconds(10));

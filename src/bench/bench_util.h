@@ -15,4 +15,11 @@ inline double median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
+// The q-quantile (0..1, nearest rank) of v; 0 for none.
+inline double percentile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, static_cast<size_t>(q * (v.size() - 1) + 0.5))];
+}
+
 }  // namespace fm_bench
