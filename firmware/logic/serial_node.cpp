@@ -49,6 +49,12 @@ void SerialNode::sendFloat(uint16_t topic, float v) {
   send(topic, w);
 }
 
+void SerialNode::sendU8(uint16_t topic, uint8_t v) {
+  rsw_writer w = rsw_writer_on(payload_, kTxBytes);
+  rsw_put_u8(&w, v);
+  send(topic, w);
+}
+
 // Publishers on id 0, subscribers on id 1, each with the buffer its messages must fit.
 void SerialNode::sendTopics() {
   for (const TopicDef& t : kPublishers) {
@@ -115,9 +121,7 @@ void SerialNode::onFrame(uint16_t topic, const uint8_t* payload, uint16_t len) {
     const uint8_t v = rsw_get_u8(&r);
     if (!rsw_read_whole(&r)) return;
     if (topic == kPing) {
-      rsw_writer w = rsw_writer_on(payload_, kTxBytes);
-      rsw_put_u8(&w, v);
-      return send(kPong, w);
+      return sendU8(kPong, v);
     }
     if (topic == kModeCommand) logic_.onMode(v);
     else logic_.onLed(static_cast<uint8_t>(topic - kLedRed), v);
@@ -139,9 +143,7 @@ void SerialNode::publish(const Inputs& in, const Outputs& out, uint32_t now_ms) 
     last_rc_ms_ = now_ms;
   }
   if (now_ms - last_mode_ms_ >= 500) {  // 2 Hz
-    rsw_writer w = rsw_writer_on(payload_, kTxBytes);
-    rsw_put_u8(&w, static_cast<uint8_t>(out.mode | (out.headless ? 0x80 : 0)));
-    send(kModeState, w);
+    sendU8(kModeState, static_cast<uint8_t>(out.mode | (out.headless ? 0x80 : 0)));
     last_mode_ms_ = now_ms;
   }
   if (out.status != last_status_ || now_ms - last_status_ms_ >= 1000) {  // on change, else 1 Hz

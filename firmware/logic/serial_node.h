@@ -54,6 +54,7 @@ class SerialNode {
   void onParameter(const uint8_t* payload, uint16_t len);
   void send(uint16_t topic, const rsw_writer& w);
   void sendFloat(uint16_t topic, float v);
+  void sendU8(uint16_t topic, uint8_t v);
 
   RobotLogic& logic_;
   Link& link_;
