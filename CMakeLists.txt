@@ -13,7 +13,7 @@ add_compile_options(-Wall -Wextra)
 find_package(catkin REQUIRED COMPONENTS
   roscpp rosgraph_msgs std_msgs geometry_msgs sensor_msgs nav_msgs visualization_msgs
   tf2 tf2_ros tf2_geometry_msgs tf2_eigen rosbag message_generation std_srvs diagnostic_msgs diagnostic_updater
-  topic_tools)
+  topic_tools map_msgs)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(urdfdom REQUIRED)
@@ -29,8 +29,8 @@ generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES fleet_mapping_common fleet_mapping_robot fleet_mapping_sim fleet_mapping_mapping fleet_mapping_planning fleet_mapping_ros
-  CATKIN_DEPENDS roscpp std_msgs geometry_msgs sensor_msgs nav_msgs tf2_ros message_runtime)
+  LIBRARIES fleet_mapping_common fleet_mapping_costmap fleet_mapping_robot fleet_mapping_sim fleet_mapping_mapping fleet_mapping_planning fleet_mapping_ros
+  CATKIN_DEPENDS roscpp std_msgs geometry_msgs sensor_msgs nav_msgs map_msgs tf2_ros message_runtime)
 
 # ---- ROS-free core libraries (one per subsystem) ----
 add_library(fleet_mapping_common
@@ -77,16 +77,30 @@ add_library(fleet_mapping_mapping
   src/mapping/map_objects_file.cpp)
 target_link_libraries(fleet_mapping_mapping PUBLIC fleet_mapping_common)
 
+# Layered costmap (costmap_2d's contract and cost values): costmap, layers, static and inflation layers.
+add_library(fleet_mapping_costmap
+  src/costmap/cost_values.cpp
+  src/costmap/costmap.cpp
+  src/costmap/costmap_params.cpp
+  src/costmap/distance_field.cpp
+  src/costmap/footprint.cpp
+  src/costmap/layer.cpp
+  src/costmap/layered_costmap.cpp
+  src/costmap/static_layer.cpp
+  src/costmap/inflation_layer.cpp)
+target_link_libraries(fleet_mapping_costmap PUBLIC fleet_mapping_common)
+
 add_library(fleet_mapping_planning
   src/planning/planner_settings.cpp
   src/planning/plan.cpp
-  src/planning/cost_window.cpp
+  src/planning/search_grid.cpp
+  src/planning/map_inflater.cpp
   src/planning/wavefront_planner.cpp
   src/planning/grid_search.cpp
   src/planning/planner_params.cpp
   src/planning/path_follower.cpp
   src/planning/stall_monitor.cpp)
-target_link_libraries(fleet_mapping_planning PUBLIC fleet_mapping_common)
+target_link_libraries(fleet_mapping_planning PUBLIC fleet_mapping_costmap)
 
 # The OMPL backend, in a library of its own (OMPL headers stay out of the rest).
 add_library(fleet_mapping_planning_ompl src/planning/ompl_planner.cpp)
@@ -158,6 +172,21 @@ target_link_libraries(fleet_mapping_serial_bridge PUBLIC pthread)
 add_executable(serial_bridge_node src/nodes/serial_bridge_node.cpp)
 target_include_directories(serial_bridge_node PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(serial_bridge_node fleet_mapping_serial_bridge ${catkin_LIBRARIES})
+
+# ---- costmap: the pluginlib layers and the node that loads them ----
+# Debian's pluginlib is a CMake package of its own (pluginlib::pluginlib); Noetic's comes through catkin.
+find_package(pluginlib QUIET)
+if(TARGET pluginlib::pluginlib)
+  set(FM_PLUGINLIB pluginlib::pluginlib)
+else()
+  find_package(catkin REQUIRED COMPONENTS pluginlib)
+  set(FM_PLUGINLIB ${catkin_LIBRARIES})
+endif()
+add_library(fleet_mapping_costmap_plugins SHARED src/plugins/static_layer_plugin.cpp src/plugins/inflation_layer_plugin.cpp)
+target_link_libraries(fleet_mapping_costmap_plugins fleet_mapping_ros fleet_mapping_costmap ${FM_PLUGINLIB})
+add_executable(costmap_node src/nodes/costmap_node.cpp src/ros/costmap_node.cpp)
+target_link_libraries(costmap_node fleet_mapping_ros fleet_mapping_costmap ${FM_PLUGINLIB})
+add_dependencies(costmap_node fleet_mapping_costmap_plugins)
 
 # ---- nodes ----
 foreach(node sim_node depth_view_node scripted_drive_node mapper_node planner_node mission_node map_merge_node

@@ -19,6 +19,8 @@
   <depend>geometry_msgs</depend>
   <depend>sensor_msgs</depend>
   <depend>nav_msgs</depend>
+  <depend>map_msgs</depend>
+  <depend>pluginlib</depend>
   <depend>visualization_msgs</depend>
   <depend>std_srvs</depend>
   <depend>diagnostic_msgs</depend>
@@ -41,4 +43,8 @@
 
   <test_depend>rostest</test_depend>
   <test_depend>gtest</test_depend>
+
+  <export>
+    <fleet_mapping plugin="${prefix}/costmap_plugins.xml"/>
+  </export>
 </package>

@@ -6,10 +6,9 @@ robot_radius: 0.25          # used only without robot_description: otherwise fro
 radius_from_footprint: circumscribed  # circumscribed (safe to turn in place) | inscribed
 safety_margin: 0.05         # m added to that radius: mapping error and path-following slack
 clearance: 0.20             # m beyond the radius over which a cost keeps paths off walls
-clearance_cost: 40
+cost_scaling_factor: 7.0    # 1/m: how fast that cost decays (costmap_2d's inflation; on a costmap topic its own applies)
+clearance_cost: 40          # extra per step at the inscribed edge (costmap cost 252), scaled down with the cost
 unknown_cost: 10            # extra per step where the footprint would touch unseen space (a step costs 10): paths keep to what the camera has seen
-initial_window: 1.0         # m around start and goal
-window_growth: 1.0          # m per retry
 goal_directed: true
 smooth: true
 ompl_time_limit: 1.0        # s

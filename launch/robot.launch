@@ -1,6 +1,8 @@
 <!-- One robot, in its own namespace with TF-prefixed links ("robot1/base_link") so several robots share
      one TF tree: description, state publisher, (mapping:=true) the RGB-D band mapper publishing
-     <ns>/map and <ns>/map -> <ns>/odom, (planning:=true) the planner: <ns>/goal_pose -> <ns>/goal_path, (mission:=true) the path follower
+     <ns>/map and <ns>/map -> <ns>/odom, (costmap:=true) the layered costmap on it (<ns>/costmap and
+     <ns>/costmap_updates, the layers in costmap_config), (planning:=true) the planner (on the costmap, or on the
+     raw map when costmap:=false): <ns>/goal_pose -> <ns>/goal_path, (mission:=true) the path follower
      driving the tracks along it, and (recognition:=true) the depth-only object recogniser with its signature
      library in object_library. -->
 <launch>
@@ -10,6 +12,8 @@
   <arg name="mapper_config" default="$(find fleet_mapping)/config/mapper.yaml"/>
   <arg name="initial_pose" default="[0.0, 0.0, 0.0]"/>
   <arg name="drift_correction" default="true"/>
+  <arg name="costmap" default="true"/>
+  <arg name="costmap_config" default="$(find fleet_mapping)/config/costmap.yaml"/>
   <arg name="planning" default="true"/>
   <arg name="planner_config" default="$(find fleet_mapping)/config/planner.yaml"/>
   <arg name="mission" default="false"/>
@@ -20,8 +24,12 @@
     <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher">
       <param name="publish_frequency" value="20.0"/>
     </node>
+    <node if="$(arg costmap)" pkg="fleet_mapping" type="costmap_node" name="costmap" output="screen">
+      <rosparam command="load" file="$(arg costmap_config)"/>
+    </node>
     <node if="$(arg planning)" pkg="fleet_mapping" type="planner_node" name="planner" output="screen">
       <rosparam command="load" file="$(arg planner_config)"/>
+      <param name="use_costmap" value="$(arg costmap)"/>
     </node>
     <node if="$(arg recognition)" pkg="fleet_mapping" type="recogniser_node" name="recogniser" output="screen">
       <rosparam command="load" file="$(find fleet_mapping)/config/recogniser.yaml"/>

@@ -53,7 +53,7 @@ std::string saveMapFile(const OccupancyGridData& g, const std::string& base) {
   {
     std::ofstream out(yaml + ".tmp");
     char origin[128];
-    std::snprintf(origin, sizeof origin, "[%.6f, %.6f, 0.0]", g.origin.x(), g.origin.y());
+    std::snprintf(origin, sizeof origin, "[%.6f, %.6f, %.6f]", g.origin.x(), g.origin.y(), g.yaw);
     out << "image: " << baseName(pgm) << "\nresolution: " << g.resolution << "\norigin: " << origin
         << "\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n";
     if (!out) throw MapFileError(yaml + ": cannot write");
@@ -74,8 +74,8 @@ OccupancyGridData loadMapFile(const std::string& yaml_path) {
   if (!(g.resolution > 0.0) || !std::isfinite(g.resolution)) throw MapFileError(yaml_path + ": resolution must be > 0");
   const auto origin = field<std::vector<double>>(root, "origin", yaml_path);
   if (origin.size() < 2) throw MapFileError(yaml_path + ": origin needs [x, y, yaw]");
-  if (origin.size() > 2 && std::abs(origin[2]) > 1e-9)
-    throw MapFileError(yaml_path + ": a rotated origin (yaw " + std::to_string(origin[2]) + ") is not supported");
+  for (double v : origin)
+    if (!std::isfinite(v)) throw MapFileError(yaml_path + ": origin values must be finite");
   MapImageRules rules;
   rules.resolution = g.resolution;
   rules.origin = Eigen::Vector2d(origin[0], origin[1]);
@@ -85,7 +85,9 @@ OccupancyGridData loadMapFile(const std::string& yaml_path) {
   std::string image = field<std::string>(root, "image", yaml_path);
   if (image.empty() || image[0] != '/') image = dirName(yaml_path) + "/" + image;
   try {
-    return loadMapImage(image, rules);
+    OccupancyGridData map = loadMapImage(image, rules);
+    map.yaw = origin.size() > 2 ? origin[2] : 0.0;  // map_server keeps the yaw in the origin's orientation
+    return map;
   } catch (const MapFileError& e) {
     throw MapFileError(yaml_path + ": " + e.what());
   }

@@ -8,7 +8,7 @@
 namespace fleet_mapping {
 namespace planning {
 
-int bfs4Steps(const CostWindow& w, const Eigen::Vector2i& start, const Eigen::Vector2i& goal) {
+int bfs4Steps(const SearchGrid& w, const Eigen::Vector2i& start, const Eigen::Vector2i& goal) {
   const int S = w.stride();
   const std::vector<uint8_t>& c = w.costs();
   std::vector<int32_t> dist(c.size(), -1);
@@ -23,7 +23,7 @@ int bfs4Steps(const CostWindow& w, const Eigen::Vector2i& start, const Eigen::Ve
     if (u == s) break;
     for (int o : off) {  // the padded border is blocked
       const int32_t v = u + o;
-      if (dist[v] >= 0 || CostWindow::blocked(c[v])) continue;
+      if (dist[v] >= 0 || SearchGrid::blocked(c[v])) continue;
       dist[v] = dist[u] + 1;
       queue.push_back(v);
     }
@@ -31,7 +31,7 @@ int bfs4Steps(const CostWindow& w, const Eigen::Vector2i& start, const Eigen::Ve
   return dist[s];
 }
 
-double dijkstra8Length(const CostWindow& w, const Eigen::Vector2i& start, const Eigen::Vector2i& goal) {
+double dijkstra8Length(const SearchGrid& w, const Eigen::Vector2i& start, const Eigen::Vector2i& goal) {
   const int S = w.stride();
   const std::vector<uint8_t>& c = w.costs();
   std::vector<double> dist(c.size(), std::numeric_limits<double>::infinity());
@@ -48,8 +48,8 @@ double dijkstra8Length(const CostWindow& w, const Eigen::Vector2i& start, const 
     if (u == s) return d;
     for (int k = 0; k < 8; ++k) {
       const int32_t v = u + dx[k] + dy[k] * S;
-      if (CostWindow::blocked(c[v])) continue;
-      if (k >= 4 && (CostWindow::blocked(c[u + dx[k]]) || CostWindow::blocked(c[u + dy[k] * S]))) continue;
+      if (SearchGrid::blocked(c[v])) continue;
+      if (k >= 4 && (SearchGrid::blocked(c[u + dx[k]]) || SearchGrid::blocked(c[u + dy[k] * S]))) continue;
       const double nd = d + (k < 4 ? 1.0 : M_SQRT2);
       if (nd < dist[v]) dist[v] = nd, q.push({nd, v});
     }

@@ -9,7 +9,8 @@
 #include <cmath>
 
 #include "fleet_mapping/common/settings_error.h"
-#include "fleet_mapping/planning/cost_window.h"
+#include "fleet_mapping/planning/map_inflater.h"
+#include "fleet_mapping/planning/search_grid.h"
 
 namespace fleet_mapping {
 namespace planning {
@@ -24,29 +25,49 @@ OmplPlanner::OmplPlanner(const PlannerSettings& s) : s_(s) {
 }
 
 Plan OmplPlanner::plan(const OccupancyGridData& g, const Eigen::Vector2d& start, const Eigen::Vector2d& goal) const {
+  if (g.width <= 0 || g.height <= 0 || g.data.size() != g.cells()) {
+    Plan plan;
+    plan.status = PlanStatus::NoMap;
+    plan.message = toString(plan.status);
+    return plan;
+  }
+  MapInflater inflater(s_);
+  inflater.setMap(g);
+  SearchGrid w;
+  w.rebuild(inflater.costmap(), s_);
+  return plan(w, start, goal);
+}
+
+Plan OmplPlanner::plan(const SearchGrid& w, const Eigen::Vector2d& start, const Eigen::Vector2d& goal) const {
+  const GridGeometry& g = w.geometry();
   Plan plan;
   auto fail = [&](PlanStatus st) {
     plan.status = st;
     plan.message = toString(st);
     return plan;
   };
-  if (g.width <= 0 || g.height <= 0 || g.data.size() != static_cast<size_t>(g.width) * g.height)
-    return fail(PlanStatus::NoMap);
-  const CostWindow w(g, 0, 0, g.width, g.height, s_);
-  auto cellX = [&](double x) { return static_cast<int>(std::floor((x - g.origin.x()) / g.resolution)); };
-  auto cellY = [&](double y) { return static_cast<int>(std::floor((y - g.origin.y()) / g.resolution)); };
-  auto freeAt = [&](double x, double y) {
-    const int cx = cellX(x), cy = cellY(y);
-    return w.contains(cx, cy) && !CostWindow::blocked(w.cost(cx, cy));
+  if (g.width <= 0 || g.height <= 0) return fail(PlanStatus::NoMap);
+  auto inside = [&](const Eigen::Vector2d& p) {
+    const Eigen::Vector2i c = g.cellOf(p);
+    return w.contains(c.x(), c.y());
   };
-  if (!w.contains(cellX(start.x()), cellY(start.y()))) return fail(PlanStatus::StartOutsideMap);
-  if (!w.contains(cellX(goal.x()), cellY(goal.y()))) return fail(PlanStatus::GoalOutsideMap);
+  auto freeAt = [&](double x, double y) {
+    const Eigen::Vector2i c = g.cellOf({x, y});
+    return w.contains(c.x(), c.y()) && !SearchGrid::blocked(w.cost(c.x(), c.y()));
+  };
+  if (!inside(start)) return fail(PlanStatus::StartOutsideMap);
+  if (!inside(goal)) return fail(PlanStatus::GoalOutsideMap);
   if (!freeAt(goal.x(), goal.y())) return fail(PlanStatus::GoalInObstacle);
   if (!freeAt(start.x(), start.y())) return fail(PlanStatus::StartInObstacle);
   auto space = std::make_shared<ob::RealVectorStateSpace>(2);
   ob::RealVectorBounds bounds(2);
-  bounds.setLow(0, g.origin.x()), bounds.setHigh(0, g.origin.x() + g.width * g.resolution);
-  bounds.setLow(1, g.origin.y()), bounds.setHigh(1, g.origin.y() + g.height * g.resolution);
+  Eigen::Vector2d lo = g.origin, hi = g.origin;  // the grid's corners in the map frame (it may be rotated)
+  for (const Eigen::Vector2d& q : {Eigen::Vector2d(g.width, 0), Eigen::Vector2d(0, g.height), Eigen::Vector2d(g.width, g.height)}) {
+    const Eigen::Vector2d c = g.fromGrid(g.resolution * q);
+    lo = lo.cwiseMin(c), hi = hi.cwiseMax(c);
+  }
+  bounds.setLow(0, lo.x()), bounds.setHigh(0, hi.x());
+  bounds.setLow(1, lo.y()), bounds.setHigh(1, hi.y());
   space->setBounds(bounds);
   og::SimpleSetup ss(space);
   ss.setStateValidityChecker([&](const ob::State* st) {

@@ -15,8 +15,7 @@ PlannerSettings readPlannerSettings(const ParamSource& p) {
   p.read("clearance", s.clearance);
   p.read("clearance_cost", s.clearance_cost);
   p.read("unknown_cost", s.unknown_cost);
-  p.read("initial_window", s.initial_window);
-  p.read("window_growth", s.window_growth);
+  p.read("cost_scaling_factor", s.cost_scaling_factor);
   p.read("goal_directed", s.goal_directed);
   p.read("smooth", s.smooth);
   p.read("ompl_time_limit", s.ompl_time_limit);
@@ -46,22 +45,20 @@ FollowerSettings readFollowerSettings(const ParamSource& p) {
   return s;
 }
 
-bool pathBlocked(const OccupancyGridData& g, const std::vector<Eigen::Vector2d>& path, const PlannerSettings& s) {
-  if (path.size() < 2 || g.width <= 0) return false;
-  Eigen::Vector2d lo = path[0], hi = path[0];
-  for (const auto& p : path) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
-  auto cell = [&](double v, double o) { return static_cast<int>(std::floor((v - o) / g.resolution)); };
-  const CostWindow w(g, cell(lo.x(), g.origin.x()) - 1, cell(lo.y(), g.origin.y()) - 1,
-                     cell(hi.x(), g.origin.x()) + 2, cell(hi.y(), g.origin.y()) + 2, s);
+bool pathBlocked(const costmap::Costmap& c, const std::vector<Eigen::Vector2d>& path, const PlannerSettings& s) {
+  if (path.size() < 2 || c.width() <= 0) return false;
+  const GridGeometry& g = c.geometry();
   for (size_t i = 1; i < path.size(); ++i) {
     const double len = (path[i] - path[i - 1]).norm();
     const int steps = std::max(1, static_cast<int>(std::ceil(len / (0.5 * g.resolution))));
-    for (int k = (i == 1 ? 1 : 0); k <= steps; ++k) {  // the robot may stand in the inflated zone at the start
+    for (int k = (i == 1 ? 1 : 0); k <= steps; ++k) {
       const Eigen::Vector2d p = path[i - 1] + (path[i] - path[i - 1]) * (static_cast<double>(k) / steps);
-      const int cx = cell(p.x(), g.origin.x()), cy = cell(p.y(), g.origin.y());
-      if (!w.contains(cx, cy)) return true;
-      if (w.cost(cx, cy) == CostWindow::kOccupied) return true;
-      if (CostWindow::blocked(w.cost(cx, cy)) && (p - path.front()).norm() > s.robot_radius) return true;
+      const Eigen::Vector2i q = g.cellOf(p);
+      if (!g.inside(q.x(), q.y())) return true;
+      const uint8_t v = c.cost(q.x(), q.y());
+      if (v == costmap::kLethal) return true;
+      const bool closed = v == costmap::kInscribed || (v == costmap::kNoInformation && !s.unknown_traversable);
+      if (closed && (p - path.front()).norm() > s.robot_radius) return true;
     }
   }
   return false;

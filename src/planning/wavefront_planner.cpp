@@ -7,18 +7,12 @@
 
 namespace fleet_mapping {
 namespace planning {
+
+namespace fc = costmap;
+
 namespace {
 
 constexpr int32_t kInf = INT32_MAX;
-
-Eigen::Vector2i cellOf(const OccupancyGridData& g, const Eigen::Vector2d& p) {
-  return {static_cast<int>(std::floor((p.x() - g.origin.x()) / g.resolution)),
-          static_cast<int>(std::floor((p.y() - g.origin.y()) / g.resolution))};
-}
-
-Eigen::Vector2d centreOf(const OccupancyGridData& g, const Eigen::Vector2i& c) {
-  return g.origin + g.resolution * Eigen::Vector2d(c.x() + 0.5, c.y() + 0.5);
-}
 
 // Octile distance in tenths of a cell: consistent with steps of 10 (straight) and 14 (diagonal).
 inline int32_t octile(int dx, int dy) {
@@ -30,134 +24,190 @@ inline int32_t octile(int dx, int dy) {
 
 WavefrontPlanner::WavefrontPlanner(const PlannerSettings& s) : s_(s) { s_.validate(); }
 
-bool WavefrontPlanner::search(const CostWindow& w, const Eigen::Vector2i& start, const Eigen::Vector2i& goal,
-                              Plan& plan) {
-  const int S = w.stride();
-  const std::vector<uint8_t>& cost = w.costs();
-  g_.assign(cost.size(), kInf);
-  parent_.assign(cost.size(), -1);
-  const int s_idx = w.index(start.x(), start.y()), g_idx = w.index(goal.x(), goal.y());
-  const int sx = s_idx % S, sy = s_idx / S;
-  auto h = [&](int x, int y) { return s_.goal_directed ? octile(x - sx, y - sy) : 0; };
+void WavefrontPlanner::setCostmap(const fc::Costmap& c) {
+  own_ = c;
+  source_ = &own_;
+  grid_.rebuild(own_, s_);
+}
+
+void WavefrontPlanner::updateCostmap(const fc::Costmap& c, const fc::CellBox& changed) {
+  if (source_ != &own_ || !c.geometry().sameGeometry(own_.geometry())) return setCostmap(c);
+  const fc::CellBox box = changed.clipped(c.width(), c.height());
+  for (int y = box.y0; y < box.y1; ++y)
+    std::copy_n(&c.costs()[c.index(box.x0, y)], box.width(), &own_.costs()[own_.index(box.x0, y)]);
+  grid_.update(own_, s_, box);
+}
+
+bool WavefrontPlanner::updateCostmap(const fc::GridPatch& patch, std::string& why) {
+  if (source_ != &own_) return why = "a costmap update before any costmap", false;
+  why = patch.problemFor(own_.width(), own_.height());
+  if (!why.empty()) return false;
+  for (int r = 0; r < patch.height; ++r)
+    for (int c = 0; c < patch.width; ++c)
+      own_.setCost(patch.x + c, patch.y + r, fc::occupancyToCost(patch.data[static_cast<size_t>(r) * patch.width + c]));
+  grid_.update(own_, s_, patch.box());
+  return true;
+}
+
+void WavefrontPlanner::setMap(const OccupancyGridData& grid) {
+  if (!inflater_) inflater_ = std::make_unique<MapInflater>(s_);
+  inflater_->setMap(grid);
+  source_ = &inflater_->costmap();
+  grid_.rebuild(*source_, s_);
+}
+
+bool WavefrontPlanner::updateMap(const fc::GridPatch& patch, std::string& why) {
+  if (!inflater_ || source_ != &inflater_->costmap()) return why = "a map update before any map", false;
+  fc::CellBox changed;
+  if (!inflater_->applyUpdate(patch, changed, why)) return false;
+  grid_.update(*source_, s_, changed);
+  return true;
+}
+
+Plan WavefrontPlanner::plan(const OccupancyGridData& grid, const Eigen::Vector2d& start, const Eigen::Vector2d& goal) {
+  if (grid.width <= 0 || grid.height <= 0 || grid.data.size() != grid.cells()) {
+    Plan plan;
+    plan.status = PlanStatus::NoMap;
+    plan.message = toString(plan.status);
+    return plan;
+  }
+  setMap(grid);
+  return plan(start, goal);
+}
+
+void WavefrontPlanner::nextGeneration() {
+  if (nodes_.size() != grid_.costs().size() || ++generation_ == 0) {
+    nodes_.assign(grid_.costs().size(), Node{kInf, -1, 0});
+    generation_ = 1;
+  }
+}
+
+bool WavefrontPlanner::boxedIn(const Eigen::Vector2i& from, const Eigen::Vector2i& other, size_t limit, Plan& plan) {
+  nextGeneration();
+  const std::vector<uint8_t>& cost = grid_.costs();
+  const int S = grid_.stride(), target = grid_.index(other.x(), other.y());
+  queue_.clear();
+  queue_.push_back(grid_.index(from.x(), from.y()));
+  nodes_[queue_[0]].stamp = generation_;
+  const int off[4] = {1, -1, S, -S};  // 8-connected without corner cutting reaches what 4-connected does
+  for (size_t head = 0; head < queue_.size(); ++head) {
+    if (queue_.size() > limit) return false;
+    const int32_t u = queue_[head];
+    ++plan.expanded;
+    if (u == target) return false;
+    for (int o : off) {
+      const int32_t v = u + o;  // the padded border is blocked: no bounds checks
+      if (nodes_[v].stamp == generation_ || SearchGrid::blocked(cost[v])) continue;
+      nodes_[v].stamp = generation_;
+      queue_.push_back(v);
+    }
+  }
+  return true;
+}
+
+bool WavefrontPlanner::search(const Eigen::Vector2i& start, const Eigen::Vector2i& goal, Plan& plan) {
+  nextGeneration();
+  const int S = grid_.stride();
+  const uint8_t* cost = grid_.costs().data();
+  const int s_idx = grid_.index(start.x(), start.y()), g_idx = grid_.index(goal.x(), goal.y());
+  const int sx = start.x(), sy = start.y();
+  const bool directed = s_.goal_directed;
+  auto h = [&](int x, int y) { return directed ? octile(x - sx, y - sy) : 0; };
+  Node* node = nodes_.data();
+  const uint32_t gen = generation_;
   // f = g + h grows by at most 2 * (largest step) per relaxation: a ring of that many buckets suffices.
   const int max_step = 14 + (s_.maxCellCost() * 14 + 9) / 10;
   const size_t ring = static_cast<size_t>(2 * max_step + 1);
   buckets_.resize(ring);
   for (auto& b : buckets_) b.clear();
-  g_[g_idx] = 0;
-  int64_t f = h(g_idx % S, g_idx / S);
-  buckets_[f % ring].push_back(g_idx);
+  node[g_idx] = {0, -1, gen};
+  int64_t f = h(goal.x(), goal.y());
+  buckets_[f % ring].push_back({g_idx, goal.x(), goal.y()});
   size_t queued = 1;
   static const int dx[8] = {1, -1, 0, 0, 1, 1, -1, -1}, dy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
   const int off[8] = {1, -1, S, -S, S + 1, -S + 1, S - 1, -S - 1};
+  size_t slot = static_cast<size_t>(f % ring);
   while (queued > 0) {
-    std::vector<int32_t>& bucket = buckets_[f % ring];
+    std::vector<Entry>& bucket = buckets_[slot];
     if (bucket.empty()) {
-      ++f;
+      ++f, slot = slot + 1 == ring ? 0 : slot + 1;
       continue;
     }
-    const int32_t u = bucket.back();
+    const Entry e = bucket.back();
     bucket.pop_back();
     --queued;
-    const int ux = u % S, uy = u / S;
-    if (g_[u] + h(ux, uy) != f) continue;  // a stale entry
+    const int32_t u = e.index, gu = node[u].g;
+    if (gu + h(e.x, e.y) != f) continue;  // a stale entry
     ++plan.expanded;
     if (u == s_idx) break;
     for (int k = 0; k < 8; ++k) {
       const int32_t v = u + off[k];  // the padded border is blocked: no bounds checks
-      if (CostWindow::blocked(cost[v])) continue;
+      const uint8_t cv = cost[v];
+      if (SearchGrid::blocked(cv)) continue;
       // No corner cutting: a diagonal step needs both straight neighbours free.
-      if (k >= 4 && (CostWindow::blocked(cost[u + dx[k]]) || CostWindow::blocked(cost[u + dy[k] * S]))) continue;
-      const int32_t step = k < 4 ? 10 + cost[v] : 14 + (cost[v] * 14 + 5) / 10;
-      const int32_t gv = g_[u] + step;
-      if (gv >= g_[v]) continue;
-      g_[v] = gv;
-      parent_[v] = u;
-      buckets_[(gv + h(ux + dx[k], uy + dy[k])) % ring].push_back(v);
+      if (k >= 4 && (SearchGrid::blocked(cost[u + dx[k]]) || SearchGrid::blocked(cost[u + dy[k] * S]))) continue;
+      const int32_t gv = gu + (k < 4 ? 10 + cv : 14 + (cv * 14 + 5) / 10);
+      Node& n = node[v];
+      if (n.stamp == gen && gv >= n.g) continue;
+      n = {gv, u, gen};
+      const int x = e.x + dx[k], y = e.y + dy[k];
+      buckets_[(gv + h(x, y)) % ring].push_back({v, x, y});
       ++queued;
     }
   }
-  if (g_[s_idx] == kInf) return false;
+  if (node[s_idx].stamp != gen) return false;
   plan.cells.clear();
-  for (int32_t i = s_idx; i != -1; i = parent_[i]) plan.cells.emplace_back(w.gridX(i), w.gridY(i));
+  for (int32_t i = s_idx; i != -1; i = node[i].parent) plan.cells.emplace_back(grid_.gridX(i), grid_.gridY(i));
   return true;
 }
 
-void WavefrontPlanner::setMap(const OccupancyGridData& grid) {
-  grid_ = grid;
-  cached_.reset();
-}
-
-Plan WavefrontPlanner::plan(const OccupancyGridData& grid, const Eigen::Vector2d& start, const Eigen::Vector2d& goal) {
-  setMap(grid);
-  return plan(start, goal);
-}
-
-const CostWindow& WavefrontPlanner::window(int x0, int y0, int x1, int y1) {
-  x0 = std::max(0, x0), y0 = std::max(0, y0), x1 = std::min(grid_.width, x1), y1 = std::min(grid_.height, y1);
-  const bool covered = cached_ && cached_->contains(x0, y0) && cached_->contains(x1 - 1, y1 - 1);
-  if (!covered) cached_ = std::make_unique<CostWindow>(grid_, x0, y0, x1, y1, s_);
-  return *cached_;
-}
-
 Plan WavefrontPlanner::plan(const Eigen::Vector2d& start, const Eigen::Vector2d& goal) {
-  const OccupancyGridData& grid = grid_;
   Plan plan;
-  if (grid.width <= 0 || grid.height <= 0 || grid.data.size() != static_cast<size_t>(grid.width) * grid.height) {
-    plan.status = PlanStatus::NoMap;
-    plan.message = toString(plan.status);
-    return plan;
-  }
-  const Eigen::Vector2i sc = cellOf(grid, start), gc = cellOf(grid, goal);
   auto fail = [&](PlanStatus st) {
     plan.status = st;
     plan.message = toString(st);
     plan.cells.clear();
     return plan;
   };
-  if (!grid.inside(sc.x(), sc.y())) return fail(PlanStatus::StartOutsideMap);
-  if (!grid.inside(gc.x(), gc.y())) return fail(PlanStatus::GoalOutsideMap);
-  if (grid.at(sc.x(), sc.y()) >= s_.occupied_threshold) return fail(PlanStatus::StartInObstacle);
-  for (double margin = s_.initial_window;; margin += s_.window_growth) {
-    const int m = static_cast<int>(std::ceil(margin / grid.resolution));
-    const int x0 = std::min(sc.x(), gc.x()) - m, y0 = std::min(sc.y(), gc.y()) - m;
-    const int x1 = std::max(sc.x(), gc.x()) + m + 1, y1 = std::max(sc.y(), gc.y()) + m + 1;
-    const CostWindow& base = window(x0, y0, x1, y1);
-    ++plan.windows;
-    if (CostWindow::blocked(base.cost(gc.x(), gc.y()))) return fail(PlanStatus::GoalInObstacle);
-    std::unique_ptr<CostWindow> escaped;  // a start in the inflated zone: this plan's own copy, opened up
-    if (base.cost(sc.x(), sc.y()) == CostWindow::kInflated) {
-      escaped = std::make_unique<CostWindow>(base);
-      escaped->allowEscapeFrom(grid, s_, sc.x(), sc.y(), static_cast<uint8_t>(std::min(200, s_.maxCellCost() + 1)));
-    }
-    const CostWindow& w = escaped ? *escaped : base;
-    if (search(w, sc, gc, plan)) {
-      const std::vector<Eigen::Vector2i> cells = s_.smooth ? shortcut(plan.cells, w) : plan.cells;
-      plan.path.clear();
-      plan.path.push_back(start);
-      for (size_t i = 1; i + 1 < cells.size(); ++i) plan.path.push_back(centreOf(grid, cells[i]));
-      plan.path.push_back(goal);
-      plan.length = pathLength(plan.path);
-      plan.status = PlanStatus::Ok;
-      plan.message = "ok";
-      return plan;
-    }
-    if (x0 <= 0 && y0 <= 0 && x1 >= grid.width && y1 >= grid.height) return fail(PlanStatus::NoPath);
+  if (!hasMap()) return fail(PlanStatus::NoMap);
+  const GridGeometry& geo = grid_.geometry();
+  const Eigen::Vector2i sc = geo.cellOf(start), gc = geo.cellOf(goal);
+  if (!geo.inside(sc.x(), sc.y())) return fail(PlanStatus::StartOutsideMap);
+  if (!geo.inside(gc.x(), gc.y())) return fail(PlanStatus::GoalOutsideMap);
+  const uint8_t start_cost = source_->cost(sc.x(), sc.y());
+  if (start_cost == fc::kLethal || (start_cost == fc::kNoInformation && !s_.unknown_traversable))
+    return fail(PlanStatus::StartInObstacle);
+  if (SearchGrid::blocked(grid_.cost(gc.x(), gc.y()))) return fail(PlanStatus::GoalInObstacle);
+  // A start in the inscribed zone: open the way out for this plan only.
+  const auto opened = grid_.openEscape(*source_, s_, sc.x(), sc.y(), static_cast<uint8_t>(std::min(200, s_.maxCellCost() + 1)));
+  const size_t limit = std::max<size_t>(2000, geo.cells() / 32);
+  const bool found = !boxedIn(sc, gc, limit, plan) && search(sc, gc, plan);
+  if (found) {
+    const std::vector<Eigen::Vector2i> cells = s_.smooth ? shortcut(plan.cells, grid_) : plan.cells;
+    plan.path.clear();
+    plan.path.push_back(start);
+    for (size_t i = 1; i + 1 < cells.size(); ++i) plan.path.push_back(geo.centreOf(cells[i]));
+    plan.path.push_back(goal);
+    plan.length = pathLength(plan.path);
+    plan.status = PlanStatus::Ok;
+    plan.message = "ok";
   }
+  grid_.restore(opened);
+  return found ? plan : fail(PlanStatus::NoPath);
 }
 
-bool lineOfSight(const Eigen::Vector2i& a, const Eigen::Vector2i& b, const CostWindow& w) {
+bool lineOfSight(const Eigen::Vector2i& a, const Eigen::Vector2i& b, const SearchGrid& w) {
   // Supercover-style walk: every cell the segment passes through, corners included.
   int x = a.x(), y = a.y();
   const int dx = std::abs(b.x() - a.x()), dy = std::abs(b.y() - a.y());
   const int sx = b.x() > a.x() ? 1 : -1, sy = b.y() > a.y() ? 1 : -1;
   int err = dx - dy;
   for (int n = dx + dy; n > 0; --n) {
-    if (!w.contains(x, y) || CostWindow::blocked(w.cost(x, y))) return false;
+    if (!w.contains(x, y) || SearchGrid::blocked(w.cost(x, y))) return false;
     const int e2 = 2 * err;
     if (e2 > -dy && e2 < dx) {  // through a corner: both side cells must be free
-      if (!w.contains(x + sx, y) || CostWindow::blocked(w.cost(x + sx, y)) || !w.contains(x, y + sy) ||
-          CostWindow::blocked(w.cost(x, y + sy)))
+      if (!w.contains(x + sx, y) || SearchGrid::blocked(w.cost(x + sx, y)) || !w.contains(x, y + sy) ||
+          SearchGrid::blocked(w.cost(x, y + sy)))
         return false;
       err -= dy, x += sx, err += dx, y += sy, --n;
     } else if (e2 > -dy) {
@@ -166,10 +216,10 @@ bool lineOfSight(const Eigen::Vector2i& a, const Eigen::Vector2i& b, const CostW
       err += dx, y += sy;
     }
   }
-  return w.contains(b.x(), b.y()) && !CostWindow::blocked(w.cost(b.x(), b.y()));
+  return w.contains(b.x(), b.y()) && !SearchGrid::blocked(w.cost(b.x(), b.y()));
 }
 
-std::vector<Eigen::Vector2i> shortcut(const std::vector<Eigen::Vector2i>& cells, const CostWindow& w) {
+std::vector<Eigen::Vector2i> shortcut(const std::vector<Eigen::Vector2i>& cells, const SearchGrid& w) {
   if (cells.size() < 3) return cells;
   std::vector<Eigen::Vector2i> out{cells.front()};
   size_t i = 0;

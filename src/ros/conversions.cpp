@@ -3,6 +3,7 @@
 #include <sensor_msgs/point_cloud2_iterator.h>
 
 #include <cmath>
+#include <algorithm>
 #include <cstring>
 
 namespace fleet_mapping {
@@ -105,9 +106,7 @@ nav_msgs::OccupancyGrid toOccupancyGridMsg(const OccupancyGridData& g, const std
   msg.info.resolution = static_cast<float>(g.resolution);
   msg.info.width = g.width;
   msg.info.height = g.height;
-  msg.info.origin.position.x = g.origin.x();
-  msg.info.origin.position.y = g.origin.y();
-  msg.info.origin.orientation.w = 1.0;
+  msg.info.origin = toPose({g.origin.x(), g.origin.y(), g.yaw});
   msg.data = g.data;
   return msg;
 }
@@ -117,13 +116,30 @@ bool fromOccupancyGridMsg(const nav_msgs::OccupancyGrid& msg, OccupancyGridData&
   if (msg.data.size() != static_cast<size_t>(msg.info.width) * msg.info.height)
     return why = "data.size() != width * height", false;
   const Pose2D o = toPose2D(msg.info.origin);
-  if (std::abs(o.yaw) > 1e-6) return why = "rotated map origins are not supported", false;
+  if (!std::isfinite(o.x) || !std::isfinite(o.y) || !std::isfinite(o.yaw) || !std::isfinite(msg.info.resolution))
+    return why = "origin or resolution is not finite", false;
   g.width = msg.info.width;
   g.height = msg.info.height;
   g.resolution = msg.info.resolution;
   g.origin = Eigen::Vector2d(o.x, o.y);
+  g.yaw = std::abs(o.yaw) < 1e-9 ? 0.0 : o.yaw;
   g.data = msg.data;
   return true;
+}
+
+map_msgs::OccupancyGridUpdate toOccupancyGridUpdateMsg(const costmap::GridPatch& p, const std::string& frame,
+                                                       const ros::Time& stamp) {
+  map_msgs::OccupancyGridUpdate msg;
+  msg.header = header(frame, stamp);
+  msg.x = p.x, msg.y = p.y, msg.width = static_cast<uint32_t>(p.width), msg.height = static_cast<uint32_t>(p.height);
+  msg.data = p.data;
+  return msg;
+}
+
+costmap::GridPatch fromOccupancyGridUpdateMsg(const map_msgs::OccupancyGridUpdate& msg) {
+  // Sizes beyond int are made negative-proof: such a patch fails problemFor() instead of wrapping.
+  auto clampInt = [](int64_t v) { return static_cast<int>(std::max<int64_t>(-1, std::min<int64_t>(v, 1 << 30))); };
+  return {clampInt(msg.x), clampInt(msg.y), clampInt(msg.width), clampInt(msg.height), msg.data};
 }
 
 sensor_msgs::Image toDepthImageMsg(const DepthImage& image, const std::string& frame, const ros::Time& stamp) {

@@ -21,8 +21,9 @@ PlannerNode::PlannerNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh
   params.read("safety_margin", safety_margin);
   require(safety_margin >= 0.0, "~safety_margin", "must be >= 0 m");
   settings_.robot_radius = radiusFromUrdf(settings_.robot_radius, which) + safety_margin;
-  if (settings_.backend == "wavefront") wavefront_ = std::make_unique<planning::WavefrontPlanner>(settings_);
-  else ompl_ = std::make_unique<planning::OmplPlanner>(settings_);
+  wavefront_ = std::make_unique<planning::WavefrontPlanner>(settings_);
+  if (settings_.backend != "wavefront") ompl_ = std::make_unique<planning::OmplPlanner>(settings_);
+  params.read("use_costmap", use_costmap_);
   std::string prefix = ros_conv::tfPrefixForNamespace(nh_.getNamespace());
   params.read("tf_prefix", prefix);
   map_frame_ = prefix + "map", base_frame_ = prefix + "base_link";
@@ -36,10 +37,12 @@ PlannerNode::PlannerNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh
     replan_timer_ = nh_.createTimer(ros::Duration(replan_period), [this](const ros::TimerEvent&) { replan("periodic"); });
   path_pub_ = nh_.advertise<nav_msgs::Path>("goal_path", 1, true);
   status_pub_ = nh_.advertise<std_msgs::String>("planner_status", 1, true);
-  map_sub_ = nh_.subscribe("map", 1, &PlannerNode::onMap, this);
+  const std::string topic = use_costmap_ ? "costmap" : "map";
+  map_sub_ = nh_.subscribe(topic, 1, &PlannerNode::onMap, this);
+  update_sub_ = nh_.subscribe(topic + "_updates", 10, &PlannerNode::onUpdate, this);
   goal_sub_ = nh_.subscribe("goal_pose", 1, &PlannerNode::onGoal, this);
-  ROS_INFO("planner: %s, robot radius %.2f m (%s), frames %s / %s", settings_.backend.c_str(),
-           settings_.robot_radius, which.c_str(), map_frame_.c_str(), base_frame_.c_str());
+  ROS_INFO("planner: %s on %s, robot radius %.2f m (%s), frames %s / %s", settings_.backend.c_str(),
+           map_sub_.getTopic().c_str(), settings_.robot_radius, which.c_str(), map_frame_.c_str(), base_frame_.c_str());
 }
 
 // The footprint's circumscribed radius (safe to turn in place) or its inscribed one.
@@ -59,10 +62,24 @@ void PlannerNode::onMap(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
     ROS_WARN_THROTTLE(5.0, "planner: ignoring a bad map: %s", why.c_str());
     return;
   }
-  map_ = std::move(map);
-  have_map_ = true;
-  if (wavefront_) wavefront_->setMap(map_);
-  if (goal_ && (path_.empty() || (replan_check_ && planning::pathBlocked(map_, path_, settings_))))
+  if (use_costmap_) wavefront_->setCostmap(costmap::fromOccupancy(map));
+  else wavefront_->setMap(map);
+  mapChanged();
+}
+
+void PlannerNode::onUpdate(const map_msgs::OccupancyGridUpdate::ConstPtr& msg) {
+  std::string why;
+  const costmap::GridPatch patch = ros_conv::fromOccupancyGridUpdateMsg(*msg);
+  const bool ok = use_costmap_ ? wavefront_->updateCostmap(patch, why) : wavefront_->updateMap(patch, why);
+  if (!ok) {
+    ROS_WARN_THROTTLE(5.0, "planner: ignoring an update of %s: %s", update_sub_.getTopic().c_str(), why.c_str());
+    return;
+  }
+  mapChanged();
+}
+
+void PlannerNode::mapChanged() {
+  if (goal_ && (path_.empty() || (replan_check_ && planning::pathBlocked(wavefront_->costmap(), path_, settings_))))
     replan(path_.empty() ? "map update, no path yet" : "the map changed along the path");
 }
 
@@ -91,11 +108,12 @@ bool PlannerNode::robotPosition(Eigen::Vector2d& at) {
 
 void PlannerNode::replan(const std::string& why) {
   if (!goal_) return;
-  if (!have_map_) return publish({}, "no map yet");
+  if (!wavefront_->hasMap()) return publish({}, "no map yet");
   Eigen::Vector2d start;
   if (!robotPosition(start)) return;
   const ros::WallTime t0 = ros::WallTime::now();
-  const planning::Plan plan = wavefront_ ? wavefront_->plan(start, *goal_) : ompl_->plan(map_, start, *goal_);
+  const planning::Plan plan =
+      ompl_ ? ompl_->plan(wavefront_->searchGrid(), start, *goal_) : wavefront_->plan(start, *goal_);
   char status[256];
   std::snprintf(status, sizeof status, "%s (%s): %.2f m, %.1f ms", plan.message.c_str(), why.c_str(), plan.length,
                 (ros::WallTime::now() - t0).toSec() * 1e3);

@@ -1,6 +1,8 @@
 // Every shipped config file loads and validates, without a roscore: the same readers the nodes use.
 #include <gtest/gtest.h>
 
+#include "fleet_mapping/costmap/costmap_params.h"
+
 #include <filesystem>
 
 #include "fleet_mapping/common/param_source.h"
@@ -45,6 +47,14 @@ TEST(ConfigFiles, EveryNodeConfigHasAReaderAndValidates) {
        [](const YamlParamSource& p) {
          fleet_mapping::merging::readMergeNodeSettings(p);
          EXPECT_TRUE(fleet_mapping::merging::readInitialPose(p, "robot2"));
+       }},
+      {"costmap.yaml",
+       [](const YamlParamSource& p) {
+         fleet_mapping::costmap::readStaticLayerSettings(p, "static_layer/");
+         fleet_mapping::costmap::readInflationSettings(p, "inflation_layer/");
+         double padding = -1.0;
+         EXPECT_TRUE(p.get("footprint_padding", padding));
+         EXPECT_GE(padding, 0.0);
        }},
       {"mapper.yaml",
        [](const YamlParamSource& p) {

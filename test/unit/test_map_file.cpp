@@ -63,3 +63,20 @@ TEST(MapFile, BadFilesNameTheProblem) {
   OccupancyGridData empty;
   EXPECT_THROW(saveMapFile(empty, base + "3"), MapFileError);
 }
+
+TEST(MapFile, ARotatedOriginLoadsAsMapServerLoadsIt) {
+  OccupancyGridData g;
+  g.width = 3, g.height = 2, g.resolution = 0.05;
+  g.data.assign(6, 0);
+  const std::string yaml = saveMapFile(g, tmpBase("rotated"));
+  {
+    std::ofstream out(yaml);  // a published map's yaml: origin with a yaw of 3.14
+    out << "image: rotated.pgm\nresolution: 0.05\norigin: [1.0, 2.0, 3.14]\nnegate: 0\n"
+        << "occupied_thresh: 0.65\nfree_thresh: 0.196\n";
+  }
+  const OccupancyGridData back = loadMapFile(yaml);
+  EXPECT_DOUBLE_EQ(back.yaw, 3.14);
+  EXPECT_EQ(back.width, 3);
+  const std::string again = saveMapFile(back, tmpBase("rotated_again"));  // and it is kept when saved
+  EXPECT_DOUBLE_EQ(loadMapFile(again).yaw, 3.14);
+}

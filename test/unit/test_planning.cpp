@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "fleet_mapping/planning/grid_search.h"
+#include "fleet_mapping/planning/map_inflater.h"
 #include "fleet_mapping/planning/ompl_planner.h"
 #include "fleet_mapping/planning/planner_params.h"
 #include "fleet_mapping/planning/wavefront_planner.h"
@@ -62,7 +63,19 @@ TEST(Wavefront, UnreachableGoalSaysNoPath) {
   const fp::Plan plan = p.plan(g, {0.5, 0.5}, {2.5, 0.5});
   EXPECT_EQ(plan.status, fp::PlanStatus::NoPath);
   EXPECT_TRUE(plan.path.empty());
-  EXPECT_GT(plan.windows, 1);  // it grew the window to the whole map before giving up
+}
+
+TEST(Wavefront, ABoxedInStartIsAnsweredWithoutFloodingTheMap) {
+  auto g = grid(400, 400);
+  for (int k = 190; k <= 210; ++k)  // a closed square round the start, 1 m across
+    for (auto [x, y] : {std::pair{k, 190}, {k, 210}, {190, k}, {210, k}}) g.data[static_cast<size_t>(y) * 400 + x] = 100;
+  fp::WavefrontPlanner p(settings());
+  const fp::Plan boxed = p.plan(g, {10.0, 10.0}, {2.0, 2.0});
+  EXPECT_EQ(boxed.status, fp::PlanStatus::NoPath);
+  EXPECT_LT(boxed.expanded, 1000u);  // the few free cells inside the square, not the 150000 outside
+  const fp::Plan sealed_goal = p.plan({2.0, 2.0}, {10.0, 10.0});
+  EXPECT_EQ(sealed_goal.status, fp::PlanStatus::NoPath);
+  EXPECT_LT(sealed_goal.expanded, 10000u);  // the wavefront from the goal runs out inside the square
 }
 
 TEST(Wavefront, GoalInOrNextToAnObstacleIsRefused) {
@@ -105,13 +118,12 @@ TEST(Wavefront, UnknownSpacePolicy) {
   EXPECT_EQ(fp::WavefrontPlanner(s).plan(g, {0.5, 0.5}, {2.5, 0.5}).status, fp::PlanStatus::NoPath);
 }
 
-TEST(Wavefront, WindowGrowsUntilThePathOutsideTheFirstWindowIsFound) {
+TEST(Wavefront, FindsTheWayRoundFarFromTheDirectLine) {
   auto g = grid(200, 200);
-  wallX(g, 100, 0, 180);  // the only way round is 4.5 m up, far outside a 1 m window
+  wallX(g, 100, 0, 180);  // the only way round is 4.5 m up
   fp::WavefrontPlanner p(settings());
   const fp::Plan plan = p.plan(g, {4.0, 1.0}, {6.0, 1.0});
   ASSERT_TRUE(plan.ok()) << plan.message;
-  EXPECT_GE(plan.windows, 5);
   double top = 0.0;
   for (const auto& q : plan.path) top = std::max(top, q.y());
   EXPECT_GT(top, 9.0);
@@ -126,7 +138,10 @@ TEST(Wavefront, SmoothedPathIsNoLongerThanTheOptimal8ConnectedOne) {
   fp::WavefrontPlanner p(s);
   const fp::Plan plan = p.plan(g, {0.5, 0.5}, {5.5, 3.5});
   ASSERT_TRUE(plan.ok()) << plan.message;
-  const fp::CostWindow w(g, 0, 0, g.width, g.height, s);
+  fp::MapInflater inflater(s);
+  inflater.setMap(g);
+  fp::SearchGrid w;
+  w.rebuild(inflater.costmap(), s);
   const double optimal = fp::dijkstra8Length(w, plan.cells.front(), plan.cells.back()) * g.resolution;
   EXPECT_LE(plan.length, optimal * 1.0 + 0.05);
   EXPECT_GT(fp::bfs4Steps(w, plan.cells.front(), plan.cells.back()) * g.resolution, optimal);  // 4-connected is longer
@@ -158,12 +173,72 @@ TEST(OmplBackend, FindsAWayRoundAndRefusesTheImpossible) {
 TEST(PathBlocked, ANewObstacleOnThePathIsNoticedOneBesideItIsNot) {
   auto g = grid(60, 40);
   fp::PlannerSettings s = settings();
+  auto blocked = [&](const fm::OccupancyGridData& map, const std::vector<Eigen::Vector2d>& path) {
+    fp::MapInflater inflater(s);
+    inflater.setMap(map);
+    return fp::pathBlocked(inflater.costmap(), path, s);
+  };
   const std::vector<Eigen::Vector2d> path = {{0.5, 0.5}, {2.5, 0.5}};
-  EXPECT_FALSE(fp::pathBlocked(g, path, s));
+  EXPECT_FALSE(blocked(g, path));
   auto beside = g;
   wallX(beside, 30, 30, 40);  // far above the path
-  EXPECT_FALSE(fp::pathBlocked(beside, path, s));
+  EXPECT_FALSE(blocked(beside, path));
   auto across = g;
   wallX(across, 30, 0, 20);
-  EXPECT_TRUE(fp::pathBlocked(across, path, s));
+  EXPECT_TRUE(blocked(across, path));
+  auto near_start = g;  // the robot sets off from beside an obstacle: not a reason to replan
+  near_start.data[static_cast<size_t>(12) * 60 + 10] = 100;
+  EXPECT_FALSE(blocked(near_start, {{0.5, 0.55}, {2.5, 0.55}}));
+}
+
+TEST(Wavefront, APlanAfterAMapUpdateEqualsOneOnTheWholeNewMap) {
+  auto g = grid(200, 120);
+  wallX(g, 100, 0, 90);
+  fp::WavefrontPlanner live(settings());
+  live.setMap(g);
+  ASSERT_TRUE(live.plan({1.0, 1.0}, {9.0, 1.0}).ok());
+  fleet_mapping::costmap::GridPatch patch{95, 85, 10, 35, std::vector<int8_t>(350, 0)};
+  for (int y = 0; y < 35; ++y) patch.data[static_cast<size_t>(y) * 10 + 5] = 100;  // the gap at the top closes
+  std::string why;
+  ASSERT_TRUE(live.updateMap(patch, why)) << why;
+  auto closed = g;
+  wallX(closed, 100, 85, 120);
+  fp::WavefrontPlanner fresh(settings());
+  fresh.setMap(closed);
+  EXPECT_EQ(live.searchGrid().costs(), fresh.searchGrid().costs());
+  EXPECT_EQ(live.plan({1.0, 1.0}, {9.0, 1.0}).status, fp::PlanStatus::NoPath);
+  EXPECT_FALSE(live.updateMap({190, 100, 20, 5, std::vector<int8_t>(100, 0)}, why));  // sticks out of the map
+  EXPECT_NE(why.find("outside"), std::string::npos) << why;
+  EXPECT_EQ(live.searchGrid().costs(), fresh.searchGrid().costs());
+}
+
+TEST(Wavefront, PlansOnARotatedMapInTheMapFrame) {
+  auto g = grid(60, 40);
+  wallX(g, 30, 0, 32);  // gap at the grid's top
+  g.origin = {5.0, -1.0}, g.yaw = M_PI / 2;  // the grid's x runs along the map's +y
+  fp::WavefrontPlanner p(settings());
+  const Eigen::Vector2d start = g.centreOf({10, 10}), goal = g.centreOf({50, 10});
+  const fp::Plan plan = p.plan(g, start, goal);
+  ASSERT_TRUE(plan.ok()) << plan.message;
+  EXPECT_GT(plan.length, 3.0);  // round the wall, as on the unrotated grid
+  for (const auto& q : plan.path) {
+    const Eigen::Vector2i c = g.cellOf(q);
+    EXPECT_TRUE(g.inside(c.x(), c.y()));
+  }
+}
+
+TEST(Wavefront, PlansOnAPublishedCostmapAndItsPatches) {
+  auto g = grid(60, 40);
+  fp::MapInflater inflater(settings());
+  inflater.setMap(g);
+  fp::WavefrontPlanner p(settings());
+  p.setCostmap(inflater.costmap());
+  ASSERT_TRUE(p.plan({0.5, 0.5}, {2.5, 0.5}).ok());
+  // A wall across, as a costmap_updates patch of published values (100 lethal, 99 inscribed).
+  fleet_mapping::costmap::GridPatch patch{29, 0, 3, 40, std::vector<int8_t>(120, 99)};
+  for (int y = 0; y < 40; ++y) patch.data[static_cast<size_t>(y) * 3 + 1] = 100;
+  std::string why;
+  ASSERT_TRUE(p.updateCostmap(patch, why)) << why;
+  EXPECT_EQ(p.plan({0.5, 0.5}, {2.5, 0.5}).status, fp::PlanStatus::NoPath);
+  EXPECT_FALSE(p.updateCostmap({0, 0, 2, 2, {0, 0, 0}}, why));
 }

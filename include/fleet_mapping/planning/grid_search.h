@@ -4,15 +4,15 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "fleet_mapping/planning/cost_window.h"
+#include "fleet_mapping/planning/search_grid.h"
 
 namespace fleet_mapping {
 namespace planning {
 
 // Steps of the shortest 4-connected path between free cells (-1 when none); free = cost not blocked.
-int bfs4Steps(const CostWindow& w, const Eigen::Vector2i& start, const Eigen::Vector2i& goal);
+int bfs4Steps(const SearchGrid& w, const Eigen::Vector2i& start, const Eigen::Vector2i& goal);
 // Length in cells of the shortest 8-connected path (no corner cutting), -1 when none.
-double dijkstra8Length(const CostWindow& w, const Eigen::Vector2i& start, const Eigen::Vector2i& goal);
+double dijkstra8Length(const SearchGrid& w, const Eigen::Vector2i& start, const Eigen::Vector2i& goal);
 
 }  // namespace planning
 }  // namespace fleet_mapping

@@ -16,8 +16,7 @@ struct Plan {
   std::vector<Eigen::Vector2d> path;  // metres, map frame, start first; empty unless Ok
   std::vector<Eigen::Vector2i> cells; // the unsmoothed cell path (wavefront)
   double length = 0.0;                // m along path
-  int windows = 0;                    // how many windows were tried
-  size_t expanded = 0;                // cells taken off the queue, all windows
+  size_t expanded = 0;                // cells taken off the queues
   std::string message;                // for people: what happened
 
   bool ok() const { return status == PlanStatus::Ok; }

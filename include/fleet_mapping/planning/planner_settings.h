@@ -11,10 +11,9 @@ struct PlannerSettings {
   bool unknown_traversable = true;    // "plan as if there were no walls until seen"
   double robot_radius = 0.25;         // m: cells nearer an obstacle are blocked (the node reads the URDF)
   double clearance = 0.20;            // m beyond robot_radius over which a cost keeps paths off walls
-  int clearance_cost = 40;            // extra cost at the inflation edge, falling to 0 at the clearance
+  double cost_scaling_factor = 7.0;   // 1/m: costmap_2d's decay of that cost (raw maps; a costmap brings its own)
+  int clearance_cost = 40;            // extra step cost at the inflation edge (costmap cost 252), decaying outwards
   int unknown_cost = 10;              // extra cost where the footprint would touch unseen space (a step costs 10)
-  double initial_window = 1.0;        // m around start and goal
-  double window_growth = 1.0;         // m added per retry
   bool goal_directed = true;          // order the flood fill by cost + distance-to-start (A*): same paths, fewer cells
   bool smooth = true;                 // line-of-sight shortcuts that never cross blocked cells
   double ompl_time_limit = 1.0;       // s, the OMPL backends

@@ -3,6 +3,7 @@
 #include <geometry_msgs/Pose.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <geometry_msgs/TransformStamped.h>
+#include <map_msgs/OccupancyGridUpdate.h>
 #include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/Image.h>
 #include <sensor_msgs/PointCloud2.h>
@@ -15,6 +16,7 @@
 #include "fleet_mapping/common/occupancy_grid.h"
 #include "fleet_mapping/common/point_view.h"
 #include "fleet_mapping/common/pose2d.h"
+#include "fleet_mapping/costmap/costmap.h"
 #include "fleet_mapping/sim/depth_camera.h"
 
 namespace fleet_mapping {
@@ -37,6 +39,11 @@ nav_msgs::OccupancyGrid toOccupancyGridMsg(const OccupancyGridData& grid, const 
                                            const ros::Time& stamp);
 // False (with why) on zero resolution or data.size() != width * height.
 bool fromOccupancyGridMsg(const nav_msgs::OccupancyGrid& msg, OccupancyGridData& grid, std::string& why);
+
+// map_msgs/OccupancyGridUpdate <-> a patch (checked against the grid by whoever applies it).
+map_msgs::OccupancyGridUpdate toOccupancyGridUpdateMsg(const costmap::GridPatch& p, const std::string& frame,
+                                                       const ros::Time& stamp);
+costmap::GridPatch fromOccupancyGridUpdateMsg(const map_msgs::OccupancyGridUpdate& msg);
 
 // 32FC1 depth image in metres (REP 118) and its CameraInfo.
 sensor_msgs::Image toDepthImageMsg(const DepthImage& image, const std::string& frame, const ros::Time& stamp);

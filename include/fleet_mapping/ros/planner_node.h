@@ -1,8 +1,11 @@
 #pragma once
 // ROS face of the planner: a goal (goal_pose, any frame) and the map in; goal_path (nav_msgs/Path, map
-// frame) and a status line out. Plans from the robot's pose in TF; plans again when a new map blocks
-// the path. Every failure publishes an empty path with the reason, never a stale path.
+// frame) and a status line out. With ~use_costmap it plans on <ns>/costmap + <ns>/costmap_updates (a
+// costmap_node's, costmap_2d's values); without, on <ns>/map + <ns>/map_updates, inflated here by the same
+// static and inflation layers. Plans from the robot's pose in TF; plans again when a change blocks the path.
+// Every failure publishes an empty path with the reason, never a stale path.
 #include <geometry_msgs/PoseStamped.h>
+#include <map_msgs/OccupancyGridUpdate.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <ros/ros.h>
 #include <tf2_ros/buffer.h>
@@ -23,6 +26,8 @@ class PlannerNode {
 
  private:
   void onMap(const nav_msgs::OccupancyGrid::ConstPtr& msg);
+  void onUpdate(const map_msgs::OccupancyGridUpdate::ConstPtr& msg);
+  void mapChanged();
   void onGoal(const geometry_msgs::PoseStamped::ConstPtr& msg);
   void replan(const std::string& why);
   void publish(const planning::Plan& plan, const std::string& status);
@@ -31,17 +36,16 @@ class PlannerNode {
 
   ros::NodeHandle nh_, pnh_;
   planning::PlannerSettings settings_;
-  std::unique_ptr<planning::WavefrontPlanner> wavefront_;
+  std::unique_ptr<planning::WavefrontPlanner> wavefront_;  // keeps the map state for either backend
   std::unique_ptr<planning::OmplPlanner> ompl_;
-  OccupancyGridData map_;
-  bool have_map_ = false, replan_check_ = true;
+  bool use_costmap_ = false, replan_check_ = true;
   std::optional<Eigen::Vector2d> goal_;  // map frame
   std::vector<Eigen::Vector2d> path_;
   std::string map_frame_, base_frame_;
   double tf_timeout_ = 0.2;
   tf2_ros::Buffer tf_buffer_;
   tf2_ros::TransformListener tf_listener_;
-  ros::Subscriber map_sub_, goal_sub_;
+  ros::Subscriber map_sub_, update_sub_, goal_sub_;
   ros::Publisher path_pub_, status_pub_;
   ros::Timer replan_timer_;  // replans from where the robot is: obstacles mapped late, drift
 };

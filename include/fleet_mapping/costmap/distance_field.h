@@ -1,0 +1,31 @@
+#pragma once
+// Exact squared Euclidean distances (in cells²) over a box of a costmap to the nearest cell whose cost is a
+// source: what inflation, the planner's unknown-space surcharge and its escape from the inscribed zone measure.
+// Felzenszwalb and Huttenlocher's two-pass transform in integers (column runs, then the lower envelope of
+// parabolas along rows): about twice as fast as OpenCV's DIST_MASK_PRECISE here, and exact.
+#include <array>
+#include <cstdint>
+#include <initializer_list>
+#include <vector>
+
+#include "fleet_mapping/costmap/costmap.h"
+
+namespace fleet_mapping {
+namespace costmap {
+
+struct DistanceField {
+  static constexpr int32_t kFar = 1 << 30;  // no source in the box
+  CellBox box;                              // the cells measured (sources outside it are not seen)
+  std::vector<int32_t> d2;                  // box.width() per row
+  int32_t squared(int x, int y) const { return d2[static_cast<size_t>(y - box.y0) * box.width() + (x - box.x0)]; }
+};
+
+using CostSet = std::array<bool, 256>;  // which costs count as sources
+CostSet costSet(std::initializer_list<uint8_t> costs);
+
+// Distances beyond max_cells are not needed by the caller: they may come out as kFar.
+DistanceField distanceField(const Costmap& c, const CellBox& box, const CostSet& sources, int max_cells = 1 << 14);
+bool anyCost(const Costmap& c, const CellBox& box, const CostSet& costs);  // some cell of box has one
+
+}  // namespace costmap
+}  // namespace fleet_mapping

@@ -1,0 +1,81 @@
+// costmap_node on a recorded drive: the whole costmap, then updates of a box only; every wall of the mapper's
+// map is lethal in the costmap and its neighbours inscribed; and fleet_mapping::InflationLayer loads by name.
+#include <gtest/gtest.h>
+#include <map_msgs/OccupancyGridUpdate.h>
+#include <nav_msgs/OccupancyGrid.h>
+#include <pluginlib/class_loader.hpp>
+#include <ros/ros.h>
+
+#include <cmath>
+
+#include "fleet_mapping/costmap/layered_costmap.h"
+#include "fleet_mapping/costmap/static_layer.h"
+#include "rostest_helpers.h"
+
+namespace fc = fleet_mapping::costmap;
+
+TEST(Costmap, PublishesTheWholeCostmapThenChangedBoxes) {
+  ros::NodeHandle nh;
+  nav_msgs::OccupancyGrid costmap;  // the latched whole costmap, kept current with every update
+  nav_msgs::OccupancyGrid::ConstPtr map;
+  size_t updates = 0, bad = 0;
+  ros::Subscriber full = nh.subscribe<nav_msgs::OccupancyGrid>("costmap", 1, [&](const auto& m) { costmap = *m; });
+  ros::Subscriber part = nh.subscribe<map_msgs::OccupancyGridUpdate>("costmap_updates", 50, [&](const auto& u) {
+    ++updates;
+    if (u->data.size() != size_t(u->width) * u->height || u->x + u->width > costmap.info.width ||
+        u->y + u->height > costmap.info.height)
+      return void(++bad);
+    for (uint32_t r = 0; r < u->height; ++r)
+      std::copy_n(&u->data[r * u->width], u->width, &costmap.data[(u->y + r) * costmap.info.width + u->x]);
+  });
+  ros::Subscriber maps = nh.subscribe<nav_msgs::OccupancyGrid>("map", 1, [&](const auto& m) { map = m; });
+  ASSERT_TRUE(fm_rostest::spinUntil([&] { return updates >= 3 && map; }, 40.0)) << updates << " costmap_updates";
+  const nav_msgs::OccupancyGrid::ConstPtr ref = map;  // the costmap must show this map within a second or two
+  fm_rostest::spinUntil([] { return false; }, 2.0);
+  EXPECT_EQ(bad, 0u) << "updates that do not fit the costmap";
+  EXPECT_EQ(costmap.header.frame_id, "robot1/map");
+  ASSERT_EQ(ref->info.resolution, costmap.info.resolution);
+  // The map's walls are lethal; the cell beside each is at least inscribed (the map may have grown since:
+  // cells are matched by position).
+  const double res = ref->info.resolution;
+  const int dx = static_cast<int>(std::lround((ref->info.origin.position.x - costmap.info.origin.position.x) / res));
+  const int dy = static_cast<int>(std::lround((ref->info.origin.position.y - costmap.info.origin.position.y) / res));
+  const int w = ref->info.width, cw = costmap.info.width, ch = costmap.info.height;
+  int walls = 0, wrong = 0;
+  for (int y = 0; y < static_cast<int>(ref->info.height); ++y)
+    for (int x = 0; x < w; ++x) {
+      const int cx = x + dx, cy = y + dy;
+      if (ref->data[y * w + x] < 50 || cx < 0 || cy < 0 || cx + 1 >= cw || cy >= ch) continue;
+      ++walls;
+      wrong += costmap.data[cy * cw + cx] != 100 || costmap.data[cy * cw + cx + 1] < 99;
+    }
+  EXPECT_GT(walls, 100);
+  EXPECT_LT(wrong, walls / 20) << wrong << " of " << walls << " walls not lethal with an inscribed neighbour";
+}
+
+TEST(Costmap, ALayerLoadsByNameThroughPluginlib) {
+  pluginlib::ClassLoader<fc::Layer> loader("fleet_mapping", "fleet_mapping::costmap::Layer");
+  std::shared_ptr<fc::Layer> inflation(loader.createUniqueInstance("fleet_mapping::InflationLayer"));
+  ASSERT_TRUE(inflation);
+  EXPECT_TRUE(inflation->inflates());
+  fc::LayeredCostmap layered;
+  auto map = std::make_shared<fc::StaticLayer>();
+  layered.addLayer(inflation, "plugin_check");  // reads ~plugin_check/*: radius 0.2 m
+  layered.addLayer(map, "static");
+  layered.setFootprint({{0.05, 0.05}, {-0.05, 0.05}, {-0.05, -0.05}, {0.05, -0.05}});
+  fleet_mapping::OccupancyGridData g;
+  g.width = g.height = 20, g.resolution = 0.05;
+  g.data.assign(400, 0);
+  g.data[10 * 20 + 10] = 100;
+  map->setMap(g);
+  layered.updateMap(0, 0, 0);
+  EXPECT_EQ(layered.costmap().cost(10, 10), fc::kLethal);
+  EXPECT_GT(layered.costmap().cost(13, 10), 0);   // 0.15 m: inside its 0.2 m radius
+  EXPECT_EQ(layered.costmap().cost(15, 10), 0);   // 0.25 m: beyond it (the default 0.55 m would reach)
+}
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "costmap_test");
+  return RUN_ALL_TESTS();
+}

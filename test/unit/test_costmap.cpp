@@ -1,0 +1,241 @@
+// The layered costmap core: costmap_2d's contract (bounds only grow, layers write inside their box, disabled
+// layers are skipped), its cost values and translation, the static layer's patches, and inflation equal to
+// costmap_2d's cost function cell for cell.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+#include "fleet_mapping/costmap/footprint.h"
+#include "fleet_mapping/costmap/inflation_layer.h"
+#include "fleet_mapping/costmap/layered_costmap.h"
+#include "fleet_mapping/costmap/static_layer.h"
+
+namespace fm = fleet_mapping;
+namespace fc = fleet_mapping::costmap;
+
+namespace {
+
+// width x height at res, all free, with an occupied cell at each (x, y) given.
+fm::OccupancyGridData grid(int w, int h, double res, std::vector<std::pair<int, int>> walls = {}) {
+  fm::OccupancyGridData g;
+  g.width = w, g.height = h, g.resolution = res;
+  g.data.assign(static_cast<size_t>(w) * h, 0);
+  for (auto [x, y] : walls) g.data[static_cast<size_t>(y) * w + x] = 100;
+  return g;
+}
+
+struct Stack {
+  fc::LayeredCostmap costmap;
+  std::shared_ptr<fc::StaticLayer> map = std::make_shared<fc::StaticLayer>();
+  std::shared_ptr<fc::InflationLayer> inflation;
+  explicit Stack(const fc::InflationSettings& s = {}) : inflation(std::make_shared<fc::InflationLayer>(s)) {
+    costmap.addLayer(inflation, "inflation");  // added first on purpose: it must still run last
+    costmap.addLayer(map, "static");
+    costmap.setFootprint(fc::circleFootprint(0.1));
+  }
+};
+
+// costmap_2d's InflationLayer::computeCost on exact distances, by brute force over every lethal cell.
+uint8_t expectedCost(const fm::OccupancyGridData& g, int x, int y, double inscribed, const fc::InflationSettings& s) {
+  double best = 1e9;
+  for (int j = 0; j < g.height; ++j)
+    for (int i = 0; i < g.width; ++i)
+      if (g.at(i, j) >= 100) best = std::min(best, std::hypot(i - x, j - y));
+  const int cell_radius = static_cast<int>(std::ceil(s.inflation_radius / g.resolution));
+  if (best == 0.0) return fc::kLethal;
+  if (best > cell_radius) return 0;
+  if (best * g.resolution <= inscribed) return fc::kInscribed;
+  return static_cast<uint8_t>(252 * std::exp(-s.cost_scaling_factor * (best * g.resolution - inscribed)));
+}
+
+}  // namespace
+
+TEST(CostValues, TranslationIsCostmap2dsTable) {
+  EXPECT_EQ(fc::costToOccupancy(0), 0);
+  EXPECT_EQ(fc::costToOccupancy(253), 99);
+  EXPECT_EQ(fc::costToOccupancy(254), 100);
+  EXPECT_EQ(fc::costToOccupancy(255), -1);
+  EXPECT_EQ(fc::costToOccupancy(1), 1);
+  EXPECT_EQ(fc::costToOccupancy(252), 98);
+  for (int c = 0; c < 256; ++c) {  // back and forth lands on a cost with the same published value
+    const int8_t v = fc::costToOccupancy(static_cast<uint8_t>(c));
+    EXPECT_EQ(fc::costToOccupancy(fc::occupancyToCost(v)), v) << c;
+    if (c > 0 && c < 253) {
+      EXPECT_GE(v, fc::costToOccupancy(static_cast<uint8_t>(c - 1)));
+    }
+  }
+}
+
+TEST(Inflation, EqualsCostmap2dsFormulaCellForCell) {
+  fc::InflationSettings s;
+  s.inflation_radius = 0.3, s.cost_scaling_factor = 6.0;
+  Stack st(s);
+  const fm::OccupancyGridData g = grid(30, 24, 0.02, {{5, 5}, {6, 5}, {20, 12}, {20, 13}, {29, 23}, {0, 20}});
+  st.map->setMap(g);
+  st.costmap.updateMap(0, 0, 0);
+  const double inscribed = st.costmap.inscribedRadius();
+  EXPECT_NEAR(inscribed, 0.1 * std::cos(M_PI / 16), 1e-9);
+  int mismatches = 0, inflated = 0;
+  for (int y = 0; y < g.height; ++y)
+    for (int x = 0; x < g.width; ++x) {
+      const uint8_t want = expectedCost(g, x, y, inscribed, s), got = st.costmap.costmap().cost(x, y);
+      mismatches += want != got;
+      inflated += got > 0 && got < fc::kInscribed;
+      if (want != got) ADD_FAILURE() << "cell " << x << "," << y << ": " << int(got) << " != " << int(want);
+      if (mismatches > 5) return;
+    }
+  EXPECT_GT(inflated, 100);  // the decay was exercised, not only lethal and inscribed cells
+}
+
+TEST(Inflation, UnknownCellsTakeOnlyInscribedUnlessAsked) {
+  for (bool inflate_unknown : {false, true}) {
+    fc::InflationSettings s;
+    s.inflate_unknown = inflate_unknown;
+    Stack st(s);
+    fm::OccupancyGridData g = grid(40, 40, 0.05, {{20, 20}});
+    g.data[20 * 40 + 24] = -1;  // 4 cells = 0.2 m from the wall: beyond inscribed, inside the radius
+    g.data[20 * 40 + 21] = -1;  // next to it: inscribed
+    st.map->setMap(g);
+    st.costmap.updateMap(0, 0, 0);
+    EXPECT_EQ(st.costmap.costmap().cost(21, 20), fc::kInscribed);
+    EXPECT_EQ(st.costmap.costmap().cost(24, 20), inflate_unknown ? st.inflation->computeCost(4.0) : fc::kNoInformation);
+  }
+}
+
+TEST(LayeredCostmap, AnUpdateRewritesOnlyItsBoxAndMatchesAFullInflation) {
+  Stack st;
+  fm::OccupancyGridData g = grid(200, 150, 0.05, {{50, 50}, {150, 100}});
+  st.map->setMap(g);
+  st.costmap.updateMap(0, 0, 0);
+  const std::vector<uint8_t> before = st.costmap.costmap().costs();
+  fc::GridPatch patch{90, 60, 10, 10, std::vector<int8_t>(100, 0)};
+  patch.data[55] = 100;  // a new obstacle at (95, 65)
+  std::string why;
+  ASSERT_TRUE(st.map->applyUpdate(patch, why)) << why;
+  const fc::CellBox box = st.costmap.updateMap(0, 0, 0);
+  const int r = st.inflation->cellRadius();
+  EXPECT_LE(box.x0, 90 - r);  // the change grown by the inflation radius
+  EXPECT_GE(box.x1, 100 + r);
+  EXPECT_LT(box.width(), 200);
+  g.data[65 * 200 + 95] = 100;
+  Stack fresh;
+  fresh.map->setMap(g);
+  fresh.costmap.updateMap(0, 0, 0);
+  for (int y = 0; y < g.height; ++y)
+    for (int x = 0; x < g.width; ++x) {
+      const size_t i = static_cast<size_t>(y) * 200 + x;
+      if (!box.contains(x, y)) {
+        ASSERT_EQ(st.costmap.costmap().costs()[i], before[i]) << "outside the box " << x << "," << y;
+      }
+      ASSERT_EQ(st.costmap.costmap().costs()[i], fresh.costmap.costmap().costs()[i]) << x << "," << y;
+    }
+  EXPECT_EQ(st.costmap.costmap().cost(95, 65), fc::kLethal);
+}
+
+namespace {
+
+// Breaks the contract on purpose: shrinks the bounds it is given, and writes 7 everywhere.
+class BadLayer : public fc::Layer {
+ public:
+  void updateBounds(double, double, double, fc::Bounds& b) override {
+    if (!b.empty()) b = {b.min_x + 1.0, b.min_y + 1.0, b.min_x + 1.1, b.min_y + 1.1};
+  }
+  void updateCosts(fc::Costmap& master, const fc::CellBox& box) override { boxes.push_back(box), master.fill(box, 7); }
+  std::vector<fc::CellBox> boxes;
+};
+
+}  // namespace
+
+TEST(LayeredCostmap, BoundsOnlyGrowAndShrinkingIsReported) {
+  fc::LayeredCostmap costmap;
+  auto map = std::make_shared<fc::StaticLayer>();
+  auto bad = std::make_shared<BadLayer>();
+  costmap.addLayer(map, "static");
+  costmap.addLayer(bad, "bad");
+  std::vector<std::string> warnings;
+  costmap.setWarningSink([&](const std::string& w) { warnings.push_back(w); });
+  map->setMap(grid(100, 80, 0.05));
+  const fc::CellBox box = costmap.updateMap(0, 0, 0);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("'bad'"), std::string::npos) << warnings[0];
+  EXPECT_EQ(box.width(), 100);  // the static layer's bounds were kept
+  EXPECT_EQ(box.height(), 80);
+  ASSERT_EQ(bad->boxes.size(), 1u);
+  EXPECT_EQ(bad->boxes[0].width(), 100);
+}
+
+TEST(LayeredCostmap, ADeactivatedLayerLeavesTheMasterAsItWas) {
+  Stack st;
+  st.map->setMap(grid(60, 60, 0.05, {{10, 10}}));
+  st.costmap.updateMap(0, 0, 0);
+  const std::vector<uint8_t> before = st.costmap.costmap().costs();
+  st.map->deactivate();
+  std::string why;
+  ASSERT_TRUE(st.map->applyUpdate({30, 30, 2, 2, {100, 100, 100, 100}}, why));
+  EXPECT_TRUE(st.costmap.updateMap(0, 0, 0).empty());
+  EXPECT_EQ(st.costmap.costmap().costs(), before);
+  st.map->activate();  // the change it kept comes in now
+  EXPECT_FALSE(st.costmap.updateMap(0, 0, 0).empty());
+  EXPECT_EQ(st.costmap.costmap().cost(30, 30), fc::kLethal);
+}
+
+TEST(StaticLayer, BadPatchesAreRefusedAndChangeNothing) {
+  Stack st;
+  st.map->setMap(grid(50, 40, 0.05, {{10, 10}}));
+  st.costmap.updateMap(0, 0, 0);
+  const std::vector<uint8_t> before = st.costmap.costmap().costs();
+  std::string why;
+  EXPECT_FALSE(st.map->applyUpdate({45, 10, 10, 2, std::vector<int8_t>(20, 100)}, why));  // sticks out
+  EXPECT_NE(why.find("outside"), std::string::npos) << why;
+  EXPECT_FALSE(st.map->applyUpdate({5, 5, 4, 4, std::vector<int8_t>(15, 100)}, why));  // 15 values for 16 cells
+  EXPECT_NE(why.find("width * height"), std::string::npos) << why;
+  EXPECT_FALSE(st.map->applyUpdate({-1, 5, 2, 2, std::vector<int8_t>(4, 100)}, why));
+  EXPECT_TRUE(st.costmap.updateMap(0, 0, 0).empty());
+  EXPECT_EQ(st.costmap.costmap().costs(), before);
+  fc::StaticLayer empty;
+  EXPECT_FALSE(empty.applyUpdate({0, 0, 1, 1, {0}}, why));
+}
+
+TEST(StaticLayer, InterpretsValuesAsCostmap2dDoes) {
+  fc::StaticLayerSettings s;
+  fc::StaticLayer trinary(s);
+  EXPECT_EQ(trinary.interpret(-1), fc::kNoInformation);
+  EXPECT_EQ(trinary.interpret(100), fc::kLethal);
+  EXPECT_EQ(trinary.interpret(99), fc::kFreeSpace);
+  s.trinary_costmap = false, s.lethal_cost_threshold = 50, s.track_unknown_space = false;
+  fc::StaticLayer scaled(s);
+  EXPECT_EQ(scaled.interpret(25), 127);
+  EXPECT_EQ(scaled.interpret(60), fc::kLethal);
+  EXPECT_EQ(scaled.interpret(-1), fc::kFreeSpace);
+  s.lethal_cost_threshold = 0;
+  EXPECT_THROW(fc::StaticLayer{s}, std::invalid_argument);
+}
+
+TEST(StaticLayer, ARotatedMapKeepsItsGeometry) {
+  Stack st;
+  fm::OccupancyGridData g = grid(40, 20, 0.05, {{30, 10}});
+  g.origin = {2.0, 1.0}, g.yaw = M_PI / 2;
+  st.map->setMap(g);
+  const fc::CellBox box = st.costmap.updateMap(0, 0, 0);
+  EXPECT_EQ(box.width(), 40);
+  EXPECT_DOUBLE_EQ(st.costmap.costmap().geometry().yaw, M_PI / 2);
+  // Cell (30, 10)'s centre: 1.525 m along the grid's x (= map +y) and 0.525 m along its y (= map -x).
+  const Eigen::Vector2i c = st.costmap.costmap().geometry().cellOf({2.0 - 0.525, 1.0 + 1.525});
+  EXPECT_EQ(c, Eigen::Vector2i(30, 10));
+  EXPECT_EQ(st.costmap.costmap().cost(c.x(), c.y()), fc::kLethal);
+}
+
+TEST(Footprint, ParsesCostmap2dsFormatAndRefusesMalformedOnes) {
+  fc::Polygon p;
+  std::string why;
+  ASSERT_TRUE(fc::parseFootprint("[[0.3, 0.2], [0.3, -0.2], [-0.3, -0.2], [-0.3, 0.2]]", p, why)) << why;
+  EXPECT_NEAR(fc::inscribedRadius(p), 0.2, 1e-12);
+  EXPECT_NEAR(fc::circumscribedRadius(p), std::hypot(0.3, 0.2), 1e-12);
+  EXPECT_NEAR(fc::inscribedRadius(fc::padFootprint(p, 0.05)), 0.25, 1e-12);
+  for (const char* bad : {"[[0.3, 0.2], [0.3, -0.2]]", "[[0.3, 0.2], [0.3], [1, 1]]", "[[a, 0], [1, 0], [0, 1]]",
+                          "[[0, 0], [1, 1], [2, 2]]", "[0.3, 0.2, 1, 1, 0, 1]", "[[0, 0], [1, 0], [0, 1]"}) {
+    EXPECT_FALSE(fc::parseFootprint(bad, p, why)) << bad;
+    EXPECT_FALSE(why.empty());
+  }
+}
