@@ -153,6 +153,14 @@ struct AvrRig::Impl {
     return 0;
   }
 
+  // Keeps the simulated time at which both motors last came to rest (-1 while either turns), to the slice.
+  std::atomic<double> stopped_since{0.0};
+  void noteStop(double sim) {
+    const bool still = avr->data[kOcr1a] == 0 && avr->data[kOcr1b] == 0;
+    if (!still) stopped_since.store(-1.0);
+    else if (stopped_since.load() < 0.0) stopped_since.store(sim);
+  }
+
   // Runs the AVR in 1 ms slices, sleeping to keep to real_time_factor.
   void run() {
     const auto wall0 = std::chrono::steady_clock::now();
@@ -167,6 +175,7 @@ struct AvrRig::Impl {
       }
       const double sim = static_cast<double>(avr->cycle) / s.frequency;
       self->sim_seconds_.store(sim);
+      noteStop(sim);
       if (s.real_time_factor > 0.0)
         std::this_thread::sleep_until(wall0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                                   std::chrono::duration<double>(sim / s.real_time_factor)));
@@ -259,6 +268,7 @@ RigOutputs AvrRig::outputs() const {
   o.duty[0] = d[kOcr1a] / 255.0 * ((d[kPortA] & 0x01) ? -1.0 : 1.0);
   o.duty[1] = d[kOcr1b] / 255.0 * ((d[kPortA] & 0x02) ? -1.0 : 1.0);
   o.led[0] = d[kOcr4a], o.led[1] = d[kOcr4b], o.led[2] = d[kOcr4c];
+  o.stopped_since_s = impl_->stopped_since.load();
   return o;
 }
 

@@ -39,7 +39,7 @@ int main(int argc, char** argv) {
   ROS_INFO("firmware_sim: %s on %s -> %s", s.elf.c_str(), s.pty_link.c_str(), rig->ptyName().c_str());
   ros::Publisher left = nh.advertise<std_msgs::Float32>("hardware/motor/left/speed", 10);
   ros::Publisher right = nh.advertise<std_msgs::Float32>("hardware/motor/right/speed", 10);
-  // [avr s, duty l, duty r, led r, g, b, avr s of the last byte from the host]
+  // [avr s, duty l, duty r, led r, g, b, avr s of the last byte from the host, avr s both motors came to rest or -1]
   ros::Publisher outputs = pnh.advertise<std_msgs::Float64MultiArray>("outputs", 10);
   const double drop_seconds = pnh.param("drop_seconds", 1.0);
   ros::WallTimer restore;
@@ -71,7 +71,7 @@ int main(int argc, char** argv) {
     left.publish(l), right.publish(r);
     std_msgs::Float64MultiArray a;
     a.data = {rig->simulatedSeconds(), o.duty[0], o.duty[1], double(o.led[0]), double(o.led[1]), double(o.led[2]),
-              rig->counters().last_to_avr_s};
+              rig->counters().last_to_avr_s, o.stopped_since_s};
     outputs.publish(a);
   });
   ros::spin();

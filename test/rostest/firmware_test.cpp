@@ -18,9 +18,10 @@ namespace {
 struct Watch {
   explicit Watch(ros::NodeHandle& nh) {
     outputs = nh.subscribe<std_msgs::Float64MultiArray>("robot1/firmware_sim/outputs", 50, [this](const auto& m) {
-      if (m->data.size() < 7) return;
+      if (m->data.size() < 8) return;
       avr_s = m->data[0], duty_l = m->data[1], duty_r = m->data[2], last_host_s = m->data[6], ++samples;
-      if (watch_stop && stop_s < 0 && duty_l == 0.0 && duty_r == 0.0) stop_s = avr_s, stop_last_host_s = last_host_s;
+      // the rig timed the stop itself (to 1 ms of AVR time): a late sample here does not move it
+      if (watch_stop && stop_s < 0 && m->data[7] >= 0.0) stop_s = m->data[7], stop_last_host_s = last_host_s;
     });
     diag = nh.subscribe<diagnostic_msgs::DiagnosticArray>("/diagnostics", 10, [this](const auto& m) {
       for (const auto& s : m->status)
@@ -52,7 +53,7 @@ struct Watch {
   ros::Subscriber outputs, diag, truth;
   ros::Publisher left, right;
   double avr_s = 0, duty_l = 0, duty_r = 0, x = 0, last_host_s = 0;
-  bool watch_stop = false;  // then stop_s: the first sample (AVR time) with both motors stopped
+  bool watch_stop = false;  // then stop_s: the AVR time both motors came to rest
   double stop_s = -1, stop_last_host_s = 0;
   size_t samples = 0;
   std::string link;

@@ -25,6 +25,7 @@ struct AvrRigSettings {
 struct RigOutputs {
   double duty[2] = {0.0, 0.0};  // left, right: -1..1 (the timer's compare value over 255, sign by direction pin)
   uint8_t led[3] = {0, 0, 0};
+  double stopped_since_s = 0.0;  // simulated time both motors came to rest, to 1 ms; -1 while either turns
 };
 
 struct LineCounters {
