@@ -213,6 +213,7 @@ if(octomap_FOUND)
 endif()
 
 fm_data_program(bench_planner src/bench/bench_planner.cpp fleet_mapping_planning fleet_mapping_planning_ompl)
+fm_data_program(bench_costmap src/bench/bench_costmap.cpp fleet_mapping_costmap)
 fm_data_program(bench_merging src/bench/bench_merging.cpp fleet_mapping_merge_eval)
 fm_data_program(bench_recogniser src/bench/bench_recogniser.cpp fleet_mapping_recognition_eval)
 

@@ -15,6 +15,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <random>
 
+#include "bench_maps.h"
 #include "bench_util.h"
 #include "fleet_mapping/planning/grid_search.h"
 #include "fleet_mapping/planning/map_inflater.h"
@@ -25,6 +26,8 @@ namespace fm = fleet_mapping;
 namespace fp = fleet_mapping::planning;
 namespace fc = fleet_mapping::costmap;
 using fm_bench::Clock;
+using fm_bench::fromImage;
+using fm_bench::Updates;
 using fm_bench::median;
 using fm_bench::msSince;
 
@@ -34,19 +37,6 @@ double fastest(const std::vector<double>& t) { return *std::min_element(t.begin(
 namespace {
 
 using Pair = std::pair<Eigen::Vector2i, Eigen::Vector2i>;
-
-// map_server image semantics: dark occupied, light free, the rest (205) unknown.
-fm::OccupancyGridData fromImage(const cv::Mat& img, double res) {
-  fm::OccupancyGridData g;
-  g.width = img.cols, g.height = img.rows, g.resolution = res;
-  g.data.resize(g.cells());
-  for (int r = 0; r < img.rows; ++r)
-    for (int c = 0; c < img.cols; ++c) {
-      const int v = img.at<uint8_t>(r, c);
-      g.data[static_cast<size_t>(img.rows - 1 - r) * g.width + c] = v < 100 ? 100 : (v > 230 ? 0 : -1);
-    }
-  return g;
-}
 
 // 10 m x 10 m at 1 cm: a 4 x 4 block of 2.5 m rooms, 5 cm walls, a 1 m door in the middle of each wall.
 fm::OccupancyGridData rooms() {
@@ -111,33 +101,6 @@ fp::PlannerSettings staticMapSettings() {
   s.unknown_cost = 0;
   return s;
 }
-
-// Live map updates: a 1 m x 1 m patch of the map somewhere, with a 10 cm obstacle in it every other time.
-class Updates {
- public:
-  explicit Updates(const fm::OccupancyGridData& g) : g_(g), side_(static_cast<int>(1.0 / g.resolution)) {}
-  fc::GridPatch next() {
-    std::uniform_int_distribution<int> x(0, g_.width - side_), y(0, g_.height - side_);
-    fc::GridPatch p{x(rng_), y(rng_), side_, side_, {}};
-    for (int r = 0; r < side_; ++r)
-      for (int c = 0; c < side_; ++c) p.data.push_back(g_.at(p.x + c, p.y + r));
-    if (++count_ % 2 == 0)
-      for (int r = side_ / 2; r < side_ / 2 + side_ / 10; ++r)
-        for (int c = side_ / 2; c < side_ / 2 + side_ / 10; ++c) p.data[static_cast<size_t>(r) * side_ + c] = 100;
-    return p;
-  }
-  fc::GridPatch restore(const fc::GridPatch& p) const {  // the map's own cells back
-    fc::GridPatch q = p;
-    for (int r = 0; r < p.height; ++r)
-      for (int c = 0; c < p.width; ++c) q.data[static_cast<size_t>(r) * p.width + c] = g_.at(p.x + c, p.y + r);
-    return q;
-  }
-
- private:
-  const fm::OccupancyGridData& g_;
-  int side_, count_ = 0;
-  std::mt19937 rng_{7};
-};
 
 // ms to update the map by a 1 m patch and plan (median of reps), the patch undone after each.
 double planAfterUpdateMs(fp::WavefrontPlanner& p, Updates& u, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
@@ -299,8 +262,7 @@ void benchShort(const fm::OccupancyGridData& grid) {
 
 int main() {
   cv::setNumThreads(1);  // one core, like the BFS floor
-  const std::string map = std::string(FM_SOURCE_DIR) + "/../shared/data/maps/willow/navigation_stage_willow-full-0.05.pgm";
-  const cv::Mat img = cv::imread(map, cv::IMREAD_GRAYSCALE);
+  const cv::Mat img = cv::imread(fm_bench::willowPath(), cv::IMREAD_GRAYSCALE);
   if (img.empty()) std::printf("willow: skipped (no ../shared/data)\n");
   else bench("willow", fromImage(img, 0.05), true);
   const fm::OccupancyGridData r = rooms();

@@ -75,20 +75,20 @@ void InflationLayer::updateCosts(Costmap& master, const CellBox& box) {
   if (cell_radius_ == 0 || kernel_.empty() || box.empty()) return;
   // Obstacles up to the radius outside the box still reach into it: take them as sources too.
   static const CostSet lethal = costSet({kLethal});
-  const DistanceField dist = distanceField(master, box.grown(cell_radius_), lethal, cell_radius_ + 1);
-  const int32_t max_d2 = static_cast<int32_t>(kernel_.size());
+  distanceField(master, box, lethal, cell_radius_ + 1, cell_radius_ + 1, dist_);
+  const DistanceField& dist = dist_;
+  // The kernel's last entry is 0: farther cells clamp onto it. Unknown cells take a cost from threshold up.
+  const int32_t last = static_cast<int32_t>(kernel_.size()) - 1;
+  const uint8_t threshold = s_.inflate_unknown ? 1 : kInscribed;
+  const uint8_t* kernel = kernel_.data();  // locals: the byte stores below could alias members
+  const int w = box.width();
   for (int y = box.y0; y < box.y1; ++y) {
-    const int32_t* d2 = &dist.d2[static_cast<size_t>(y - dist.box.y0) * dist.box.width() + (box.x0 - dist.box.x0)];
+    const int32_t* d2 = &dist.d2[static_cast<size_t>(y - dist.box.y0) * dist.box.width()];
     uint8_t* out = &master.costs()[master.index(box.x0, y)];
-    for (int i = 0; i < box.width(); ++i) {
-      if (d2[i] >= max_d2) continue;
-      const uint8_t cost = kernel_[static_cast<size_t>(d2[i])];
-      uint8_t& m = out[i];
-      if (m == kNoInformation) {
-        if (s_.inflate_unknown ? cost > kFreeSpace : cost >= kInscribed) m = cost;
-      } else if (cost > m) {
-        m = cost;
-      }
+    for (int i = 0; i < w; ++i) {  // branch-free: most cells are near something in a building
+      const uint8_t cost = kernel[std::min(d2[i], last)], m = out[i];
+      const uint8_t known = std::max(m, cost), unknown = cost >= threshold ? cost : m;
+      out[i] = m == kNoInformation ? unknown : known;
     }
   }
 }

@@ -13,18 +13,26 @@ void StaticLayerSettings::validate() const {
   require(unknown_cost_value >= -1 && unknown_cost_value <= 100, "unknown_cost_value", "must be -1..100");
 }
 
-StaticLayer::StaticLayer(const StaticLayerSettings& s) : s_(s) { s_.validate(); }
+StaticLayer::StaticLayer(const StaticLayerSettings& s) : s_(s) {
+  s_.validate();
+  buildTable();
+}
 
 void StaticLayer::setSettings(const StaticLayerSettings& s) {
   s.validate();
   s_ = s;
+  buildTable();
   if (!has_map_) return;
-  interpretInto(occupancy_, nullptr);
-  markChanged({0, 0, map_geometry_.width, map_geometry_.height});
+  interpretInto(occupancy_.data(), allCells());
+  markAll();
 }
 
-// costmap_2d's StaticLayer::interpretValue.
-uint8_t StaticLayer::interpret(int8_t v) const {
+// costmap_2d's StaticLayer::interpretValue, for every occupancy value once.
+void StaticLayer::buildTable() {
+  for (int v = -128; v < 128; ++v) table_[static_cast<uint8_t>(v)] = interpretValue(static_cast<int8_t>(v));
+}
+
+uint8_t StaticLayer::interpretValue(int8_t v) const {
   if (v == s_.unknown_cost_value) return s_.track_unknown_space ? kNoInformation : kFreeSpace;
   if (v < 0) return s_.track_unknown_space ? kNoInformation : kFreeSpace;  // any other negative value
   if (v >= s_.lethal_cost_threshold) return kLethal;
@@ -33,13 +41,16 @@ uint8_t StaticLayer::interpret(int8_t v) const {
 }
 
 void StaticLayer::setMap(const OccupancyGridData& map) {
+  const bool same_cells = has_map_ && map_geometry_.sameGeometry(map);
   map_geometry_ = map;
   occupancy_ = map.data;
   costs_.resize(occupancy_.size());
-  interpretInto(occupancy_, nullptr);
+  const CellBox changed = interpretInto(occupancy_.data(), allCells());
   has_map_ = true;
   if (parent_ && !parent_->costmap().geometry().sameGeometry(map_geometry_)) parent_->resizeMap(map_geometry_);
-  markChanged({0, 0, map.width, map.height});
+  // The same cells again (a map republished): only what changed is rewritten.
+  if (same_cells) markChanged(changed);
+  else markAll();
 }
 
 bool StaticLayer::applyUpdate(const GridPatch& patch, std::string& why) {
@@ -49,25 +60,30 @@ bool StaticLayer::applyUpdate(const GridPatch& patch, std::string& why) {
   for (int r = 0; r < patch.height; ++r)
     std::copy_n(&patch.data[static_cast<size_t>(r) * patch.width], patch.width,
                 &occupancy_[static_cast<size_t>(patch.y + r) * map_geometry_.width + patch.x]);
-  interpretInto(patch.data, &patch);
-  markChanged(patch.box());
+  markChanged(interpretInto(patch.data.data(), patch.box()));
   return true;
 }
 
-// Costs for the whole map (patch null) or for one patch's cells.
-void StaticLayer::interpretInto(const std::vector<int8_t>& src, const GridPatch* patch) {
-  if (!patch) {
-    std::transform(src.begin(), src.end(), costs_.begin(), [this](int8_t v) { return interpret(v); });
-    return;
+// Costs for the cells of box (src: box.width() values per row); returns the cells whose cost changed.
+CellBox StaticLayer::interpretInto(const int8_t* src, const CellBox& box) {
+  CellBox changed;
+  for (int r = 0; r < box.height(); ++r) {
+    const int8_t* in = src + static_cast<size_t>(r) * box.width();
+    uint8_t* out = &costs_[static_cast<size_t>(box.y0 + r) * map_geometry_.width + box.x0];
+    int first = -1, last = -1;
+    for (int c = 0; c < box.width(); ++c) {
+      const uint8_t v = interpret(in[c]);
+      if (v == out[c]) continue;
+      out[c] = v, last = c;
+      if (first < 0) first = c;
+    }
+    if (first >= 0) changed = changed.united({box.x0 + first, box.y0 + r, box.x0 + last + 1, box.y0 + r + 1});
   }
-  for (int r = 0; r < patch->height; ++r) {
-    const int8_t* in = &src[static_cast<size_t>(r) * patch->width];
-    uint8_t* out = &costs_[static_cast<size_t>(patch->y + r) * map_geometry_.width + patch->x];
-    for (int c = 0; c < patch->width; ++c) out[c] = interpret(in[c]);
-  }
+  return changed;
 }
 
 void StaticLayer::markChanged(const CellBox& box) { changed_ = changed_.united(box); }
+void StaticLayer::markAll() { markChanged(allCells()); }
 
 void StaticLayer::updateBounds(double, double, double, Bounds& bounds) {
   if (!has_map_ || changed_.empty()) return;
@@ -105,11 +121,11 @@ void StaticLayer::updateCosts(Costmap& master, const CellBox& box) {
 }
 
 void StaticLayer::matchSize() {
-  if (has_map_) markChanged({0, 0, map_geometry_.width, map_geometry_.height});
+  if (has_map_) markAll();
 }
 
 void StaticLayer::reset() {
-  if (has_map_) markChanged({0, 0, map_geometry_.width, map_geometry_.height});
+  if (has_map_) markAll();
 }
 
 }  // namespace costmap

@@ -44,7 +44,7 @@ void SearchGrid::update(const fc::Costmap& c, const PlannerSettings& s, const fc
   static const fc::CostSet unknown = fc::costSet({fc::kNoInformation});
   const int r = static_cast<int>(std::ceil(s.robot_radius / g_.resolution));
   if (s.unknown_cost <= 0 || !s.unknown_traversable || !fc::anyCost(c, box.grown(r), unknown)) return;
-  const fc::DistanceField near = fc::distanceField(c, box.grown(r), unknown, r + 1);
+  const fc::DistanceField near = fc::distanceField(c, box, unknown, r + 1, r + 1);
   const double radius = s.robot_radius / g_.resolution;
   const int32_t radius2 = static_cast<int32_t>(std::ceil(radius * radius));  // d < radius <=> d2 < radius2
   for (int y = box.y0; y < box.y1; ++y) {

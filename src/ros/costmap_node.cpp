@@ -120,7 +120,13 @@ void CostmapNode::update() {
   } catch (const tf2::TransformException& e) {  // the static and inflation layers do not need it
     ROS_WARN_THROTTLE(10.0, "costmap: no robot pose (%s): layers get (0, 0, 0)", e.what());
   }
-  const costmap::CellBox box = layered_->updateMap(robot.x, robot.y, robot.yaw);
+  costmap::CellBox box;
+  try {
+    box = layered_->updateMap(robot.x, robot.y, robot.yaw);
+  } catch (const std::exception& e) {  // a layer refused its input: what was published stays
+    ROS_ERROR_THROTTLE(10.0, "costmap: update failed (%s); the last costmap stays", e.what());
+    return;
+  }
   const costmap::Costmap& c = layered_->costmap();
   if (c.width() <= 0) return;  // no layer has sized it yet (no map)
   if (!ever_published_ || !c.geometry().sameGeometry(published_)) return publishFull();

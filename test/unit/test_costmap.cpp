@@ -5,7 +5,9 @@
 
 #include <cmath>
 #include <memory>
+#include <random>
 
+#include "fleet_mapping/costmap/distance_field.h"
 #include "fleet_mapping/costmap/footprint.h"
 #include "fleet_mapping/costmap/inflation_layer.h"
 #include "fleet_mapping/costmap/layered_costmap.h"
@@ -88,6 +90,34 @@ TEST(Inflation, EqualsCostmap2dsFormulaCellForCell) {
   EXPECT_GT(inflated, 100);  // the decay was exercised, not only lethal and inscribed cells
 }
 
+TEST(DistanceField, ExactInsideItsBoxForSmallAndLargeRadii) {
+  fm::GridGeometry geo;
+  geo.width = 120, geo.height = 90, geo.resolution = 0.05;
+  fc::Costmap c(geo, fc::kFreeSpace);
+  std::mt19937 rng(3);
+  for (int k = 0; k < 40; ++k) c.setCost(rng() % 120, rng() % 90, fc::kLethal);
+  const fc::CellBox box{30, 20, 95, 70};
+  const fc::CostSet lethal = fc::costSet({fc::kLethal});
+  for (int max_cells : {12, 45}) {  // the 16-bit bounded passes, then the envelope
+    const int margin = max_cells / 2;
+    const fc::DistanceField f = fc::distanceField(c, box, lethal, max_cells, margin);
+    ASSERT_EQ(f.d2.size(), static_cast<size_t>(box.width()) * box.height());
+    int mismatches = 0, near = 0;
+    for (int y = box.y0; y < box.y1; ++y)
+      for (int x = box.x0; x < box.x1; ++x) {
+        int32_t best = fc::DistanceField::kFar;  // brute force over the sources the box and its margin hold
+        for (int j = box.y0 - margin; j < box.y1 + margin; ++j)
+          for (int i = box.x0 - margin; i < box.x1 + margin; ++i)
+            if (c.cost(i, j) == fc::kLethal) best = std::min(best, (i - x) * (i - x) + (j - y) * (j - y));
+        const bool within = best <= max_cells * max_cells;
+        near += within;
+        mismatches += within ? f.squared(x, y) != best : f.squared(x, y) <= max_cells * max_cells;
+      }
+    EXPECT_EQ(mismatches, 0) << "max_cells " << max_cells;
+    EXPECT_GT(near, 1000) << "max_cells " << max_cells;
+  }
+}
+
 TEST(Inflation, UnknownCellsTakeOnlyInscribedUnlessAsked) {
   for (bool inflate_unknown : {false, true}) {
     fc::InflationSettings s;
@@ -115,8 +145,9 @@ TEST(LayeredCostmap, AnUpdateRewritesOnlyItsBoxAndMatchesAFullInflation) {
   ASSERT_TRUE(st.map->applyUpdate(patch, why)) << why;
   const fc::CellBox box = st.costmap.updateMap(0, 0, 0);
   const int r = st.inflation->cellRadius();
-  EXPECT_LE(box.x0, 90 - r);  // the change grown by the inflation radius
-  EXPECT_GE(box.x1, 100 + r);
+  EXPECT_LE(box.x0, 95 - r);  // the changed cell (not the whole patch) grown by the inflation radius
+  EXPECT_GE(box.x1, 96 + r);
+  EXPECT_GT(box.x0, 90 - r);
   EXPECT_LT(box.width(), 200);
   g.data[65 * 200 + 95] = 100;
   Stack fresh;
@@ -131,6 +162,27 @@ TEST(LayeredCostmap, AnUpdateRewritesOnlyItsBoxAndMatchesAFullInflation) {
       ASSERT_EQ(st.costmap.costmap().costs()[i], fresh.costmap.costmap().costs()[i]) << x << "," << y;
     }
   EXPECT_EQ(st.costmap.costmap().cost(95, 65), fc::kLethal);
+}
+
+TEST(StaticLayer, AMapOrPatchThatChangesNoCostCostsNoUpdate) {
+  Stack st;
+  fm::OccupancyGridData g = grid(120, 90, 0.05, {{50, 50}});
+  st.map->setMap(g);
+  EXPECT_FALSE(st.costmap.updateMap(0, 0, 0).empty());
+  fc::GridPatch same{30, 30, 20, 20, {}};
+  for (int r = 0; r < 20; ++r)
+    for (int c = 0; c < 20; ++c) same.data.push_back(g.at(30 + c, 30 + r));
+  same.data[0] = 40;  // occupancy 40 is below the lethal threshold: free, as it was
+  std::string why;
+  ASSERT_TRUE(st.map->applyUpdate(same, why)) << why;
+  EXPECT_TRUE(st.costmap.updateMap(0, 0, 0).empty());
+  st.map->setMap(g);  // the same map republished
+  EXPECT_TRUE(st.costmap.updateMap(0, 0, 0).empty());
+  g.data[10 * 120 + 100] = 100;  // one cell more: only round it
+  st.map->setMap(g);
+  const fc::CellBox box = st.costmap.updateMap(0, 0, 0);
+  EXPECT_TRUE(box.contains(100, 10));
+  EXPECT_LT(box.width(), 2 * st.inflation->cellRadius() + 4);
 }
 
 namespace {

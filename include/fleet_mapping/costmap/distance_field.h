@@ -23,8 +23,13 @@ struct DistanceField {
 using CostSet = std::array<bool, 256>;  // which costs count as sources
 CostSet costSet(std::initializer_list<uint8_t> costs);
 
-// Distances beyond max_cells are not needed by the caller: they may come out as kFar.
-DistanceField distanceField(const Costmap& c, const CellBox& box, const CostSet& sources, int max_cells = 1 << 14);
+// The cells of box, to sources in box or up to margin cells outside it. Distances beyond max_cells (at most
+// 2^14) are not needed by the caller: they may come out as kFar. Rows up to 32768 cells wide (else throws).
+DistanceField distanceField(const Costmap& c, const CellBox& box, const CostSet& sources, int max_cells = 1 << 14,
+                            int margin = 0);
+// The same into out, reusing its memory (a caller that measures often saves the page faults of a fresh field).
+void distanceField(const Costmap& c, const CellBox& box, const CostSet& sources, int max_cells, int margin,
+                   DistanceField& out);
 bool anyCost(const Costmap& c, const CellBox& box, const CostSet& costs);  // some cell of box has one
 
 }  // namespace costmap

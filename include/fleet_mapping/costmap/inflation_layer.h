@@ -5,6 +5,7 @@
 // cached by squared cell distance; only the changed box (grown by the radius) is re-inflated.
 #include <vector>
 
+#include "fleet_mapping/costmap/distance_field.h"
 #include "fleet_mapping/costmap/layer.h"
 
 namespace fleet_mapping {
@@ -41,6 +42,7 @@ class InflationLayer : public Layer {
   double resolution_ = 0.0, inscribed_ = 0.0;
   int cell_radius_ = 0;
   std::vector<uint8_t> kernel_;  // cost by squared cell distance, 0 .. (cell_radius_ + 1)^2
+  DistanceField dist_;           // the last update's, kept for its memory
   bool need_reinflation_ = true;
 };
 

@@ -1,0 +1,122 @@
+// Costmap figures, one per line, with the robot's layers (config/costmap.yaml: static, inflation 0.65 m,
+// cost_scaling_factor 7, the footprint's 0.53 m inscribed radius), on the Willow Garage map (../shared/data,
+// 1165x945 at 0.05 m):
+// - one update cycle (static patch + re-inflation of its box) after a 1 m x 1 m map change, on a 10 m x 10 m
+//   crop of Willow split into 1 cm cells (1e6 cells, as the 1 cm mapper sees that floor) and a 20 m x 20 m one
+//   (4e6): median and p90 over 41 changes (each the fastest of 3), a new 10 cm obstacle in each corner;
+// - a whole-map update of Willow (every layer reset: static copy and every cell re-inflated) over OpenCV's exact
+//   distance transform of the same obstacles (DIST_MASK_PRECISE) in the same run, on one core and on all.
+// Every whole-map time is the fastest of 7 (this VM's neighbours make single runs vary by 2x), alternated.
+#include <algorithm>
+#include <cstdio>
+#include <memory>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "bench_maps.h"
+#include "bench_util.h"
+#include "fleet_mapping/costmap/footprint.h"
+#include "fleet_mapping/costmap/inflation_layer.h"
+#include "fleet_mapping/costmap/layered_costmap.h"
+#include "fleet_mapping/costmap/static_layer.h"
+
+namespace fm = fleet_mapping;
+namespace fc = fleet_mapping::costmap;
+using fm_bench::Clock;
+using fm_bench::msSince;
+
+namespace {
+
+constexpr int kReps = 7, kUpdates = 41;
+
+// The robot's costmap (config/costmap.yaml) holding map.
+struct RobotCostmap {
+  explicit RobotCostmap(const fm::OccupancyGridData& map) {
+    fc::StaticLayerSettings s;
+    s.lethal_cost_threshold = 50;
+    fc::InflationSettings i;
+    i.inflation_radius = 0.65, i.cost_scaling_factor = 7.0;
+    static_layer = std::make_shared<fc::StaticLayer>(s);
+    layers.addLayer(static_layer, "static_layer");
+    layers.addLayer(std::make_shared<fc::InflationLayer>(i), "inflation_layer");
+    layers.setFootprint(fc::circleFootprint(0.543));
+    static_layer->setMap(map);
+    layers.updateMap(0, 0, 0);
+  }
+  fc::LayeredCostmap layers;
+  std::shared_ptr<fc::StaticLayer> static_layer;
+};
+
+// ms of one update cycle after each of kUpdates 1 m patches: the fastest of 3 (patch, update, undo, update).
+std::vector<double> updateTimes(const fm::OccupancyGridData& map) {
+  RobotCostmap c(map);
+  fm_bench::Updates u(map);
+  std::vector<double> t;
+  std::string why;
+  for (int k = 0; k < kUpdates; ++k) {
+    const fc::GridPatch p = u.next(), undo = u.restore(p);
+    double best = 1e9;
+    for (int rep = 0; rep < 3; ++rep) {
+      const auto t0 = Clock::now();
+      c.static_layer->applyUpdate(p, why);
+      c.layers.updateMap(0, 0, 0);
+      best = std::min(best, msSince(t0));
+      c.static_layer->applyUpdate(undo, why);
+      c.layers.updateMap(0, 0, 0);
+    }
+    t.push_back(best);
+  }
+  return t;
+}
+
+void benchUpdate(const char* name, const fm::OccupancyGridData& map) {
+  const std::vector<double> t = updateTimes(map);
+  std::printf("update_1m_on_%s_cells_ms: %.3f ms\n", name, fm_bench::median(t));
+  std::printf("update_1m_on_%s_cells_ms_p90: %.3f ms\n", name, fm_bench::percentile(t, 0.9));
+}
+
+// Whole-map inflation of Willow against OpenCV's exact distance transform of its lethal cells.
+void benchWholeMap(const fm::OccupancyGridData& willow) {
+  RobotCostmap c(willow);
+  cv::Mat free_cells(willow.height, willow.width, CV_8U), dist;
+  const std::vector<uint8_t>& costs = c.layers.costmap().costs();
+  for (size_t i = 0; i < costs.size(); ++i) free_cells.data[i] = costs[i] == fc::kLethal ? 0 : 255;
+  std::vector<double> ours, opencv, opencv_threads;
+  for (int rep = 0; rep < kReps; ++rep) {
+    auto t0 = Clock::now();
+    for (const auto& layer : c.layers.layers()) layer->reset();  // as for a new map: every cell rewritten
+    c.layers.updateMap(0, 0, 0);
+    ours.push_back(msSince(t0));
+    t0 = Clock::now();
+    cv::distanceTransform(free_cells, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+    opencv.push_back(msSince(t0));
+    cv::setNumThreads(-1);  // and with every core OpenCV may use (it splits the transform's passes)
+    t0 = Clock::now();
+    cv::distanceTransform(free_cells, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+    opencv_threads.push_back(msSince(t0));
+    cv::setNumThreads(1);
+  }
+  auto fastest = [](const std::vector<double>& t) { return *std::min_element(t.begin(), t.end()); };
+  const double a = fastest(ours), b = fastest(opencv), c_all = fastest(opencv_threads);
+  std::printf("willow_inflation_ms: %.2f ms\n", a);
+  std::printf("willow_opencv_distance_transform_ms: %.2f ms\n", b);
+  std::printf("willow_inflation_over_distance_transform: %.2f ratio\n", a / b);
+  std::printf("willow_opencv_distance_transform_all_threads_ms: %.2f ms\n", c_all);
+  std::printf("willow_inflation_over_distance_transform_all_threads: %.2f ratio\n", a / c_all);
+}
+
+}  // namespace
+
+int main() {
+  cv::setNumThreads(1);  // one core, as the costmap node has (the whole-map figure also has OpenCV on all)
+  const cv::Mat img = cv::imread(fm_bench::willowPath(), cv::IMREAD_GRAYSCALE);
+  if (img.empty()) {
+    std::printf("willow: skipped (no ../shared/data next to the source tree)\n");
+    return 0;
+  }
+  const fm::OccupancyGridData willow = fm_bench::fromImage(img, 0.05);
+  benchUpdate("1e6", fm_bench::upsampledCrop(willow, 380, 300, 200, 200, 5));
+  benchUpdate("4e6", fm_bench::upsampledCrop(willow, 380, 300, 400, 400, 5));
+  benchWholeMap(willow);
+  return 0;
+}
