@@ -36,6 +36,8 @@ catkin_package(
 add_library(fleet_mapping_common
   src/common/depth_colormap.cpp
   src/common/depth_image.cpp
+  src/common/grid_patch.cpp
+  src/common/map_changes.cpp
   src/common/param_source.cpp
   src/common/pinhole.cpp
   src/common/map_file.cpp)
@@ -67,6 +69,7 @@ target_link_libraries(fleet_mapping_sim PUBLIC fleet_mapping_common fleet_mappin
 add_library(fleet_mapping_mapping
   src/mapping/mapper_settings.cpp
   src/mapping/tiled_grid.cpp
+  src/mapping/map_canvas.cpp
   src/mapping/band_scan.cpp
   src/mapping/grid_inserter.cpp
   src/mapping/scan_matcher.cpp
@@ -169,6 +172,10 @@ add_library(fleet_mapping_serial_bridge src/serial_bridge/rosserial_host.cpp src
   src/serial_bridge/rosserial_port.cpp)
 target_include_directories(fleet_mapping_serial_bridge PUBLIC include firmware/protocol)
 target_link_libraries(fleet_mapping_serial_bridge PUBLIC pthread)
+add_executable(topic_bytes_node src/nodes/topic_bytes_node.cpp)
+target_include_directories(topic_bytes_node PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(topic_bytes_node ${catkin_LIBRARIES})
+
 add_executable(serial_bridge_node src/nodes/serial_bridge_node.cpp)
 target_include_directories(serial_bridge_node PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(serial_bridge_node fleet_mapping_serial_bridge ${catkin_LIBRARIES})

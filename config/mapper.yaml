@@ -28,7 +28,12 @@ matcher:                    # drift correction: scan-to-map matching, publishes 
   min_map_cells: 50
   max_range: 6.0            # m: scan points matched (mapping stops at max_range)
 # node
-publish_rate: 1.0           # Hz, /map and /map_metadata (when changed)
+publish_rate: 1.0           # Hz (wall clock), when changed: the changed tiles on map_updates
+publish_updates: true       # false: the whole map every time instead (readers that ignore map_updates)
+full_map_period: 120.0      # s: the whole map on map (and map_metadata) at least this often; every new reader gets it at once
+update_tile: 16             # cells: map_updates carry the changed tiles of this side
+updates_per_publish: 8      # at most this many map_updates messages a publish (nearby tiles merged): a reader's queue holds them
+map_growth_tiles: 4         # tiles (2.56 m at 1 cm): the published grid grows this far past what was mapped, so seldom
 tf_rate: 20.0               # Hz, map -> odom
 transform_tolerance: 0.1    # s the map -> odom stamp is post-dated
 tf_timeout: 0.2             # s to wait for odom -> sensor at a cloud's stamp

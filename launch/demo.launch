@@ -8,6 +8,7 @@
   <arg name="results_dir" default="$(find fleet_mapping)/results"/>
   <arg name="world" default="$(find fleet_mapping)/config/worlds/office.yaml"/>
   <arg name="real_time_factor" default="1.0"/>
+  <arg name="mapper_updates" default="true"/>  <!-- false: robot1's mapper sends its whole map every time (as before map_updates) -->
   <include file="$(find fleet_mapping)/launch/sim.launch">
     <arg name="world" value="$(arg world)"/>
     <arg name="robots" value="[robot1, robot2]"/>
@@ -18,6 +19,13 @@
     <arg name="initial_pose" value="[1.5, 3.0, 0.0]"/>
     <arg name="mission" value="true"/>
   </include>
+  <param name="/robot1/mapper/publish_updates" value="$(arg mapper_updates)"/>
+  <param unless="$(arg mapper_updates)" name="/robot1/mapper/map_growth_tiles" value="0"/>
+  <!-- what robot1's mapper sends, in results_dir/mapper_bytes.txt -->
+  <node pkg="fleet_mapping" type="topic_bytes_node" name="mapper_bytes" output="log">
+    <rosparam param="topics">[/robot1/map, /robot1/map_updates, /robot1/map_metadata]</rosparam>
+    <param name="output" value="$(arg results_dir)/mapper_bytes.txt"/>
+  </node>
   <!-- robot2 maps room 2 from its own frame (its mapper starts at identity: robot2/map is where it was
        spawned); the merger places it by its known spawn pose (config/merger_demo.yaml) -->
   <include file="$(find fleet_mapping)/launch/robot.launch">

@@ -105,3 +105,6 @@ target_link_libraries(test_serial_bridge fleet_mapping_serial_bridge GTest::gtes
 # The layered costmap core (costmap_2d's contract) on hand-made grids.
 catkin_add_gtest(test_costmap test/unit/test_costmap.cpp)
 target_link_libraries(test_costmap fleet_mapping_costmap GTest::gtest_main)
+
+catkin_add_gtest(test_map_changes test/unit/test_map_changes.cpp)
+target_link_libraries(test_map_changes fleet_mapping_common GTest::gtest_main)

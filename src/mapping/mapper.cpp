@@ -35,7 +35,9 @@ InsertReport Mapper::insert(const PointView& cloud, const Eigen::Isometry3d& odo
   return r;
 }
 
-OccupancyGridData Mapper::occupancy() const { return grid_.toOccupancy(s_.free_threshold, s_.occupied_threshold); }
+OccupancyGridData Mapper::occupancy(const CellBox* canvas) const {
+  return grid_.toOccupancy(s_.free_threshold, s_.occupied_threshold, canvas);
+}
 
 void Mapper::loadMap(const OccupancyGridData& map) {
   require(std::abs(map.resolution - s_.resolution) < 1e-9, "map.resolution",

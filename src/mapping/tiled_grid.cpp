@@ -69,7 +69,13 @@ bool TiledGrid::bounds(int& min_x, int& min_y, int& max_x, int& max_y) const {
   return true;
 }
 
-OccupancyGridData TiledGrid::toOccupancy(double free_threshold, double occupied_threshold) const {
+CellBox TiledGrid::bounds() const {
+  CellBox b;
+  if (!bounds(b.x0, b.y0, b.x1, b.y1)) return {};
+  return b;
+}
+
+OccupancyGridData TiledGrid::toOccupancy(double free_threshold, double occupied_threshold, const CellBox* canvas) const {
   // One lookup per int8 value: log-odds -> 0..100.
   std::array<int8_t, 256> lut;
   for (int v = -128; v < 128; ++v) {
@@ -83,6 +89,7 @@ OccupancyGridData TiledGrid::toOccupancy(double free_threshold, double occupied_
   g.resolution = resolution_;
   int x0, y0, x1, y1;
   if (!bounds(x0, y0, x1, y1)) return g;
+  if (canvas && !canvas->empty()) x0 = canvas->x0, y0 = canvas->y0, x1 = canvas->x1, y1 = canvas->y1;
   g.width = x1 - x0;
   g.height = y1 - y0;
   g.origin = Eigen::Vector2d(x0 * resolution_, y0 * resolution_);
@@ -91,9 +98,10 @@ OccupancyGridData TiledGrid::toOccupancy(double free_threshold, double occupied_
     const int tx = static_cast<int32_t>(kv.first >> 32) * kTileSize - x0;
     const int ty = static_cast<int32_t>(kv.first & 0xffffffffu) * kTileSize - y0;
     const Tile& t = *kv.second;
-    for (int r = 0; r < kTileSize; ++r) {
+    const int c0 = std::max(0, -tx), c1 = std::min(kTileSize, g.width - tx);  // a canvas may cut a tile
+    for (int r = std::max(0, -ty); r < std::min(kTileSize, g.height - ty); ++r) {
       int8_t* row = &g.data[static_cast<size_t>(ty + r) * g.width + tx];
-      for (int c = 0; c < kTileSize; ++c) row[c] = lut[t[r * kTileSize + c] + 128];
+      for (int c = c0; c < c1; ++c) row[c] = lut[t[r * kTileSize + c] + 128];
     }
   }
   return g;

@@ -32,7 +32,7 @@ class StaticLayer : public costmap::StaticLayer {
   void subscribe() {
     ros::NodeHandle ns;
     map_sub_ = ns.subscribe(topic_, 1, &StaticLayer::onMap, this);
-    if (updates_) update_sub_ = ns.subscribe(topic_ + "_updates", 10, &StaticLayer::onUpdate, this);
+    if (updates_) update_sub_ = ns.subscribe(topic_ + "_updates", 50, &StaticLayer::onUpdate, this);
   }
   void onMap(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
     OccupancyGridData map;

@@ -27,8 +27,12 @@ CostmapNode::CostmapNode(ros::NodeHandle nh, ros::NodeHandle pnh)
   require(rate > 0.0, "~update_frequency", "must be > 0 Hz");
   loadPlugins();
   layered_->setFootprint(readFootprint());
-  auto connect = [this](const ros::SingleSubscriberPublisher&) { ever_published_ = false; };  // next cycle sends it whole
-  costmap_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>("costmap", 1, connect, ros::SubscriberStatusCallback(), ros::VoidConstPtr(), true);
+  // Every new reader gets the costmap whole at once, as costmap_2d's publisher does (a latched copy could be
+  // older than the updates that follow it).
+  auto connect = [this](const ros::SingleSubscriberPublisher& p) {
+    if (ever_published_) p.publish(ros_conv::toOccupancyGridMsg(costmap::toOccupancy(layered_->costmap()), global_frame_, ros::Time::now()));
+  };
+  costmap_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>("costmap", 1, connect);
   update_pub_ = nh_.advertise<map_msgs::OccupancyGridUpdate>("costmap_updates", 10);
   timer_ = nh_.createTimer(ros::Duration(1.0 / rate), [this](const ros::TimerEvent&) { update(); });
   ROS_INFO("costmap: %zu layers, footprint inscribed %.3f m / circumscribed %.3f m, frames %s / %s",

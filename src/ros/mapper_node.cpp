@@ -1,5 +1,6 @@
 #include "fleet_mapping/ros/mapper_node.h"
 
+#include <map_msgs/OccupancyGridUpdate.h>
 #include <nav_msgs/MapMetaData.h>
 #include <tf2_eigen/tf2_eigen.h>
 #include <tf2_geometry_msgs/tf2_geometry_msgs.h>
@@ -49,7 +50,23 @@ MapperNode::MapperNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(
   params.read("publish_rate", publish_rate);
   params.read("tf_rate", tf_rate);
   require(publish_rate > 0.0 && tf_rate > 0.0, "~publish_rate/~tf_rate", "must be > 0 Hz");
-  map_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>("map", 1, true);
+  params.read("publish_updates", publish_updates_);
+  params.read("full_map_period", full_map_period_);
+  int growth_tiles = 4;
+  params.read("map_growth_tiles", growth_tiles);
+  require(growth_tiles >= 0, "~map_growth_tiles", "must be >= 0");
+  canvas_ = mapping::MapCanvas(growth_tiles * mapping::TiledGrid::kTileSize);
+  int update_tile = 16, updates_per_publish = 8;
+  params.read("update_tile", update_tile);
+  params.read("updates_per_publish", updates_per_publish);
+  require(update_tile >= 1, "~update_tile", "must be >= 1 cell");
+  require(updates_per_publish >= 1, "~updates_per_publish", "must be >= 1");
+  changes_ = MapChanges(update_tile, updates_per_publish);
+  require(full_map_period_ > 0.0, "~full_map_period", "must be > 0 s");
+  // Every new reader gets the map whole and current at once (what latching gives, but a latched copy could be
+  // older than the updates that follow it), as costmap_2d's publisher does.
+  map_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>("map", 1, [this](const ros::SingleSubscriberPublisher& p) { sendWholeTo(p); });
+  update_pub_ = nh_.advertise<map_msgs::OccupancyGridUpdate>("map_updates", 50);
   meta_pub_ = nh_.advertise<nav_msgs::MapMetaData>("map_metadata", 1, true);
   scan_pub_ = nh_.advertise<sensor_msgs::PointCloud2>("band_scan", 2);
   objects_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("map_objects", 1, true);
@@ -59,7 +76,8 @@ MapperNode::MapperNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(
   save_srv_ = pnh_.advertiseService("save_map", &MapperNode::onSave, this);
   load_srv_ = pnh_.advertiseService("load_map", &MapperNode::onLoad, this);
   get_srv_ = nh_.advertiseService("dynamic_map", &MapperNode::onGetMap, this);
-  map_timer_ = nh_.createTimer(ros::Duration(1.0 / publish_rate), [this](const ros::TimerEvent&) {
+  // By the wall clock: what was mapped goes out even when a replayed bag's clock has stopped.
+  map_timer_ = nh_.createWallTimer(ros::WallDuration(1.0 / publish_rate), [this](const ros::WallTimerEvent&) {
     publishMap(false);
     publishObjectsAndPoints();
   });
@@ -126,14 +144,35 @@ void MapperNode::onCloud(const sensor_msgs::PointCloud2::ConstPtr& msg) {
   if (publish_band_scan_) publishBandScan(msg->header.stamp);
 }
 
+// The tiles that changed on map_updates; the whole map when it grew, when forced, at full_map_period, or
+// always without ~publish_updates.
 void MapperNode::publishMap(bool force) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (!dirty_ && !force) return;
-  const auto msg = ros_conv::toOccupancyGridMsg(mapper_->occupancy(), map_frame_, ros::Time::now());
-  if (msg.data.empty()) return;
+  if (canvas_.cover(mapper_->grid().bounds()) && publish_updates_)
+    ROS_INFO("mapper: the map grew to %d x %d cells: sending it whole", canvas_.cells().width(), canvas_.cells().height());
+  const OccupancyGridData map = mapper_->occupancy(&canvas_.cells());
+  if (map.data.empty()) return;
+  dirty_ = false;
+  const ros::Time now = ros::Time::now();
+  const MapDelta delta = changes_.take(map);
+  const bool whole = force || delta.whole || !publish_updates_ || now < last_whole_ ||
+                     now - last_whole_ >= ros::Duration(full_map_period_);
+  if (!whole) {
+    for (const GridPatch& p : delta.patches) update_pub_.publish(ros_conv::toOccupancyGridUpdateMsg(p, map_frame_, now));
+    return;
+  }
+  const auto msg = ros_conv::toOccupancyGridMsg(map, map_frame_, now);
   map_pub_.publish(msg);
   meta_pub_.publish(msg.info);
-  dirty_ = false;
+  last_whole_ = now;
+}
+
+void MapperNode::sendWholeTo(const ros::SingleSubscriberPublisher& p) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  canvas_.cover(mapper_->grid().bounds());
+  const OccupancyGridData map = mapper_->occupancy(&canvas_.cells());
+  if (!map.data.empty()) p.publish(ros_conv::toOccupancyGridMsg(map, map_frame_, ros::Time::now()));
 }
 
 void MapperNode::publishTf() {
@@ -222,6 +261,7 @@ bool MapperNode::onLoad(nav_msgs::LoadMap::Request& req, nav_msgs::LoadMap::Resp
     const OccupancyGridData map = loadMapFile(req.map_url);
     std::lock_guard<std::mutex> lock(mutex_);
     mapper_->loadMap(map);
+    canvas_.reset();
     dirty_ = true;
     res.map = ros_conv::toOccupancyGridMsg(map, map_frame_, ros::Time::now());
     res.result = nav_msgs::LoadMap::Response::RESULT_SUCCESS;

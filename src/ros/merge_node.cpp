@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "fleet_mapping/common/map_changes.h"
 #include "fleet_mapping/common/map_file.h"
 #include "fleet_mapping/ros/conversions.h"
 #include "fleet_mapping/ros/params.h"
@@ -84,6 +85,8 @@ void MergeNode::discover() {
     r.map_frame = ros_conv::tfPrefixForNamespace("/" + name) + "map";
     const std::string robot = name;
     r.sub = nh_.subscribe<nav_msgs::OccupancyGrid>(topic, 1, [this, robot](const nav_msgs::OccupancyGrid::ConstPtr& m) { onMap(robot, m); });
+    r.update_sub = nh_.subscribe<map_msgs::OccupancyGridUpdate>(
+        topic + "_updates", 50, [this, robot](const map_msgs::OccupancyGridUpdate::ConstPtr& m) { onMapUpdate(robot, m); });
     if (node_.known_init_poses) {
       try {
         r.world_T_map = merging::readInitialPose(ros_conv::RosParamSource(pnh_), name);
@@ -111,6 +114,15 @@ void MergeNode::onMap(const std::string& robot, const nav_msgs::OccupancyGrid::C
   if (!msg->header.frame_id.empty()) r.map_frame = msg->header.frame_id;
   r.grid = std::move(grid);
   r.have_grid = true;
+}
+
+// A patch of a robot's map (the mapper sends its changed tiles): into the map it has, when it fits.
+void MergeNode::onMapUpdate(const std::string& robot, const map_msgs::OccupancyGridUpdate::ConstPtr& msg) {
+  auto it = robots_.find(robot);
+  if (it == robots_.end() || !it->second.have_grid) return;  // the whole map comes first
+  std::string why;
+  if (!applyPatch(it->second.grid, ros_conv::fromOccupancyGridUpdateMsg(*msg), why))
+    ROS_WARN_THROTTLE(5.0, "map_merge: %s: ignoring a map update: %s", robot.c_str(), why.c_str());
 }
 
 std::vector<std::string> MergeNode::usableRobots() const {

@@ -39,7 +39,7 @@ PlannerNode::PlannerNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh
   status_pub_ = nh_.advertise<std_msgs::String>("planner_status", 1, true);
   const std::string topic = use_costmap_ ? "costmap" : "map";
   map_sub_ = nh_.subscribe(topic, 1, &PlannerNode::onMap, this);
-  update_sub_ = nh_.subscribe(topic + "_updates", 10, &PlannerNode::onUpdate, this);
+  update_sub_ = nh_.subscribe(topic + "_updates", 50, &PlannerNode::onUpdate, this);
   goal_sub_ = nh_.subscribe("goal_pose", 1, &PlannerNode::onGoal, this);
   ROS_INFO("planner: %s on %s, robot radius %.2f m (%s), frames %s / %s", settings_.backend.c_str(),
            map_sub_.getTopic().c_str(), settings_.robot_radius, which.c_str(), map_frame_.c_str(), base_frame_.c_str());

@@ -16,36 +16,31 @@ namespace fc = fleet_mapping::costmap;
 
 TEST(Costmap, PublishesTheWholeCostmapThenChangedBoxes) {
   ros::NodeHandle nh;
-  nav_msgs::OccupancyGrid costmap;  // the latched whole costmap, kept current with every update
-  nav_msgs::OccupancyGrid::ConstPtr map;
-  size_t updates = 0, bad = 0;
-  ros::Subscriber full = nh.subscribe<nav_msgs::OccupancyGrid>("costmap", 1, [&](const auto& m) { costmap = *m; });
-  ros::Subscriber part = nh.subscribe<map_msgs::OccupancyGridUpdate>("costmap_updates", 50, [&](const auto& u) {
-    ++updates;
-    if (u->data.size() != size_t(u->width) * u->height || u->x + u->width > costmap.info.width ||
-        u->y + u->height > costmap.info.height)
-      return void(++bad);
-    for (uint32_t r = 0; r < u->height; ++r)
-      std::copy_n(&u->data[r * u->width], u->width, &costmap.data[(u->y + r) * costmap.info.width + u->x]);
-  });
-  ros::Subscriber maps = nh.subscribe<nav_msgs::OccupancyGrid>("map", 1, [&](const auto& m) { map = m; });
-  ASSERT_TRUE(fm_rostest::spinUntil([&] { return updates >= 3 && map; }, 40.0)) << updates << " costmap_updates";
-  const nav_msgs::OccupancyGrid::ConstPtr ref = map;  // the costmap must show this map within a second or two
+  // Both as a reader has them: whole, then kept current with every update.
+  fm_rostest::MapListener costmaps(nh, "costmap"), maps(nh, "map");
+  ASSERT_TRUE(fm_rostest::spinUntil([&] { return costmaps.updates >= 3 && maps.have; }, 40.0))
+      << costmaps.updates << " costmap_updates";
   fm_rostest::spinUntil([] { return false; }, 2.0);
-  EXPECT_EQ(bad, 0u) << "updates that do not fit the costmap";
+  // The map as it is now against the costmap as it is now (the costmap runs at 5 Hz, the map's updates at 1 Hz:
+  // a few cells may be one cycle behind).
+  const nav_msgs::OccupancyGrid &ref = maps.map, &costmap = costmaps.map;
+  std::printf("costmap: %zu whole, %zu updates; map: %zu whole, %zu updates\n", costmaps.wholes, costmaps.updates,
+              maps.wholes, maps.updates);
+  EXPECT_EQ(costmaps.misfits, 0u) << "updates that do not fit the costmap";
+  EXPECT_EQ(maps.misfits, 0u) << "map updates that do not fit the map";
   EXPECT_EQ(costmap.header.frame_id, "robot1/map");
-  ASSERT_EQ(ref->info.resolution, costmap.info.resolution);
+  ASSERT_EQ(ref.info.resolution, costmap.info.resolution);
   // The map's walls are lethal; the cell beside each is at least inscribed (the map may have grown since:
   // cells are matched by position).
-  const double res = ref->info.resolution;
-  const int dx = static_cast<int>(std::lround((ref->info.origin.position.x - costmap.info.origin.position.x) / res));
-  const int dy = static_cast<int>(std::lround((ref->info.origin.position.y - costmap.info.origin.position.y) / res));
-  const int w = ref->info.width, cw = costmap.info.width, ch = costmap.info.height;
+  const double res = ref.info.resolution;
+  const int dx = static_cast<int>(std::lround((ref.info.origin.position.x - costmap.info.origin.position.x) / res));
+  const int dy = static_cast<int>(std::lround((ref.info.origin.position.y - costmap.info.origin.position.y) / res));
+  const int w = ref.info.width, cw = costmap.info.width, ch = costmap.info.height;
   int walls = 0, wrong = 0;
-  for (int y = 0; y < static_cast<int>(ref->info.height); ++y)
+  for (int y = 0; y < static_cast<int>(ref.info.height); ++y)
     for (int x = 0; x < w; ++x) {
       const int cx = x + dx, cy = y + dy;
-      if (ref->data[y * w + x] < 50 || cx < 0 || cy < 0 || cx + 1 >= cw || cy >= ch) continue;
+      if (ref.data[y * w + x] < 50 || cx < 0 || cy < 0 || cx + 1 >= cw || cy >= ch) continue;
       ++walls;
       wrong += costmap.data[cy * cw + cx] != 100 || costmap.data[cy * cw + cx + 1] < 99;
     }

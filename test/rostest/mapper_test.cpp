@@ -20,20 +20,22 @@ namespace fm = fleet_mapping;
 
 namespace {
 
-// The last /robot1/map once the bag's clock has stopped for 2 s (the replay is over).
-nav_msgs::OccupancyGrid::ConstPtr finalMap(ros::NodeHandle& nh) {
-  nav_msgs::OccupancyGrid::ConstPtr map;
+// /robot1/map as a reader that follows its updates has it, once the bag's clock has stopped for 2 s (the
+// replay is over); how many whole maps and updates it took to get there in wholes and updates.
+nav_msgs::OccupancyGrid::ConstPtr finalMap(ros::NodeHandle& nh, size_t& wholes, size_t& updates) {
+  fm_rostest::MapListener map(nh, "/robot1/map");
   ros::Time clock;
   ros::WallTime clock_moved = ros::WallTime::now();
-  auto s1 = nh.subscribe<nav_msgs::OccupancyGrid>("/robot1/map", 1, [&](const auto& m) { map = m; });
   auto s2 = nh.subscribe<rosgraph_msgs::Clock>("/clock", 10, [&](const auto& c) {
     if (c->clock > clock) clock = c->clock, clock_moved = ros::WallTime::now();
   });
-  fm_rostest::spinUntil([&] { return map && !clock.isZero() && (ros::WallTime::now() - clock_moved).toSec() > 2.0; },
+  fm_rostest::spinUntil([&] { return map.have && !clock.isZero() && (ros::WallTime::now() - clock_moved).toSec() > 2.0; },
                         60.0);
   ros::WallDuration(1.5).sleep();  // the map timer's last tick after the final cloud
   ros::spinOnce();
-  return map;
+  wholes = map.wholes, updates = map.updates;
+  EXPECT_EQ(map.misfits, 0u) << "updates that did not fit the map they follow";
+  return map.have ? boost::make_shared<nav_msgs::OccupancyGrid>(map.map) : nullptr;
 }
 
 fm::mapping::MapAccuracy accuracyOf(const nav_msgs::OccupancyGrid& msg) {
@@ -50,8 +52,11 @@ fm::mapping::MapAccuracy accuracyOf(const nav_msgs::OccupancyGrid& msg) {
 
 TEST(Mapper, RecordedDriveBecomesAMapThatMatchesTheWorld) {
   ros::NodeHandle nh;
-  const auto map = finalMap(nh);
+  size_t wholes = 0, updates = 0;
+  const auto map = finalMap(nh, wholes, updates);
   ASSERT_TRUE(map) << "no /robot1/map published";
+  std::printf("replayed drive: %zu whole maps and %zu tile updates on /robot1/map_updates\n", wholes, updates);
+  EXPECT_GT(updates, 0u) << "the mapper sent no updates";
   EXPECT_EQ(map->header.frame_id, "robot1/map");
   EXPECT_FLOAT_EQ(map->info.resolution, 0.01f);
   const auto a = accuracyOf(*map);
@@ -78,9 +83,11 @@ TEST(Mapper, RecordedDriveBecomesAMapThatMatchesTheWorld) {
   ASSERT_TRUE(ros::service::call("/robot1/mapper/save_map", save)) << "the mapper died";
   EXPECT_TRUE(save.response.success) << save.response.message;
   EXPECT_TRUE(std::ifstream(save.request.path + ".pgm").good());
-  const auto after = fm_rostest::waitFor<nav_msgs::OccupancyGrid>(nh, "/robot1/map", 5.0);  // latched
+  // A new reader gets the map whole: the map a reader rebuilt from updates, unchanged by the bad input.
+  const auto after = fm_rostest::waitFor<nav_msgs::OccupancyGrid>(nh, "/robot1/map", 5.0);
   ASSERT_TRUE(after);
-  EXPECT_EQ(after->data, map->data) << "bad input changed the map";
+  ASSERT_EQ(after->info.width, map->info.width);
+  EXPECT_EQ(after->data, map->data) << "the map rebuilt from updates differs, or bad input changed the map";
 }
 
 TEST(Mapper, RecognisedObjectsAreKeptInTheMapFrame) {

@@ -5,6 +5,7 @@
 
 #include "fleet_mapping/mapping/band_scan.h"
 #include "fleet_mapping/mapping/grid_inserter.h"
+#include "fleet_mapping/mapping/map_canvas.h"
 #include "fleet_mapping/mapping/map_objects_file.h"
 #include "fleet_mapping/common/map_file.h"
 #include "fleet_mapping/mapping/mapper.h"
@@ -140,6 +141,36 @@ TEST(TiledGrid, NegativeCellsAroundTheOriginWork) {
   EXPECT_EQ(g.value(-64, -64), 27);
   EXPECT_EQ(g.value(0, 0), -13);
   EXPECT_EQ(g.tileCount(), 2u);
+}
+
+TEST(MapCanvas, GrowsOnlyOnTheSidesCrossedAndByItsMargin) {
+  fm::MapCanvas canvas(128);
+  EXPECT_TRUE(canvas.cover({0, 0, 64, 64}));
+  EXPECT_EQ(canvas.cells().x0, -128);
+  EXPECT_EQ(canvas.cells().x1, 192);
+  EXPECT_FALSE(canvas.cover({-64, 0, 128, 128})) << "inside: no new size";
+  EXPECT_TRUE(canvas.cover({-64, 0, 256, 128}));
+  EXPECT_EQ(canvas.cells().x1, 256 + 128);
+  EXPECT_EQ(canvas.cells().x0, -128) << "the other side stays";
+  EXPECT_EQ(canvas.cells().y1, 192);
+}
+
+TEST(TiledGrid, ExportsOverACanvasWithTilesInTheirCells) {
+  fm::TiledGrid g(0.01);
+  g.set(5, 7, 127);     // occupied
+  g.set(-60, 70, -127);  // free, in another tile
+  const fleet_mapping::CellBox canvas{-128, -64, 128, 192};
+  const fleet_mapping::OccupancyGridData o = g.toOccupancy(0.25, 0.65, &canvas);
+  ASSERT_EQ(o.width, 256);
+  ASSERT_EQ(o.height, 256);
+  EXPECT_NEAR(o.origin.x(), -1.28, 1e-9);
+  EXPECT_EQ(o.at(5 + 128, 7 + 64), 100);
+  EXPECT_EQ(o.at(-60 + 128, 70 + 64), 0);
+  EXPECT_EQ(o.at(0, 0), -1) << "canvas beyond the tiles is unknown";
+  const fleet_mapping::CellBox cut{0, 0, 32, 32};  // a canvas that cuts tiles keeps what falls inside
+  const fleet_mapping::OccupancyGridData c = g.toOccupancy(0.25, 0.65, &cut);
+  EXPECT_EQ(c.width, 32);
+  EXPECT_EQ(c.at(5, 7), 100);
 }
 
 TEST(VoxelPointMap, KeepsOnePointPerVoxelInTheMapFrame) {

@@ -42,7 +42,7 @@ class Mapper {
   const Pose2D& mapToOdom() const { return map_T_odom_; }
   // Where odom starts in the map (a known initial pose); identity by default.
   void setMapToOdom(const Pose2D& p) { map_T_odom_ = p; }
-  OccupancyGridData occupancy() const;
+  OccupancyGridData occupancy(const CellBox* canvas = nullptr) const;  // see TiledGrid::toOccupancy
   const TiledGrid& grid() const { return grid_; }
   const BandScan& lastScan() const { return last_scan_; }  // map frame
   const MapperSettings& settings() const { return s_; }

@@ -9,6 +9,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "fleet_mapping/common/grid_patch.h"
 #include "fleet_mapping/common/occupancy_grid.h"
 
 namespace fleet_mapping {
@@ -38,7 +39,10 @@ class TiledGrid {
   bool bounds(int& min_x, int& min_y, int& max_x, int& max_y) const;
 
   // 0..100 / -1 over the tiles' bounds; probability above occupied -> 100, below free -> 0, between scaled.
-  OccupancyGridData toOccupancy(double free_threshold, double occupied_threshold) const;
+  // Over canvas instead (absolute cells) when one is given: cells outside the tiles are unknown, tiles outside
+  // the canvas are left out.
+  OccupancyGridData toOccupancy(double free_threshold, double occupied_threshold, const CellBox* canvas = nullptr) const;
+  CellBox bounds() const;  // empty when there are no tiles
   // Back from an exported grid (a saved map): 100 -> lo-odds max, 0 -> min, -1 unknown, between by probability.
   void fromOccupancy(const OccupancyGridData& grid, int lo, int hi);
 

@@ -1,6 +1,7 @@
 #pragma once
-// ROS face of the band mapper: clouds + TF odometry in; /map, /map_metadata, map -> odom and the band
-// scan out; save and load services. Frames carry the robot's TF prefix (its namespace).
+// ROS face of the band mapper: clouds + TF odometry in; map (whole: on a new size, to each new reader, every
+// full_map_period), map_updates (the changed tiles), map_metadata, map -> odom and the band scan out; save
+// and load services. Frames carry the robot's TF prefix (its namespace).
 #include <nav_msgs/GetMap.h>
 #include <nav_msgs/LoadMap.h>
 #include <ros/ros.h>
@@ -15,6 +16,8 @@
 
 #include "fleet_mapping/MapObject.h"
 #include "fleet_mapping/SaveMap.h"
+#include "fleet_mapping/common/map_changes.h"
+#include "fleet_mapping/mapping/map_canvas.h"
 #include "fleet_mapping/mapping/mapper.h"
 #include "fleet_mapping/mapping/voxel_point_map.h"
 
@@ -28,6 +31,7 @@ class MapperNode {
   void onCloud(const sensor_msgs::PointCloud2::ConstPtr& msg);
   bool lookupSensor(const sensor_msgs::PointCloud2& msg, Eigen::Isometry3d& odom_T_sensor);
   void publishMap(bool force);
+  void sendWholeTo(const ros::SingleSubscriberPublisher& p);
   void publishTf();
   void publishBandScan(const ros::Time& stamp);
   void publishObjectsAndPoints();
@@ -43,15 +47,20 @@ class MapperNode {
   std::mutex mutex_;  // the mapper, between the cloud callback, timers and services
   std::string map_frame_, odom_frame_;
   double tf_timeout_ = 0.2, transform_tolerance_ = 0.1, max_cloud_age_ = 1.0, future_tolerance_ = 0.05;
-  bool publish_band_scan_ = true, dirty_ = true, tf_fallback_latest_ = false;
+  bool publish_band_scan_ = true, dirty_ = true, tf_fallback_latest_ = false, publish_updates_ = true;
+  double full_map_period_ = 120.0;  // s: the whole map at least this often (readers that missed an update)
+  mapping::MapCanvas canvas_{4 * mapping::TiledGrid::kTileSize};  // the cells published
+  MapChanges changes_;             // since the last publish, in ~update_tile tiles
+  ros::Time last_whole_;
   ros::Time last_tf_stamp_;
   tf2_ros::Buffer tf_buffer_;
   tf2_ros::TransformListener tf_listener_;
   tf2_ros::TransformBroadcaster tf_broadcaster_;
   ros::Subscriber cloud_sub_, object_sub_;
-  ros::Publisher map_pub_, meta_pub_, scan_pub_, objects_pub_, points_pub_;
+  ros::Publisher map_pub_, update_pub_, meta_pub_, scan_pub_, objects_pub_, points_pub_;
   ros::ServiceServer save_srv_, load_srv_, get_srv_;
-  ros::Timer map_timer_, tf_timer_;
+  ros::WallTimer map_timer_;
+  ros::Timer tf_timer_;
 };
 
 }  // namespace fleet_mapping

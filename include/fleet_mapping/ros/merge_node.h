@@ -3,6 +3,7 @@
 // estimates where each robot's map frame lies (or takes known initial poses), and publishes the merged
 // /map, TF world_frame -> <robot>/map for each merged robot, and a status line per robot. The last good
 // transform of a robot is kept when a new estimate fails; a robot whose topic goes away is dropped.
+#include <map_msgs/OccupancyGridUpdate.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <ros/ros.h>
 #include <tf2_ros/transform_broadcaster.h>
@@ -25,7 +26,7 @@ class MergeNode {
  private:
   struct Robot {
     std::string topic, map_frame;
-    ros::Subscriber sub;
+    ros::Subscriber sub, update_sub;  // its map and the map's updates (<topic>_updates)
     OccupancyGridData grid;
     bool have_grid = false;
     std::optional<Pose2D> world_T_map;  // the last good placement
@@ -35,6 +36,7 @@ class MergeNode {
 
   void discover();
   void onMap(const std::string& robot, const nav_msgs::OccupancyGrid::ConstPtr& msg);
+  void onMapUpdate(const std::string& robot, const map_msgs::OccupancyGridUpdate::ConstPtr& msg);
   void estimate();
   void compose();
   void publishTf();

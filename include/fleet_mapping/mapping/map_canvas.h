@@ -1,0 +1,24 @@
+#pragma once
+// The cells a growing map is published over: they only grow, and when the mapped tiles outgrow them they grow
+// past the tiles by a margin on that side, so that the published map changes size (a whole map for every
+// reader) seldom while the robot explores.
+#include "fleet_mapping/common/grid_patch.h"
+
+namespace fleet_mapping {
+namespace mapping {
+
+class MapCanvas {
+ public:
+  explicit MapCanvas(int margin_cells) : margin_(margin_cells) {}
+  // Grows the canvas to hold bounds (absolute cells) when it does not; true when it grew.
+  bool cover(const CellBox& bounds);
+  const CellBox& cells() const { return cells_; }
+  void reset() { cells_ = {}; }  // a new map (loaded): the canvas starts again from it
+
+ private:
+  int margin_;
+  CellBox cells_;
+};
+
+}  // namespace mapping
+}  // namespace fleet_mapping
