@@ -52,6 +52,8 @@ MapperNode::MapperNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(
   require(publish_rate > 0.0 && tf_rate > 0.0, "~publish_rate/~tf_rate", "must be > 0 Hz");
   params.read("publish_updates", publish_updates_);
   params.read("full_map_period", full_map_period_);
+  params.read("min_resize_period", min_resize_period_);
+  require(min_resize_period_ >= 0.0, "~min_resize_period", "must be >= 0 s");
   int growth_tiles = 4;
   params.read("map_growth_tiles", growth_tiles);
   require(growth_tiles >= 0, "~map_growth_tiles", "must be >= 0");
@@ -149,8 +151,14 @@ void MapperNode::onCloud(const sensor_msgs::PointCloud2::ConstPtr& msg) {
 void MapperNode::publishMap(bool force) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (!dirty_ && !force) return;
-  if (canvas_.cover(mapper_->grid().bounds()) && publish_updates_)
-    ROS_INFO("mapper: the map grew to %d x %d cells: sending it whole", canvas_.cells().width(), canvas_.cells().height());
+  // A new size at most every min_resize_period (what lies beyond the grid waits): a robot exploring grows its
+  // map in bursts, and every new size is a whole map for every reader.
+  const ros::WallTime wall = ros::WallTime::now();
+  const bool may_resize = canvas_.cells().empty() || wall - last_resize_ >= ros::WallDuration(min_resize_period_);
+  if (may_resize && canvas_.cover(mapper_->grid().bounds())) {
+    last_resize_ = wall;
+    if (publish_updates_) ROS_INFO("mapper: the map grew to %d x %d cells: sending it whole", canvas_.cells().width(), canvas_.cells().height());
+  }
   const OccupancyGridData map = mapper_->occupancy(&canvas_.cells());
   if (map.data.empty()) return;
   dirty_ = false;
@@ -170,7 +178,7 @@ void MapperNode::publishMap(bool force) {
 
 void MapperNode::sendWholeTo(const ros::SingleSubscriberPublisher& p) {
   std::lock_guard<std::mutex> lock(mutex_);
-  canvas_.cover(mapper_->grid().bounds());
+  if (canvas_.cells().empty()) canvas_.cover(mapper_->grid().bounds());  // else the size the updates follow
   const OccupancyGridData map = mapper_->occupancy(&canvas_.cells());
   if (!map.data.empty()) p.publish(ros_conv::toOccupancyGridMsg(map, map_frame_, ros::Time::now()));
 }
