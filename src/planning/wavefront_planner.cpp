@@ -117,20 +117,23 @@ bool WavefrontPlanner::search(const Eigen::Vector2i& start, const Eigen::Vector2
   const uint32_t gen = generation_;
   // f = g + h grows by at most 2 * (largest step) per relaxation: a ring of that many buckets suffices.
   const int max_step = 14 + (s_.maxCellCost() * 14 + 9) / 10;
-  const size_t ring = static_cast<size_t>(2 * max_step + 1);
+  size_t ring = 1;  // a power of two, so that a bucket is found by a mask, not a 64-bit division
+  while (ring < static_cast<size_t>(2 * max_step + 1)) ring <<= 1;
+  const size_t mask = ring - 1;
   buckets_.resize(ring);
   for (auto& b : buckets_) b.clear();
+  std::vector<Entry>* const bucket_of = buckets_.data();  // a local: the stores below could alias members
   node[g_idx] = {0, -1, gen};
   int64_t f = h(goal.x(), goal.y());
-  buckets_[f % ring].push_back({g_idx, goal.x(), goal.y()});
+  bucket_of[f & mask].push_back({g_idx, goal.x(), goal.y()});
   size_t queued = 1;
-  static const int dx[8] = {1, -1, 0, 0, 1, 1, -1, -1}, dy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
+  const int dx[8] = {1, -1, 0, 0, 1, 1, -1, -1}, dy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
   const int off[8] = {1, -1, S, -S, S + 1, -S + 1, S - 1, -S - 1};
-  size_t slot = static_cast<size_t>(f % ring);
+  size_t slot = static_cast<size_t>(f) & mask;
   while (queued > 0) {
-    std::vector<Entry>& bucket = buckets_[slot];
+    std::vector<Entry>& bucket = bucket_of[slot];
     if (bucket.empty()) {
-      ++f, slot = slot + 1 == ring ? 0 : slot + 1;
+      ++f, slot = (slot + 1) & mask;
       continue;
     }
     const Entry e = bucket.back();
@@ -151,7 +154,7 @@ bool WavefrontPlanner::search(const Eigen::Vector2i& start, const Eigen::Vector2
       if (n.stamp == gen && gv >= n.g) continue;
       n = {gv, u, gen};
       const int x = e.x + dx[k], y = e.y + dy[k];
-      buckets_[(gv + h(x, y)) % ring].push_back({v, x, y});
+      bucket_of[static_cast<size_t>(gv + h(x, y)) & mask].push_back({v, x, y});
       ++queued;
     }
   }
