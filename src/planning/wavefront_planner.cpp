@@ -125,7 +125,7 @@ bool WavefrontPlanner::search(const Eigen::Vector2i& start, const Eigen::Vector2
   std::vector<Entry>* const bucket_of = buckets_.data();  // a local: the stores below could alias members
   node[g_idx] = {0, -1, gen};
   int64_t f = h(goal.x(), goal.y());
-  bucket_of[f & mask].push_back({g_idx, goal.x(), goal.y()});
+  bucket_of[f & mask].push_back({goal.x(), goal.y()});
   size_t queued = 1;
   const int dx[8] = {1, -1, 0, 0, 1, 1, -1, -1}, dy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
   const int off[8] = {1, -1, S, -S, S + 1, -S + 1, S - 1, -S - 1};
@@ -139,7 +139,7 @@ bool WavefrontPlanner::search(const Eigen::Vector2i& start, const Eigen::Vector2
     const Entry e = bucket.back();
     bucket.pop_back();
     --queued;
-    const int32_t u = e.index, gu = node[u].g;
+    const int32_t u = (e.y + 1) * S + e.x + 1, gu = node[u].g;  // SearchGrid::index(), inline
     if (gu + h(e.x, e.y) != f) continue;  // a stale entry
     ++plan.expanded;
     if (u == s_idx) break;
@@ -154,7 +154,7 @@ bool WavefrontPlanner::search(const Eigen::Vector2i& start, const Eigen::Vector2
       if (n.stamp == gen && gv >= n.g) continue;
       n = {gv, u, gen};
       const int x = e.x + dx[k], y = e.y + dy[k];
-      bucket_of[static_cast<size_t>(gv + h(x, y)) & mask].push_back({v, x, y});
+      bucket_of[static_cast<size_t>(gv + h(x, y)) & mask].push_back({x, y});
       ++queued;
     }
   }

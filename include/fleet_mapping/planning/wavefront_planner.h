@@ -61,7 +61,7 @@ class WavefrontPlanner {
     uint32_t stamp;  // g and parent are this search's where stamp == generation_
   };
   struct Entry {
-    int32_t index, x, y;  // x, y: the cell, so the heuristic needs no division
+    int32_t x, y;  // the cell (its index is a multiply-add away; the heuristic needs x, y)
   };
   std::vector<Node> nodes_;
   uint32_t generation_ = 0;
