@@ -17,6 +17,7 @@ PlannerSettings readPlannerSettings(const ParamSource& p) {
   p.read("unknown_cost", s.unknown_cost);
   p.read("cost_scaling_factor", s.cost_scaling_factor);
   p.read("goal_directed", s.goal_directed);
+  p.read("heuristic_weight", s.heuristic_weight);
   p.read("smooth", s.smooth);
   p.read("ompl_time_limit", s.ompl_time_limit);
   s.validate();

@@ -75,8 +75,10 @@ Plan WavefrontPlanner::plan(const OccupancyGridData& grid, const Eigen::Vector2d
   return plan(start, goal);
 }
 
+// Each search stamps the cells it reached 2 * generation_ (open) or one more (expanded): a new generation
+// forgets every stamp at once.
 void WavefrontPlanner::nextGeneration() {
-  if (nodes_.size() != grid_.costs().size() || ++generation_ == 0) {
+  if (nodes_.size() != grid_.costs().size() || ++generation_ >= (1u << 31)) {
     nodes_.assign(grid_.costs().size(), Node{kInf, -1, 0});
     generation_ = 1;
   }
@@ -88,7 +90,8 @@ bool WavefrontPlanner::boxedIn(const Eigen::Vector2i& from, const Eigen::Vector2
   const int S = grid_.stride(), target = grid_.index(other.x(), other.y());
   queue_.clear();
   queue_.push_back(grid_.index(from.x(), from.y()));
-  nodes_[queue_[0]].stamp = generation_;
+  const uint32_t seen = 2 * generation_;
+  nodes_[queue_[0]].stamp = seen;
   const int off[4] = {1, -1, S, -S};  // 8-connected without corner cutting reaches what 4-connected does
   for (size_t head = 0; head < queue_.size(); ++head) {
     if (queue_.size() > limit) return false;
@@ -97,8 +100,8 @@ bool WavefrontPlanner::boxedIn(const Eigen::Vector2i& from, const Eigen::Vector2
     if (u == target) return false;
     for (int o : off) {
       const int32_t v = u + o;  // the padded border is blocked: no bounds checks
-      if (nodes_[v].stamp == generation_ || SearchGrid::blocked(cost[v])) continue;
-      nodes_[v].stamp = generation_;
+      if (nodes_[v].stamp == seen || SearchGrid::blocked(cost[v])) continue;
+      nodes_[v].stamp = seen;
       queue_.push_back(v);
     }
   }
@@ -111,21 +114,24 @@ bool WavefrontPlanner::search(const Eigen::Vector2i& start, const Eigen::Vector2
   const uint8_t* cost = grid_.costs().data();
   const int s_idx = grid_.index(start.x(), start.y()), g_idx = grid_.index(goal.x(), goal.y());
   const int sx = start.x(), sy = start.y();
-  const bool directed = s_.goal_directed;
-  auto h = [&](int x, int y) { return directed ? octile(x - sx, y - sy) : 0; };
+  // The octile distance to the start, times heuristic_weight (in 16ths): above 1 the order leans on it, so
+  // fewer cells are expanded for a path at most that much dearer.
+  const int wq = s_.goal_directed ? static_cast<int>(std::lround(s_.heuristic_weight * 16.0)) : 0;
+  auto h = [&](int x, int y) { return (octile(x - sx, y - sy) * wq) >> 4; };
   Node* node = nodes_.data();
-  const uint32_t gen = generation_;
-  // f = g + h grows by at most 2 * (largest step) per relaxation: a ring of that many buckets suffices.
-  const int max_step = 14 + (s_.maxCellCost() * 14 + 9) / 10;
+  const uint32_t open = 2 * generation_, closed = open + 1;
+  // f = g + h rises by at most the largest step plus the weighted heuristic's largest change per relaxation
+  // (it may fall when the weight is above 1: such cells go to the current bucket): a ring of twice that suffices.
+  const int max_rise = 14 + (s_.maxCellCost() * 14 + 9) / 10 + (14 * wq + 15) / 16;
   size_t ring = 1;  // a power of two, so that a bucket is found by a mask, not a 64-bit division
-  while (ring < static_cast<size_t>(2 * max_step + 1)) ring <<= 1;
+  while (ring < static_cast<size_t>(2 * max_rise + 1)) ring <<= 1;
   const size_t mask = ring - 1;
   buckets_.resize(ring);
   for (auto& b : buckets_) b.clear();
   std::vector<Entry>* const bucket_of = buckets_.data();  // a local: the stores below could alias members
-  node[g_idx] = {0, -1, gen};
+  node[g_idx] = {0, -1, open};
   int64_t f = h(goal.x(), goal.y());
-  bucket_of[f & mask].push_back({goal.x(), goal.y()});
+  bucket_of[f & mask].push_back({goal.x(), goal.y(), 0});
   size_t queued = 1;
   const int dx[8] = {1, -1, 0, 0, 1, 1, -1, -1}, dy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
   const int off[8] = {1, -1, S, -S, S + 1, -S + 1, S - 1, -S - 1};
@@ -140,7 +146,9 @@ bool WavefrontPlanner::search(const Eigen::Vector2i& start, const Eigen::Vector2
     bucket.pop_back();
     --queued;
     const int32_t u = (e.y + 1) * S + e.x + 1, gu = node[u].g;  // SearchGrid::index(), inline
-    if (gu + h(e.x, e.y) != f) continue;  // a stale entry
+    // Stale: reached more cheaply since, or expanded already (never twice, as weighted A* without reopening).
+    if (e.g != gu || node[u].stamp == closed) continue;
+    node[u].stamp = closed;
     ++plan.expanded;
     if (u == s_idx) break;
     for (int k = 0; k < 8; ++k) {
@@ -151,14 +159,15 @@ bool WavefrontPlanner::search(const Eigen::Vector2i& start, const Eigen::Vector2
       if (k >= 4 && (SearchGrid::blocked(cost[u + dx[k]]) || SearchGrid::blocked(cost[u + dy[k] * S]))) continue;
       const int32_t gv = gu + (k < 4 ? 10 + cv : 14 + (cv * 14 + 5) / 10);
       Node& n = node[v];
-      if (n.stamp == gen && gv >= n.g) continue;
-      n = {gv, u, gen};
+      if (n.stamp == closed || (n.stamp == open && gv >= n.g)) continue;
+      n = {gv, u, open};
       const int x = e.x + dx[k], y = e.y + dy[k];
-      bucket_of[static_cast<size_t>(gv + h(x, y)) & mask].push_back({x, y});
+      const int64_t fv = gv + h(x, y);
+      bucket_of[fv < f ? slot : static_cast<size_t>(fv) & mask].push_back({x, y, gv});
       ++queued;
     }
   }
-  if (node[s_idx].stamp != gen) return false;
+  if (node[s_idx].stamp != closed) return false;
   plan.cells.clear();
   for (int32_t i = s_idx; i != -1; i = node[i].parent) plan.cells.emplace_back(grid_.gridX(i), grid_.gridY(i));
   return true;

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include "fleet_mapping/common/settings_error.h"
 #include "fleet_mapping/planning/grid_search.h"
 #include "fleet_mapping/planning/map_inflater.h"
 #include "fleet_mapping/planning/ompl_planner.h"
@@ -146,6 +147,25 @@ TEST(Wavefront, SmoothedPathIsNoLongerThanTheOptimal8ConnectedOne) {
   EXPECT_LE(plan.length, optimal * 1.0 + 0.05);
   EXPECT_GT(fp::bfs4Steps(w, plan.cells.front(), plan.cells.back()) * g.resolution, optimal);  // 4-connected is longer
   EXPECT_TRUE(keepsClear(g, plan.path, 0.1 - 0.025));
+}
+
+TEST(Wavefront, AWeightedHeuristicExpandsFewerCellsForAPathNearlyAsShort) {
+  auto g = grid(300, 300);  // 3 x 3 rooms of 5 m, a 1 m door in the middle of each inner wall
+  for (int k : {100, 200})
+    for (int t = 0; t < 300; ++t)
+      if (t % 100 < 40 || t % 100 >= 60) g.data[static_cast<size_t>(t) * 300 + k] = g.data[static_cast<size_t>(k) * 300 + t] = 100;
+  fp::PlannerSettings exact = settings(), weighted = settings();
+  exact.heuristic_weight = 1.0, weighted.heuristic_weight = 1.25;
+  fp::WavefrontPlanner a(exact), b(weighted);
+  const fp::Plan pa = a.plan(g, {1.0, 1.0}, {14.0, 14.0}), pb = b.plan(g, {1.0, 1.0}, {14.0, 14.0});
+  ASSERT_TRUE(pa.ok() && pb.ok()) << pa.message << " / " << pb.message;
+  std::printf("weight 1: %zu cells, %.2f m; weight 1.25: %zu cells, %.2f m\n", pa.expanded, pa.length, pb.expanded,
+              pb.length);
+  EXPECT_LT(pb.expanded * 10, pa.expanded * 8);  // both counts hold the same small pre-flood from the start
+  EXPECT_LE(pb.length, pa.length * 1.05);
+  EXPECT_TRUE(keepsClear(g, pb.path, 0.1 - 0.025));
+  exact.heuristic_weight = 0.9;
+  EXPECT_THROW(exact.validate(), fm::SettingsError);
 }
 
 TEST(OmplBackend, FindsAWayRoundAndRefusesTheImpossible) {

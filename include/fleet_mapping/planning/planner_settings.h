@@ -14,7 +14,9 @@ struct PlannerSettings {
   double cost_scaling_factor = 7.0;   // 1/m: costmap_2d's decay of that cost (raw maps; a costmap brings its own)
   int clearance_cost = 40;            // extra step cost at the inflation edge (costmap cost 252), decaying outwards
   int unknown_cost = 10;              // extra cost where the footprint would touch unseen space (a step costs 10)
-  bool goal_directed = true;          // order the flood fill by cost + distance-to-start (A*): same paths, fewer cells
+  bool goal_directed = true;          // order the flood fill by cost + distance-to-start (A*): fewer cells
+  double heuristic_weight = 1.25;     // that distance's weight (weighted A*, no reopening): 1 = least-cost paths;
+                                      // above, a path at most that much dearer from far fewer cells in open space
   bool smooth = true;                 // line-of-sight shortcuts that never cross blocked cells
   double ompl_time_limit = 1.0;       // s, the OMPL backends
 

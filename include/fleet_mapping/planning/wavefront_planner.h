@@ -1,6 +1,7 @@
 #pragma once
 // The thesis' flood-fill planner, made fast and its paths good: a wavefront from the goal (8-connected, integer
-// costs, a bucket queue; ordered by cost + octile distance to the start when goal_directed) over a search grid
+// costs, a bucket queue; ordered by cost + octile distance to the start, weighted by heuristic_weight, when
+// goal_directed) over a search grid
 // kept from the costmap; the path runs from the start down the wavefront to the goal, then line-of-sight
 // shortcuts straighten it. The costmap comes whole or in changed boxes (a costmap topic), or is made here from a
 // raw map by the costmap's static and inflation layers; either way only the changed box is translated (and,
@@ -61,7 +62,7 @@ class WavefrontPlanner {
     uint32_t stamp;  // g and parent are this search's where stamp == generation_
   };
   struct Entry {
-    int32_t x, y;  // the cell (its index is a multiply-add away; the heuristic needs x, y)
+    int32_t x, y, g;  // the cell (its index is a multiply-add away; the heuristic needs x, y), g when queued
   };
   std::vector<Node> nodes_;
   uint32_t generation_ = 0;
