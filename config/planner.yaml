@@ -10,7 +10,7 @@ cost_scaling_factor: 7.0    # 1/m: how fast that cost decays (costmap_2d's infla
 clearance_cost: 40          # extra per step at the inscribed edge (costmap cost 252), scaled down with the cost
 unknown_cost: 10            # extra per step where the footprint would touch unseen space (a step costs 10): paths keep to what the camera has seen
 goal_directed: true
-heuristic_weight: 1.25  # weighted A*: paths at most 1.25x the least cost (bench_planner: length <= 1.03x the optimum), far fewer cells in open rooms
+heuristic_weight: 1.25  # weighted A*: a path at most 1.25x the least cost (bench_planner: lengths <= 1.03x the optimum), fewer cells in open rooms
 smooth: true
 ompl_time_limit: 1.0        # s
 # node
