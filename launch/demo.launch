@@ -21,6 +21,7 @@
   </include>
   <param name="/robot1/mapper/publish_updates" value="$(arg mapper_updates)"/>
   <param unless="$(arg mapper_updates)" name="/robot1/mapper/map_growth_tiles" value="0"/>
+  <param unless="$(arg mapper_updates)" name="/robot1/mapper/min_resize_period" value="0.0"/>
   <!-- what robot1's mapper sends, in results_dir/mapper_bytes.txt -->
   <node pkg="fleet_mapping" type="topic_bytes_node" name="mapper_bytes" output="log">
     <rosparam param="topics">[/robot1/map, /robot1/map_updates, /robot1/map_metadata]</rosparam>
