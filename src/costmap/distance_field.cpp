@@ -148,7 +148,7 @@ void distanceField(const Costmap& c, const CellBox& box, const CostSet& sources,
   f.d2.resize(static_cast<size_t>(f.box.width()) * f.box.height());
   if (f.box.empty()) return;
   const CellBox g = f.box.grown(margin).clipped(c.width(), c.height());
-  if (g.width() > (1 << 15)) throw std::invalid_argument("distanceField: rows wider than 32768 cells");
+  if (g.width() > kMaxFieldWidth) throw std::invalid_argument("distanceField: rows wider than 32768 cells");
   if (max_cells <= kBoundedUpTo) boundedField(c, g, sources, max_cells, f);
   else exactField(c, g, sources, std::min(max_cells, 1 << 14), f);
 }

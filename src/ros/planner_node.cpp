@@ -5,6 +5,7 @@
 #include <tf2_geometry_msgs/tf2_geometry_msgs.h>
 
 #include "fleet_mapping/common/settings_error.h"
+#include "fleet_mapping/costmap/distance_field.h"
 #include "fleet_mapping/planning/planner_params.h"
 #include "fleet_mapping/ros/conversions.h"
 #include "fleet_mapping/ros/params.h"
@@ -60,6 +61,11 @@ void PlannerNode::onMap(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
   OccupancyGridData map;
   if (!ros_conv::fromOccupancyGridMsg(*msg, map, why)) {
     ROS_WARN_THROTTLE(5.0, "planner: ignoring a bad map: %s", why.c_str());
+    return;
+  }
+  if (map.width > costmap::kMaxFieldWidth) {  // the distance fields' limit: refused before anything changes
+    ROS_WARN_THROTTLE(5.0, "planner: ignoring a map %d cells wide (at most %d); the last map stays", map.width,
+                      costmap::kMaxFieldWidth);
     return;
   }
   if (use_costmap_) wavefront_->setCostmap(costmap::fromOccupancy(map));

@@ -21,10 +21,11 @@ struct DistanceField {
 };
 
 using CostSet = std::array<bool, 256>;  // which costs count as sources
+constexpr int kMaxFieldWidth = 1 << 15;  // cells: the widest box (with its margin) a field is measured over
 CostSet costSet(std::initializer_list<uint8_t> costs);
 
 // The cells of box, to sources in box or up to margin cells outside it. Distances beyond max_cells (at most
-// 2^14) are not needed by the caller: they may come out as kFar. Rows up to 32768 cells wide (else throws).
+// 2^14) are not needed by the caller: they may come out as kFar. Rows up to kMaxFieldWidth cells wide (else throws).
 DistanceField distanceField(const Costmap& c, const CellBox& box, const CostSet& sources, int max_cells = 1 << 14,
                             int margin = 0);
 // The same into out, reusing its memory (a caller that measures often saves the page faults of a fresh field).
