@@ -23,6 +23,7 @@
 namespace fm = fleet_mapping;
 namespace fc = fleet_mapping::costmap;
 using fm_bench::Clock;
+using fm_bench::fastest;
 using fm_bench::msSince;
 
 namespace {
@@ -96,7 +97,6 @@ void benchWholeMap(const fm::OccupancyGridData& willow) {
     opencv_threads.push_back(msSince(t0));
     cv::setNumThreads(1);
   }
-  auto fastest = [](const std::vector<double>& t) { return *std::min_element(t.begin(), t.end()); };
   const double a = fastest(ours), b = fastest(opencv), c_all = fastest(opencv_threads);
   std::printf("willow_inflation_ms: %.2f ms\n", a);
   std::printf("willow_opencv_distance_transform_ms: %.2f ms\n", b);

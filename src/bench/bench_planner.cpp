@@ -26,13 +26,13 @@ namespace fm = fleet_mapping;
 namespace fp = fleet_mapping::planning;
 namespace fc = fleet_mapping::costmap;
 using fm_bench::Clock;
+using fm_bench::fastest;
 using fm_bench::fromImage;
 using fm_bench::Updates;
 using fm_bench::median;
 using fm_bench::msSince;
 
 constexpr int kReps = 7;
-double fastest(const std::vector<double>& t) { return *std::min_element(t.begin(), t.end()); }
 
 namespace {
 

@@ -15,6 +15,9 @@ inline double median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
+// The fastest of repeated timings (this VM's neighbours slow single runs down, never speed them up).
+inline double fastest(const std::vector<double>& t) { return *std::min_element(t.begin(), t.end()); }
+
 // The q-quantile (0..1, nearest rank) of v; 0 for none.
 inline double percentile(std::vector<double> v, double q) {
   if (v.empty()) return 0.0;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "fleet_mapping/common/map_changes.h"
 #include "fleet_mapping/common/settings_error.h"
 #include "fleet_mapping/costmap/layered_costmap.h"
 
@@ -23,7 +24,7 @@ void StaticLayer::setSettings(const StaticLayerSettings& s) {
   s_ = s;
   buildTable();
   if (!has_map_) return;
-  interpretInto(occupancy_.data(), allCells());
+  interpretInto(map_.data.data(), allCells());
   markAll();
 }
 
@@ -41,13 +42,12 @@ uint8_t StaticLayer::interpretValue(int8_t v) const {
 }
 
 void StaticLayer::setMap(const OccupancyGridData& map) {
-  const bool same_cells = has_map_ && map_geometry_.sameGeometry(map);
-  map_geometry_ = map;
-  occupancy_ = map.data;
-  costs_.resize(occupancy_.size());
-  const CellBox changed = interpretInto(occupancy_.data(), allCells());
+  const bool same_cells = has_map_ && map_.sameGeometry(map);
+  map_ = map;
+  costs_.resize(map_.data.size());
+  const CellBox changed = interpretInto(map_.data.data(), allCells());
   has_map_ = true;
-  if (parent_ && !parent_->costmap().geometry().sameGeometry(map_geometry_)) parent_->resizeMap(map_geometry_);
+  if (parent_ && !parent_->costmap().geometry().sameGeometry(map_)) parent_->resizeMap(map_);
   // The same cells again (a map republished): only what changed is rewritten.
   if (same_cells) markChanged(changed);
   else markAll();
@@ -55,11 +55,7 @@ void StaticLayer::setMap(const OccupancyGridData& map) {
 
 bool StaticLayer::applyUpdate(const GridPatch& patch, std::string& why) {
   if (!has_map_) return why = "an update before any map", false;
-  why = patch.problemFor(map_geometry_.width, map_geometry_.height);
-  if (!why.empty()) return false;
-  for (int r = 0; r < patch.height; ++r)
-    std::copy_n(&patch.data[static_cast<size_t>(r) * patch.width], patch.width,
-                &occupancy_[static_cast<size_t>(patch.y + r) * map_geometry_.width + patch.x]);
+  if (!applyPatch(map_, patch, why)) return false;
   markChanged(interpretInto(patch.data.data(), patch.box()));
   return true;
 }
@@ -69,7 +65,7 @@ CellBox StaticLayer::interpretInto(const int8_t* src, const CellBox& box) {
   CellBox changed;
   for (int r = 0; r < box.height(); ++r) {
     const int8_t* in = src + static_cast<size_t>(r) * box.width();
-    uint8_t* out = &costs_[static_cast<size_t>(box.y0 + r) * map_geometry_.width + box.x0];
+    uint8_t* out = &costs_[static_cast<size_t>(box.y0 + r) * map_.width + box.x0];
     int first = -1, last = -1;
     for (int c = 0; c < box.width(); ++c) {
       const uint8_t v = interpret(in[c]);
@@ -87,11 +83,11 @@ void StaticLayer::markAll() { markChanged(allCells()); }
 
 void StaticLayer::updateBounds(double, double, double, Bounds& bounds) {
   if (!has_map_ || changed_.empty()) return;
-  const double r = map_geometry_.resolution;
+  const double r = map_.resolution;
   // The changed cells' corners in the map frame (the grid may be rotated).
   for (int cx : {changed_.x0, changed_.x1})
     for (int cy : {changed_.y0, changed_.y1}) {
-      const Eigen::Vector2d p = map_geometry_.fromGrid(r * Eigen::Vector2d(cx, cy));
+      const Eigen::Vector2d p = map_.fromGrid(r * Eigen::Vector2d(cx, cy));
       bounds.include(p.x(), p.y());
     }
   changed_ = {};
@@ -99,7 +95,7 @@ void StaticLayer::updateBounds(double, double, double, Bounds& bounds) {
 
 void StaticLayer::updateCosts(Costmap& master, const CellBox& box) {
   if (!has_map_) return;
-  const bool aligned = master.geometry().sameGeometry(map_geometry_);
+  const bool aligned = master.geometry().sameGeometry(map_);
   auto combine = [this](uint8_t v, uint8_t& m) {
     if (!s_.use_maximum) m = v;
     else if (v != kNoInformation && (m == kNoInformation || v > m)) m = v;
@@ -107,15 +103,15 @@ void StaticLayer::updateCosts(Costmap& master, const CellBox& box) {
   for (int y = box.y0; y < box.y1; ++y) {
     uint8_t* out = &master.costs()[master.index(box.x0, y)];
     if (aligned) {  // the usual case: the master has the map's cells
-      const uint8_t* in = &costs_[static_cast<size_t>(y) * map_geometry_.width + box.x0];
+      const uint8_t* in = &costs_[static_cast<size_t>(y) * map_.width + box.x0];
       if (!s_.use_maximum) std::copy_n(in, box.width(), out);
       else for (int i = 0; i < box.width(); ++i) combine(in[i], out[i]);
       continue;
     }
     for (int x = box.x0; x < box.x1; ++x) {  // another layer sized the master: look each centre up in the map
-      const Eigen::Vector2i c = map_geometry_.cellOf(master.geometry().centreOf({x, y}));
-      if (map_geometry_.inside(c.x(), c.y()))
-        combine(costs_[static_cast<size_t>(c.y()) * map_geometry_.width + c.x()], out[x - box.x0]);
+      const Eigen::Vector2i c = map_.cellOf(master.geometry().centreOf({x, y}));
+      if (map_.inside(c.x(), c.y()))
+        combine(costs_[static_cast<size_t>(c.y()) * map_.width + c.x()], out[x - box.x0]);
     }
   }
 }

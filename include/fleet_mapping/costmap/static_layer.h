@@ -44,11 +44,10 @@ class StaticLayer : public Layer {
   void markChanged(const CellBox& box);
   void markAll();
   CellBox interpretInto(const int8_t* src, const CellBox& box);
-  CellBox allCells() const { return {0, 0, map_geometry_.width, map_geometry_.height}; }
+  CellBox allCells() const { return {0, 0, map_.width, map_.height}; }
 
   StaticLayerSettings s_;
-  GridGeometry map_geometry_;
-  std::vector<int8_t> occupancy_;  // the map as received
+  OccupancyGridData map_;          // the map as received, patches written in
   std::vector<uint8_t> costs_;     // its costs, same cells
   std::array<uint8_t, 256> table_{};  // cost by occupancy value (as uint8)
   CellBox changed_;                // map cells not yet written into the master
