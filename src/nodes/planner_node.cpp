@@ -1,19 +1,7 @@
 // The path planner: goal_pose + map + TF -> goal_path.
-#include <ros/ros.h>
-
-#include <cstdio>
-
 #include "fleet_mapping/ros/planner_node.h"
+#include "fleet_mapping/ros/run_node.h"
 
 int main(int argc, char** argv) {
-  ros::init(argc, argv, "planner");
-  try {
-    fleet_mapping::PlannerNode node(ros::NodeHandle(), ros::NodeHandle("~"));
-    ros::spin();
-  } catch (const std::exception& e) {
-    ROS_FATAL("planner: %s", e.what());
-    std::fprintf(stderr, "planner: %s\n", e.what());
-    return 1;
-  }
-  return 0;
+  return fleet_mapping::ros_conv::runNode<fleet_mapping::PlannerNode>(argc, argv, "planner");
 }
