@@ -97,6 +97,7 @@ add_library(fleet_mapping_planning
   src/planning/planner_settings.cpp
   src/planning/plan.cpp
   src/planning/search_grid.cpp
+  src/planning/block_corridor.cpp
   src/planning/map_inflater.cpp
   src/planning/wavefront_planner.cpp
   src/planning/grid_search.cpp

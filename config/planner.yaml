@@ -11,6 +11,7 @@ clearance_cost: 40          # extra per step at the inscribed edge (costmap cost
 unknown_cost: 10            # extra per step where the footprint would touch unseen space (a step costs 10): paths keep to what the camera has seen
 goal_directed: true
 heuristic_weight: 1.25  # weighted A*: a path at most 1.25x the least cost (bench_planner: lengths <= 1.03x the optimum), fewer cells in open rooms
+corridor_half_width: 1.0    # m: search first within this of the least-cost route over 4 x 4-cell blocks (the whole map if that holds no path)
 smooth: true
 ompl_time_limit: 1.0        # s
 # node

@@ -108,3 +108,6 @@ target_link_libraries(test_costmap fleet_mapping_costmap GTest::gtest_main)
 
 catkin_add_gtest(test_map_changes test/unit/test_map_changes.cpp)
 target_link_libraries(test_map_changes fleet_mapping_common GTest::gtest_main)
+
+catkin_add_gtest(test_block_corridor test/unit/test_block_corridor.cpp)
+target_link_libraries(test_block_corridor fleet_mapping_planning GTest::gtest_main)

@@ -18,6 +18,7 @@ PlannerSettings readPlannerSettings(const ParamSource& p) {
   p.read("cost_scaling_factor", s.cost_scaling_factor);
   p.read("goal_directed", s.goal_directed);
   p.read("heuristic_weight", s.heuristic_weight);
+  p.read("corridor_half_width", s.corridor_half_width);
   p.read("smooth", s.smooth);
   p.read("ompl_time_limit", s.ompl_time_limit);
   s.validate();

@@ -15,6 +15,7 @@ void PlannerSettings::validate() const {
   require(unknown_cost >= 0 && maxCellCost() <= 200, "unknown_cost", "must be >= 0, and clearance_cost + unknown_cost <= 200");
   require(cost_scaling_factor >= 0.0 && cost_scaling_factor < 1e3, "cost_scaling_factor", "must be in [0, 1000) 1/m");
   require(ompl_time_limit > 0.0, "ompl_time_limit", "must be > 0 s");
+  require(corridor_half_width > 0.0 && corridor_half_width <= 1e3, "corridor_half_width", "must be in (0, 1000] m");
   require(heuristic_weight >= 1.0 && heuristic_weight <= 4.0, "heuristic_weight", "must be in 1..4");
 }
 

@@ -20,6 +20,16 @@ inline int32_t octile(int dx, int dy) {
   return 10 * std::max(dx, dy) + 4 * std::min(dx, dy);
 }
 
+// The cells a change list names, as a box.
+fc::CellBox boxOf(const std::vector<std::pair<int, uint8_t>>& changed, const SearchGrid& g) {
+  fc::CellBox box;
+  for (const auto& c : changed) {
+    const int x = g.gridX(c.first), y = g.gridY(c.first);
+    box = box.united(fc::CellBox{x, y, x + 1, y + 1});
+  }
+  return box;
+}
+
 }  // namespace
 
 WavefrontPlanner::WavefrontPlanner(const PlannerSettings& s) : s_(s) { s_.validate(); }
@@ -27,7 +37,7 @@ WavefrontPlanner::WavefrontPlanner(const PlannerSettings& s) : s_(s) { s_.valida
 void WavefrontPlanner::setCostmap(const fc::Costmap& c) {
   own_ = c;
   source_ = &own_;
-  grid_.rebuild(own_, s_);
+  rebuildGrid();
 }
 
 void WavefrontPlanner::updateCostmap(const fc::Costmap& c, const fc::CellBox& changed) {
@@ -36,6 +46,7 @@ void WavefrontPlanner::updateCostmap(const fc::Costmap& c, const fc::CellBox& ch
   for (int y = box.y0; y < box.y1; ++y)
     std::copy_n(&c.costs()[c.index(box.x0, y)], box.width(), &own_.costs()[own_.index(box.x0, y)]);
   grid_.update(own_, s_, box);
+  gridChanged(box);
 }
 
 bool WavefrontPlanner::updateCostmap(const fc::GridPatch& patch, std::string& why) {
@@ -46,6 +57,7 @@ bool WavefrontPlanner::updateCostmap(const fc::GridPatch& patch, std::string& wh
     for (int c = 0; c < patch.width; ++c)
       own_.setCost(patch.x + c, patch.y + r, fc::occupancyToCost(patch.data[static_cast<size_t>(r) * patch.width + c]));
   grid_.update(own_, s_, patch.box());
+  gridChanged(patch.box());
   return true;
 }
 
@@ -53,7 +65,7 @@ void WavefrontPlanner::setMap(const OccupancyGridData& grid) {
   if (!inflater_) inflater_ = std::make_unique<MapInflater>(s_);
   inflater_->setMap(grid);
   source_ = &inflater_->costmap();
-  grid_.rebuild(*source_, s_);
+  rebuildGrid();
 }
 
 bool WavefrontPlanner::updateMap(const fc::GridPatch& patch, std::string& why) {
@@ -61,6 +73,7 @@ bool WavefrontPlanner::updateMap(const fc::GridPatch& patch, std::string& why) {
   fc::CellBox changed;
   if (!inflater_->applyUpdate(patch, changed, why)) return false;
   grid_.update(*source_, s_, changed);
+  gridChanged(changed);
   return true;
 }
 
@@ -74,6 +87,17 @@ Plan WavefrontPlanner::plan(const OccupancyGridData& grid, const Eigen::Vector2d
   setMap(grid);
   return plan(start, goal);
 }
+
+void WavefrontPlanner::rebuildGrid() {
+  grid_.rebuild(*source_, s_);
+  corridor_.rebuild(grid_);
+}
+
+int WavefrontPlanner::corridorCells() const {
+  return static_cast<int>(std::ceil(s_.corridor_half_width / grid_.geometry().resolution));
+}
+
+void WavefrontPlanner::gridChanged(const fc::CellBox& box) { corridor_.update(grid_, box); }
 
 // Each search stamps the cells it reached 2 * generation_ (open) or one more (expanded): a new generation
 // forgets every stamp at once.
@@ -118,6 +142,12 @@ bool WavefrontPlanner::search(const Eigen::Vector2i& start, const Eigen::Vector2
   // fewer cells are expanded for a path at most that much dearer.
   const int wq = s_.goal_directed ? static_cast<int>(std::lround(s_.heuristic_weight * 16.0)) : 0;
   auto h = [&](int x, int y) { return (octile(x - sx, y - sy) * wq) >> 4; };
+  // Only cells in the corridor's blocks.
+  const uint8_t* allowed = corridor_.allowed();
+  const int bs = corridor_.stride(), b0 = corridor_.index(0, 0);
+  auto inCorridor = [&](int x, int y) {
+    return allowed[b0 + (y >> BlockCorridor::kShift) * bs + (x >> BlockCorridor::kShift)] != 0;
+  };
   Node* node = nodes_.data();
   const uint32_t open = 2 * generation_, closed = open + 1;
   // f = g + h rises by at most the largest step plus the weighted heuristic's largest change per relaxation
@@ -160,8 +190,9 @@ bool WavefrontPlanner::search(const Eigen::Vector2i& start, const Eigen::Vector2
       const int32_t gv = gu + (k < 4 ? 10 + cv : 14 + (cv * 14 + 5) / 10);
       Node& n = node[v];
       if (n.stamp == closed || (n.stamp == open && gv >= n.g)) continue;
-      n = {gv, u, open};
       const int x = e.x + dx[k], y = e.y + dy[k];
+      if (!inCorridor(x, y)) continue;
+      n = {gv, u, open};
       const int64_t fv = gv + h(x, y);
       bucket_of[fv < f ? slot : static_cast<size_t>(fv) & mask].push_back({x, y, gv});
       ++queued;
@@ -192,8 +223,16 @@ Plan WavefrontPlanner::plan(const Eigen::Vector2d& start, const Eigen::Vector2d&
   if (SearchGrid::blocked(grid_.cost(gc.x(), gc.y()))) return fail(PlanStatus::GoalInObstacle);
   // A start in the inscribed zone: open the way out for this plan only.
   const auto opened = grid_.openEscape(*source_, s_, sc.x(), sc.y(), static_cast<uint8_t>(std::min(200, s_.maxCellCost() + 1)));
+  const fc::CellBox escape = boxOf(opened, grid_);
+  gridChanged(escape);
   const size_t limit = std::max<size_t>(2000, geo.cells() / 32);
-  const bool found = !boxedIn(sc, gc, limit, plan) && search(sc, gc, plan);
+  // A start boxed in is found by a small flood; then the corridor round the route over blocks, and the whole
+  // grid when there is no such route or the corridor holds no path (a block left out can hide one).
+  bool found = !boxedIn(sc, gc, limit, plan);
+  if (found && !(corridor_.solve(sc.x(), sc.y(), gc.x(), gc.y(), corridorCells()) && search(sc, gc, plan))) {
+    corridor_.openAll();
+    found = search(sc, gc, plan);
+  }
   if (found) {
     const std::vector<Eigen::Vector2i> cells = s_.smooth ? shortcut(plan.cells, grid_) : plan.cells;
     plan.path.clear();
@@ -205,6 +244,7 @@ Plan WavefrontPlanner::plan(const Eigen::Vector2d& start, const Eigen::Vector2d&
     plan.message = "ok";
   }
   grid_.restore(opened);
+  gridChanged(escape);
   return found ? plan : fail(PlanStatus::NoPath);
 }
 

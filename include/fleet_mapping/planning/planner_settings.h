@@ -17,6 +17,8 @@ struct PlannerSettings {
   bool goal_directed = true;          // order the flood fill by cost + distance-to-start (A*): fewer cells
   double heuristic_weight = 1.25;     // that distance's weight (weighted A*, no reopening): 1 = least-cost paths;
                                       // above, a path at most that much dearer from far fewer cells in open space
+  double corridor_half_width = 1.0;   // m: search first within this of the best route over 4 x 4-cell blocks; the
+                                      // whole map only if that holds no path
   bool smooth = true;                 // line-of-sight shortcuts that never cross blocked cells
   double ompl_time_limit = 1.0;       // s, the OMPL backends
 

@@ -6,7 +6,8 @@
 // shortcuts straighten it. The costmap comes whole or in changed boxes (a costmap topic), or is made here from a
 // raw map by the costmap's static and inflation layers; either way only the changed box is translated (and,
 // for raw maps, re-inflated) between plans. A start boxed in by obstacles is found by a small flood from it
-// before the wavefront floods the rest of the map.
+// before the wavefront floods the rest of the map; the wavefront keeps first to a corridor round the least-cost
+// route over blocks of cells (BlockCorridor), the whole map only when that holds no path.
 #include <Eigen/Core>
 #include <memory>
 #include <string>
@@ -14,6 +15,7 @@
 
 #include "fleet_mapping/common/occupancy_grid.h"
 #include "fleet_mapping/costmap/costmap.h"
+#include "fleet_mapping/planning/block_corridor.h"
 #include "fleet_mapping/planning/map_inflater.h"
 #include "fleet_mapping/planning/plan.h"
 #include "fleet_mapping/planning/planner_settings.h"
@@ -51,12 +53,16 @@ class WavefrontPlanner {
   // True when the free cells 4-connected to from run out within limit cells without meeting other.
   bool boxedIn(const Eigen::Vector2i& from, const Eigen::Vector2i& other, size_t limit, Plan& plan);
   void nextGeneration();
+  void gridChanged(const costmap::CellBox& box);  // the search grid's cells of box changed
+  void rebuildGrid();
+  int corridorCells() const;
 
   PlannerSettings s_;
   std::unique_ptr<MapInflater> inflater_;  // raw maps
   costmap::Costmap own_;                   // costmaps given to setCostmap
   const costmap::Costmap* source_ = nullptr;
   SearchGrid grid_;
+  BlockCorridor corridor_;  // where a search may go, and "no path" before any search
   struct Node {
     int32_t g, parent;
     uint32_t stamp;  // g and parent are this search's where stamp == generation_
