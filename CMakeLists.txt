@@ -30,7 +30,8 @@ generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES fleet_mapping_common fleet_mapping_costmap fleet_mapping_robot fleet_mapping_sim fleet_mapping_mapping fleet_mapping_planning fleet_mapping_ros
-  CATKIN_DEPENDS roscpp std_msgs geometry_msgs sensor_msgs nav_msgs map_msgs tf2_ros message_runtime)
+  CATKIN_DEPENDS roscpp std_msgs geometry_msgs sensor_msgs nav_msgs map_msgs tf2_ros message_runtime
+  DEPENDS EIGEN3)  # its headers include Eigen
 
 # ---- ROS-free core libraries (one per subsystem) ----
 add_library(fleet_mapping_common
@@ -195,6 +196,18 @@ target_link_libraries(fleet_mapping_costmap_plugins fleet_mapping_ros fleet_mapp
 add_executable(costmap_node src/nodes/costmap_node.cpp src/ros/costmap_node.cpp)
 target_link_libraries(costmap_node fleet_mapping_ros fleet_mapping_costmap ${FM_PLUGINLIB})
 add_dependencies(costmap_node fleet_mapping_costmap_plugins)
+
+# Where costmap_2d is installed (Noetic): one costmap_2d::Layer that runs any fleet_mapping layer in move_base's
+# costmaps (costmap_2d_plugins.xml). Debian 12 has no costmap_2d: then it is not built.
+find_package(costmap_2d QUIET)
+if(costmap_2d_FOUND)
+  message(STATUS "costmap_2d found: building the costmap_2d adapter layer (fleet_mapping::Costmap2DLayer)")
+  add_library(fleet_mapping_costmap_2d_layer SHARED src/plugins/costmap_2d_adapter.cpp)
+  target_include_directories(fleet_mapping_costmap_2d_layer SYSTEM PRIVATE ${costmap_2d_INCLUDE_DIRS})
+  target_link_libraries(fleet_mapping_costmap_2d_layer fleet_mapping_costmap ${costmap_2d_LIBRARIES} ${FM_PLUGINLIB})
+else()
+  message(STATUS "costmap_2d not found: the costmap_2d adapter layer is not built (fine on Debian 12)")
+endif()
 
 # ---- nodes ----
 foreach(node sim_node depth_view_node scripted_drive_node mapper_node planner_node mission_node map_merge_node

@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<package format="2">
+<package format="3">
   <name>fleet_mapping</name>
   <version>0.1.0</version>
   <description>
@@ -38,6 +38,9 @@
   <depend>libpcl-all-dev</depend>
   <depend>ompl</depend>
 
+  <!-- Noetic: fleet_mapping's layers in move_base's costmaps (the adapter is built where costmap_2d is found) -->
+  <depend condition="$ROS_DISTRO == noetic">costmap_2d</depend>
+
   <exec_depend>robot_state_publisher</exec_depend>
   <exec_depend>rviz</exec_depend>
 
@@ -46,5 +49,6 @@
 
   <export>
     <fleet_mapping plugin="${prefix}/costmap_plugins.xml"/>
+    <costmap_2d plugin="${prefix}/costmap_2d_plugins.xml"/>
   </export>
 </package>

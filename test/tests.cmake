@@ -111,3 +111,16 @@ target_link_libraries(test_map_changes fleet_mapping_common GTest::gtest_main)
 
 catkin_add_gtest(test_block_corridor test/unit/test_block_corridor.cpp)
 target_link_libraries(test_block_corridor fleet_mapping_planning GTest::gtest_main)
+
+# A third party's layer from its own package, built against this one and loaded by name (fleet_mapping unchanged).
+add_test(NAME third_party_layer COMMAND bash ${PROJECT_SOURCE_DIR}/test/third_party_layer.sh ${CMAKE_BINARY_DIR})
+
+# The costmap_2d adapter, in costmap_2d's own node: only where costmap_2d is installed (not Debian 12: skipped,
+# and counted as skipped in ctest's summary).
+if(costmap_2d_FOUND)
+  add_rostest(test/rostest/costmap_2d_adapter.test)
+else()
+  add_test(NAME costmap_2d_adapter_skipped
+    COMMAND sh -c "echo 'SKIPPED: costmap_2d is not installed, so its adapter layer was not built or tested'; exit 77")
+  set_tests_properties(costmap_2d_adapter_skipped PROPERTIES SKIP_RETURN_CODE 77)
+endif()

@@ -7,6 +7,7 @@
 
 #include "fleet_mapping/costmap/costmap_params.h"
 #include "fleet_mapping/ros/conversions.h"
+#include "fleet_mapping/ros/layer_callbacks.h"
 #include "fleet_mapping/ros/params.h"
 
 namespace fleet_mapping {
@@ -16,6 +17,7 @@ class StaticLayer : public costmap::StaticLayer {
  protected:
   void onInitialize() override {
     nh_ = ros::NodeHandle("~/" + name());
+    queue_ = ros_conv::layerCallbackQueue();  // the host's, kept for every later subscription
     const ros_conv::RosParamSource p(nh_);
     setSettings(costmap::readStaticLayerSettings(p));
     p.read("map_topic", topic_);
@@ -31,6 +33,7 @@ class StaticLayer : public costmap::StaticLayer {
  private:
   void subscribe() {
     ros::NodeHandle ns;
+    if (queue_) ns.setCallbackQueue(queue_);
     map_sub_ = ns.subscribe(topic_, 1, &StaticLayer::onMap, this);
     if (updates_) update_sub_ = ns.subscribe(topic_ + "_updates", 50, &StaticLayer::onUpdate, this);
   }
@@ -49,6 +52,7 @@ class StaticLayer : public costmap::StaticLayer {
   }
 
   ros::NodeHandle nh_;
+  ros::CallbackQueue* queue_ = nullptr;
   std::string topic_ = "map";
   bool updates_ = true;
   ros::Subscriber map_sub_, update_sub_;

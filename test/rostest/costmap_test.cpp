@@ -14,38 +14,54 @@
 
 namespace fc = fleet_mapping::costmap;
 
+namespace {
+
+struct WallCheck {
+  int walls = 0, wrong = 0;
+};
+
+// The map's walls are lethal in the costmap; the cell beside each is at least inscribed (the map may have grown
+// since: cells are matched by position).
+WallCheck checkWalls(const nav_msgs::OccupancyGrid& ref, const nav_msgs::OccupancyGrid& costmap) {
+  WallCheck out;
+  const double res = ref.info.resolution;
+  const int dx = static_cast<int>(std::lround((ref.info.origin.position.x - costmap.info.origin.position.x) / res));
+  const int dy = static_cast<int>(std::lround((ref.info.origin.position.y - costmap.info.origin.position.y) / res));
+  const int w = ref.info.width, cw = costmap.info.width, ch = costmap.info.height;
+  for (int y = 0; y < static_cast<int>(ref.info.height); ++y)
+    for (int x = 0; x < w; ++x) {
+      const int cx = x + dx, cy = y + dy;
+      if (ref.data[y * w + x] < 50 || cx < 0 || cy < 0 || cx + 1 >= cw || cy >= ch) continue;
+      ++out.walls;
+      out.wrong += costmap.data[cy * cw + cx] != 100 || costmap.data[cy * cw + cx + 1] < 99;
+    }
+  return out;
+}
+
+}  // namespace
+
 TEST(Costmap, PublishesTheWholeCostmapThenChangedBoxes) {
   ros::NodeHandle nh;
   // Both as a reader has them: whole, then kept current with every update.
   fm_rostest::MapListener costmaps(nh, "costmap"), maps(nh, "map");
   ASSERT_TRUE(fm_rostest::spinUntil([&] { return costmaps.updates >= 3 && maps.have; }, 40.0))
       << costmaps.updates << " costmap_updates";
-  fm_rostest::spinUntil([] { return false; }, 2.0);
-  // The map as it is now against the costmap as it is now (the costmap runs at 5 Hz, the map's updates at 1 Hz:
-  // a few cells may be one cycle behind).
-  const nav_msgs::OccupancyGrid &ref = maps.map, &costmap = costmaps.map;
-  std::printf("costmap: %zu whole, %zu updates; map: %zu whole, %zu updates\n", costmaps.wholes, costmaps.updates,
-              maps.wholes, maps.updates);
+  // The map as it is now against the costmap as it is now: the costmap runs at 5 Hz, the map's updates at 1 Hz,
+  // and a whole new map (the mapped area grew) reaches the costmap a cycle later. Up to three looks, 2 s apart.
+  WallCheck check;
+  for (int look = 0; look < 3 && (look == 0 || check.wrong >= check.walls / 20); ++look) {
+    fm_rostest::spinUntil([] { return false; }, 2.0);
+    check = checkWalls(maps.map, costmaps.map);
+    std::printf("look %d: costmap %zu whole, %zu updates; map %zu whole, %zu updates; %d of %d walls wrong\n", look,
+                costmaps.wholes, costmaps.updates, maps.wholes, maps.updates, check.wrong, check.walls);
+  }
   EXPECT_EQ(costmaps.misfits, 0u) << "updates that do not fit the costmap";
   EXPECT_EQ(maps.misfits, 0u) << "map updates that do not fit the map";
-  EXPECT_EQ(costmap.header.frame_id, "robot1/map");
-  ASSERT_EQ(ref.info.resolution, costmap.info.resolution);
-  // The map's walls are lethal; the cell beside each is at least inscribed (the map may have grown since:
-  // cells are matched by position).
-  const double res = ref.info.resolution;
-  const int dx = static_cast<int>(std::lround((ref.info.origin.position.x - costmap.info.origin.position.x) / res));
-  const int dy = static_cast<int>(std::lround((ref.info.origin.position.y - costmap.info.origin.position.y) / res));
-  const int w = ref.info.width, cw = costmap.info.width, ch = costmap.info.height;
-  int walls = 0, wrong = 0;
-  for (int y = 0; y < static_cast<int>(ref.info.height); ++y)
-    for (int x = 0; x < w; ++x) {
-      const int cx = x + dx, cy = y + dy;
-      if (ref.data[y * w + x] < 50 || cx < 0 || cy < 0 || cx + 1 >= cw || cy >= ch) continue;
-      ++walls;
-      wrong += costmap.data[cy * cw + cx] != 100 || costmap.data[cy * cw + cx + 1] < 99;
-    }
-  EXPECT_GT(walls, 100);
-  EXPECT_LT(wrong, walls / 20) << wrong << " of " << walls << " walls not lethal with an inscribed neighbour";
+  EXPECT_EQ(costmaps.map.header.frame_id, "robot1/map");
+  ASSERT_EQ(maps.map.info.resolution, costmaps.map.info.resolution);
+  EXPECT_GT(check.walls, 100);
+  EXPECT_LT(check.wrong, check.walls / 20) << check.wrong << " of " << check.walls
+                                           << " walls not lethal with an inscribed neighbour";
 }
 
 TEST(Costmap, ALayerLoadsByNameThroughPluginlib) {
