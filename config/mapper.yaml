@@ -33,7 +33,7 @@ publish_updates: true       # false: the whole map every time instead (readers t
 full_map_period: 120.0      # s: the whole map on map (and map_metadata) at least this often; every new reader gets it at once
 update_tile: 16             # cells: map_updates carry the changed tiles of this side
 updates_per_publish: 8      # at most this many map_updates messages a publish (nearby tiles merged): a reader's queue holds them
-min_resize_period: 10.0     # s (wall): the published grid takes a new size at most this often (beyond it waits)
+min_resize_period: 30.0     # s (wall): the published grid takes a new size at most this often (beyond it waits), or when the camera comes within half of map_growth_tiles of its edge
 map_growth_tiles: 4         # tiles (2.56 m at 1 cm): the published grid grows this far past what was mapped, so seldom
 tf_rate: 20.0               # Hz, map -> odom
 transform_tolerance: 0.1    # s the map -> odom stamp is post-dated

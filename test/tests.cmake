@@ -124,3 +124,6 @@ else()
     COMMAND sh -c "echo 'SKIPPED: costmap_2d is not installed, so its adapter layer was not built or tested'; exit 77")
   set_tests_properties(costmap_2d_adapter_skipped PROPERTIES SKIP_RETURN_CODE 77)
 endif()
+
+# costmap_node refuses an unknown plugin type (naming the layers there are) and a malformed footprint at start.
+add_test(NAME costmap_node_refuses COMMAND bash ${PROJECT_SOURCE_DIR}/test/costmap_node_refuses.sh ${CMAKE_BINARY_DIR})

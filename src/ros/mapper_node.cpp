@@ -140,6 +140,10 @@ void MapperNode::onCloud(const sensor_msgs::PointCloud2::ConstPtr& msg) {
     return;
   }
   dirty_ = true;
+  const Eigen::Vector3d at = liftPose(mapper_->mapToOdom()) * odom_T_sensor.translation();
+  const double res = mapper_->settings().resolution;
+  sensor_cell_ = {static_cast<int>(std::floor(at.x() / res)), static_cast<int>(std::floor(at.y() / res))};
+  have_sensor_ = true;
   if (point_map_) {
     point_map_->insert(view, liftPose(mapper_->mapToOdom()) * odom_T_sensor);
   }
@@ -151,10 +155,13 @@ void MapperNode::onCloud(const sensor_msgs::PointCloud2::ConstPtr& msg) {
 void MapperNode::publishMap(bool force) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (!dirty_ && !force) return;
-  // A new size at most every min_resize_period (what lies beyond the grid waits): a robot exploring grows its
-  // map in bursts, and every new size is a whole map for every reader.
+  // A new size at most every min_resize_period (what lies beyond the grid waits), unless the camera came within
+  // half the growth margin of its edge: a robot exploring grows its map in bursts, and every new size is a whole map
+  // for every reader, so one new size takes in the growth of several sides.
   const ros::WallTime wall = ros::WallTime::now();
-  const bool may_resize = canvas_.cells().empty() || wall - last_resize_ >= ros::WallDuration(min_resize_period_);
+  const bool near_edge = have_sensor_ && !canvas_.holds(sensor_cell_.x(), sensor_cell_.y(), canvas_.margin() / 2);
+  const bool may_resize =
+      canvas_.cells().empty() || near_edge || wall - last_resize_ >= ros::WallDuration(min_resize_period_);
   if (may_resize && canvas_.cover(mapper_->grid().bounds())) {
     last_resize_ = wall;
     if (publish_updates_) ROS_INFO("mapper: the map grew to %d x %d cells: sending it whole", canvas_.cells().width(), canvas_.cells().height());

@@ -143,16 +143,20 @@ TEST(TiledGrid, NegativeCellsAroundTheOriginWork) {
   EXPECT_EQ(g.tileCount(), 2u);
 }
 
-TEST(MapCanvas, GrowsOnlyOnTheSidesCrossedAndByItsMargin) {
+TEST(MapCanvas, GrowsPastTheTilesByItsMarginWhereLessIsLeft) {
   fm::MapCanvas canvas(128);
   EXPECT_TRUE(canvas.cover({0, 0, 64, 64}));
   EXPECT_EQ(canvas.cells().x0, -128);
   EXPECT_EQ(canvas.cells().x1, 192);
   EXPECT_FALSE(canvas.cover({-64, 0, 128, 128})) << "inside: no new size";
   EXPECT_TRUE(canvas.cover({-64, 0, 256, 128}));
-  EXPECT_EQ(canvas.cells().x1, 256 + 128);
-  EXPECT_EQ(canvas.cells().x0, -128) << "the other side stays";
-  EXPECT_EQ(canvas.cells().y1, 192);
+  EXPECT_EQ(canvas.cells().x1, 256 + 128) << "crossed: the margin past the tiles";
+  EXPECT_EQ(canvas.cells().x0, -64 - 128) << "64 cells of room left: out to the margin while it grows anyway";
+  EXPECT_EQ(canvas.cells().y1, 128 + 128) << "the same";
+  EXPECT_EQ(canvas.cells().y0, -128) << "a margin's room left: stays";
+  EXPECT_TRUE(canvas.holds(0, 0, 128));
+  EXPECT_FALSE(canvas.holds(0, 0, 129)) << "128 cells to the bottom side";
+  EXPECT_FALSE(canvas.holds(400, 0, 0)) << "outside";
 }
 
 TEST(TiledGrid, ExportsOverACanvasWithTilesInTheirCells) {
