@@ -29,7 +29,7 @@ generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES fleet_mapping_common fleet_mapping_costmap fleet_mapping_robot fleet_mapping_sim fleet_mapping_mapping fleet_mapping_planning fleet_mapping_ros
+  LIBRARIES fleet_mapping_common fleet_mapping_costmap fleet_mapping_infrastructure fleet_mapping_robot fleet_mapping_sim fleet_mapping_mapping fleet_mapping_planning fleet_mapping_ros
   CATKIN_DEPENDS roscpp std_msgs geometry_msgs sensor_msgs nav_msgs map_msgs tf2_ros message_runtime
   DEPENDS EIGEN3)  # its headers include Eigen
 
@@ -182,6 +182,13 @@ add_executable(serial_bridge_node src/nodes/serial_bridge_node.cpp)
 target_include_directories(serial_bridge_node PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(serial_bridge_node fleet_mapping_serial_bridge ${catkin_LIBRARIES})
 
+# Infrastructure cameras: camera model, Objectron's box keypoints, box triangulation.
+add_library(fleet_mapping_infrastructure
+  src/infrastructure/box_keypoints.cpp
+  src/infrastructure/camera_model.cpp
+  src/infrastructure/box_triangulation.cpp)
+target_link_libraries(fleet_mapping_infrastructure PUBLIC fleet_mapping_common)
+
 # ---- costmap: the pluginlib layers and the node that loads them ----
 # Debian's pluginlib is a CMake package of its own (pluginlib::pluginlib); Noetic's comes through catkin.
 find_package(pluginlib QUIET)
@@ -242,6 +249,7 @@ fm_data_program(bench_recogniser src/bench/bench_recogniser.cpp fleet_mapping_re
 fm_data_program(eval_mapping src/eval/eval_mapping.cpp fleet_mapping_eval)
 fm_data_program(eval_merging src/eval/eval_merging.cpp fleet_mapping_merge_eval)
 fm_data_program(eval_recogniser src/eval/eval_recogniser.cpp fleet_mapping_recognition_eval)
+fm_data_program(eval_triangulation src/eval/eval_triangulation.cpp fleet_mapping_infrastructure)
 
 add_executable(merge_maps src/tools/merge_maps.cpp)
 target_link_libraries(merge_maps fleet_mapping_merge_eval)

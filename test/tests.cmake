@@ -109,6 +109,9 @@ target_link_libraries(test_costmap fleet_mapping_costmap GTest::gtest_main)
 catkin_add_gtest(test_map_changes test/unit/test_map_changes.cpp)
 target_link_libraries(test_map_changes fleet_mapping_common GTest::gtest_main)
 
+catkin_add_gtest(test_infrastructure test/unit/test_infrastructure.cpp)
+target_link_libraries(test_infrastructure fleet_mapping_infrastructure GTest::gtest_main)
+
 catkin_add_gtest(test_block_corridor test/unit/test_block_corridor.cpp)
 target_link_libraries(test_block_corridor fleet_mapping_planning GTest::gtest_main)
 
