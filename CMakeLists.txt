@@ -23,7 +23,7 @@ find_package(PCL REQUIRED COMPONENTS common io filters segmentation features sea
 find_package(ompl REQUIRED)
 find_package(octomap QUIET)  # optional: bench_mapper compares against it when present
 
-add_message_files(FILES MapObject.msg)
+add_message_files(FILES MapObject.msg BoxDetection.msg BoxDetectionArray.msg)
 add_service_files(FILES SaveMap.srv ObjectName.srv)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 
@@ -158,6 +158,7 @@ target_link_libraries(fleet_mapping_recognition_eval PUBLIC fleet_mapping_recogn
 # ---- ROS layer: conversions, params, node classes ----
 add_library(fleet_mapping_ros
   src/ros/conversions.cpp
+  src/ros/box_detection_conversions.cpp
   src/ros/params.cpp
   src/ros/sim_node.cpp
   src/ros/mapper_node.cpp
@@ -166,7 +167,7 @@ add_library(fleet_mapping_ros
   src/ros/recogniser_node.cpp)
 target_include_directories(fleet_mapping_ros PUBLIC ${catkin_INCLUDE_DIRS} ${CATKIN_DEVEL_PREFIX}/include)
 target_link_libraries(fleet_mapping_ros PUBLIC fleet_mapping_sim fleet_mapping_mapping fleet_mapping_planning
-  fleet_mapping_planning_ompl fleet_mapping_merging fleet_mapping_recognition ${catkin_LIBRARIES})
+  fleet_mapping_planning_ompl fleet_mapping_merging fleet_mapping_recognition fleet_mapping_infrastructure ${catkin_LIBRARIES})
 add_dependencies(fleet_mapping_ros ${catkin_EXPORTED_TARGETS} ${PROJECT_NAME}_generate_messages_cpp)
 
 # The rosserial host for the robot's microcontroller: ROS-free core (protocol session, asio serial port).

@@ -1,9 +1,12 @@
 // Conversions between the cores and ROS messages: no roscore needed.
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include <cmath>
 #include <cstring>
 
+#include "fleet_mapping/ros/box_detection_conversions.h"
 #include "fleet_mapping/ros/conversions.h"
 #include "fleet_mapping/ros/params.h"
 
@@ -99,4 +102,23 @@ TEST(Params, TfPrefixFromNamespace) {
   EXPECT_EQ(rc::tfPrefixForNamespace("/robot1"), "robot1/");
   EXPECT_EQ(rc::tfPrefixForNamespace("/robot1/"), "robot1/");
   EXPECT_EQ(rc::tfPrefixForNamespace("/"), "");
+}
+
+TEST(Conversions, BoxDetectionsCarryNineFiniteKeypoints) {
+  fleet_mapping::ros_conv::BoxPixels px;
+  for (int k = 0; k < 9; ++k) px[k] = {10.0 * k, 480.0 - k};
+  fleet_mapping::BoxDetection d = fleet_mapping::ros_conv::toBoxDetectionMsg("box", 0.9, px, 640, 480);
+  ASSERT_EQ(d.u_normalized.size(), 9u);
+  EXPECT_NEAR(d.u_normalized[8], 80.0 / 640.0, 1e-12);
+  EXPECT_NEAR(d.v_normalized[0], 1.0, 1e-12);
+  fleet_mapping::ros_conv::BoxPixels back;
+  std::string why;
+  ASSERT_TRUE(fleet_mapping::ros_conv::keypointsOf(d, back, why)) << why;
+  EXPECT_EQ(back[3], px[3]);
+  d.v[4] = std::numeric_limits<double>::infinity();
+  EXPECT_FALSE(fleet_mapping::ros_conv::keypointsOf(d, back, why));
+  EXPECT_NE(why.find("keypoint 4"), std::string::npos) << why;
+  d.u.pop_back();
+  EXPECT_FALSE(fleet_mapping::ros_conv::keypointsOf(d, back, why));
+  EXPECT_NE(why.find("9 keypoints"), std::string::npos) << why;
 }
