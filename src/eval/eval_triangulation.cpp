@@ -2,7 +2,8 @@
 // 10 m x 8 m room watched by 4 cameras in its corners (2.8 m up, 640 x 480, 60 deg, aimed at the middle of the
 // floor; two cameras: diagonally opposite corners, as two would be installed to cover a room): 250 boxes per case, each seen whole by every camera of the case, with its 9 Objectron keypoints
 // projected exactly and blurred by Gaussian pixel noise. Errors against the true box, for 2, 3 and 4 cameras at
-// 1 and 3 px, and for one camera (the floor fallback). Prints `name: value unit`; no arguments.
+// 1 and 3 px, and for one camera (the floor fallback); the time per object (2 cameras, 1 px) is the median over the
+// boxes of the fastest of 3 runs. Prints `name: value unit`; no arguments.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -35,7 +36,7 @@ std::vector<fi::CameraModel> cornerCameras() {
 struct Errors {
   std::vector<double> position, size, yaw_deg;
   int near_border = 0, failed = 0, fallback = 0;
-  double ms = 0.0;
+  double ms = 0.0;  // median per object
 };
 
 // A random box that every camera sees whole; near_border: a keypoint within 10 % of some image's edge.
@@ -62,7 +63,7 @@ Errors run(const std::vector<const fi::CameraModel*>& cams, double noise_px, uns
   std::mt19937 rng(seed);
   std::normal_distribution<double> noise(0.0, noise_px);
   Errors e;
-  double total_ms = 0.0;
+  std::vector<double> times;
   for (int i = 0; i < kBoxes; ++i) {
     bool near = false;
     const fi::UprightBox truth = randomBox(rng, cams, near);
@@ -78,9 +79,14 @@ Errors run(const std::vector<const fi::CameraModel*>& cams, double noise_px, uns
       }
       views.push_back(v);
     }
-    const auto t0 = Clock::now();
-    const fi::BoxEstimate est = fi::triangulateBox(views);
-    total_ms += fm_bench::msSince(t0);
+    fi::BoxEstimate est;
+    std::vector<double> t;  // the fastest of 3 (this VM's neighbours slow single runs down)
+    for (int rep = 0; rep < 3; ++rep) {
+      const auto t0 = Clock::now();
+      est = fi::triangulateBox(views);
+      t.push_back(fm_bench::msSince(t0));
+    }
+    times.push_back(fm_bench::fastest(t));
     if (!est.ok) {
       ++e.failed;
       continue;
@@ -91,7 +97,7 @@ Errors run(const std::vector<const fi::CameraModel*>& cams, double noise_px, uns
     const double d = std::abs(std::remainder(est.box.yaw - truth.yaw, M_PI));  // an upright box is the same turned by pi
     e.yaw_deg.push_back(d * 180.0 / M_PI);
   }
-  e.ms = total_ms / kBoxes;
+  e.ms = fm_bench::median(times);
   return e;
 }
 

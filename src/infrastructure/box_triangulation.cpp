@@ -63,8 +63,18 @@ void residuals(const Params& q, const std::vector<Projector>& views, Eigen::Vect
     }
 }
 
-// Levenberg-Marquardt with forward-difference Jacobians.
-Params refine(Params q, const std::vector<BoxView>& views, int iterations) {
+// The box's bottom on the floor: its centre half its height above.
+struct Floor {
+  bool pinned = false;
+  double z = 0.0;
+  void apply(Params& q) const {
+    if (pinned) q[2] = z + 0.5 * q[5];
+  }
+};
+
+// Levenberg-Marquardt with forward-difference Jacobians (the centre's height follows the box's when pinned).
+Params refine(Params q, const std::vector<BoxView>& views, int iterations, const Floor& floor = {}) {
+  floor.apply(q);
   const std::vector<Projector> proj = projectors(views);
   Eigen::VectorXd r, rn, rd;
   residuals(q, proj, r);
@@ -72,9 +82,14 @@ Params refine(Params q, const std::vector<BoxView>& views, int iterations) {
   Eigen::MatrixXd J(r.size(), 7);
   for (int it = 0; it < iterations; ++it) {
     for (int j = 0; j < 7; ++j) {
+      if (floor.pinned && j == 2) {
+        J.col(j).setZero();
+        continue;
+      }
       Params d = q;
       const double h = j == 6 ? 1e-6 : 1e-6 * std::max(1.0, std::abs(q[j]));
       d[j] += h;
+      floor.apply(d);
       residuals(d, proj, rd);
       J.col(j) = (rd - r) / h;
     }
@@ -84,9 +99,11 @@ Params refine(Params q, const std::vector<BoxView>& views, int iterations) {
     for (int tries = 0; tries < 8 && !improved; ++tries) {
       Eigen::Matrix<double, 7, 7> A = JtJ;
       A.diagonal() *= 1.0 + lambda;
+      if (floor.pinned) A(2, 2) = 1.0;  // no step of its own
       const Params step = A.ldlt().solve(-g);
       Params next = q + step;
       next.segment<3>(3) = next.segment<3>(3).cwiseMax(1e-3);  // sizes stay positive
+      floor.apply(next);
       residuals(next, proj, rn);
       if (rn.squaredNorm() < cost) {
         const double gain = cost - rn.squaredNorm();
@@ -135,6 +152,8 @@ bool fromFloor(const BoxView& v, UprightBox& box) {
 void TriangulationSettings::validate() const {
   require(max_iterations >= 0 && max_iterations <= 1000, "max_iterations", "must be in 0..1000");
   require(outlier_px > 0.0, "outlier_px", "must be > 0 px");
+  require(floor_snap >= 0.0 && floor_snap < 10.0, "floor_snap", "must be in [0, 10) m");
+  require(std::isfinite(floor_z), "floor_z", "must be finite");
 }
 
 bool nearestPoint(const std::vector<Ray>& rays, Eigen::Vector3d& p) {
@@ -167,8 +186,8 @@ BoxEstimate triangulateBox(const std::vector<BoxView>& all, const TriangulationS
   if (views.size() == 1) {
     if (!s.floor_fallback) return e.why = "one camera only", e;
     if (!fromFloor(views[0], e.box)) return e.why = "one camera, and its bottom corners' rays miss the floor", e;
-    e.box = boxOf(refine(paramsOf(e.box), views, s.max_iterations));
-    e.ok = true, e.from_floor = true, e.cameras = 1, e.rms_px = reprojectionRms(e.box, views);
+    e.box = boxOf(refine(paramsOf(e.box), views, s.max_iterations, Floor{true, s.floor_z}));
+    e.ok = true, e.from_floor = e.on_floor = true, e.cameras = 1, e.rms_px = reprojectionRms(e.box, views);
     return e;
   }
   for (;;) {
@@ -189,8 +208,14 @@ BoxEstimate triangulateBox(const std::vector<BoxView>& all, const TriangulationS
     if (worst_rms <= s.outlier_px || views.size() <= 2) break;
     views.erase(views.begin() + static_cast<std::ptrdiff_t>(worst));
   }
+  // A box whose bottom came out near the floor stands on it, when standing there fits the pixels as well (within
+  // 10 % and a tenth of a pixel): refitted so. A box on a low step keeps its height.
+  if (s.floor_snap > 0.0 && std::abs(e.box.centre.z() - 0.5 * e.box.size.z() - s.floor_z) < s.floor_snap) {
+    const UprightBox standing = boxOf(refine(paramsOf(e.box), views, s.max_iterations, Floor{true, s.floor_z}));
+    if (reprojectionRms(standing, views) <= 1.1 * reprojectionRms(e.box, views) + 0.1) e.box = standing, e.on_floor = true;
+  }
   e.ok = true, e.cameras = static_cast<int>(views.size()), e.rms_px = reprojectionRms(e.box, views);
-  if (!e.box.centre.allFinite() || !e.box.size.allFinite()) return BoxEstimate{false, "the fit diverged", {}, 0.0, 0, false};
+  if (!e.box.centre.allFinite() || !e.box.size.allFinite()) return BoxEstimate{false, "the fit diverged", {}, 0.0, 0, false, false};
   return e;
 }
 

@@ -125,3 +125,17 @@ TEST(TriangulateBox, BadKeypointsAndOneCamera) {
   s.outlier_px = 0.0;
   EXPECT_THROW(s.validate(), fleet_mapping::SettingsError);
 }
+
+TEST(TriangulateBox, ABoxOnTheFloorIsFittedStandingThereOneOnAStepIsNot) {
+  const fi::CameraModel a = camera({0.3, 0.3, 2.8}), b = camera({9.7, 7.7, 2.8});
+  const fi::BoxEstimate floor = fi::triangulateBox({view(a, aBox(), 1.0, 5), view(b, aBox(), 1.0, 6)});
+  ASSERT_TRUE(floor.ok);
+  EXPECT_TRUE(floor.on_floor);
+  EXPECT_NEAR(floor.box.centre.z() - floor.box.size.z() / 2, 0.0, 1e-9) << "its bottom on the floor";
+  fi::UprightBox raised = aBox();
+  raised.centre.z() += 0.05;  // on a 5 cm step: the exact pixels say so
+  const fi::BoxEstimate step = fi::triangulateBox({view(a, raised), view(b, raised)});
+  ASSERT_TRUE(step.ok);
+  EXPECT_FALSE(step.on_floor);
+  EXPECT_LT((step.box.centre - raised.centre).norm(), 1e-6);
+}
