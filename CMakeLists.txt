@@ -91,7 +91,8 @@ add_library(fleet_mapping_costmap
   src/costmap/layer.cpp
   src/costmap/layered_costmap.cpp
   src/costmap/static_layer.cpp
-  src/costmap/inflation_layer.cpp)
+  src/costmap/inflation_layer.cpp
+  src/costmap/camera_obstacle_layer.cpp)
 target_link_libraries(fleet_mapping_costmap PUBLIC fleet_mapping_common)
 
 add_library(fleet_mapping_planning

@@ -6,15 +6,22 @@
 //   (4e6): median and p90 over 41 changes (each the fastest of 3), a new 10 cm obstacle in each corner;
 // - a whole-map update of Willow (every layer reset: static copy and every cell re-inflated) over OpenCV's exact
 //   distance transform of the same obstacles (DIST_MASK_PRECISE) in the same run, on one core and on all.
+// - the camera-obstacle layer after 100 obstacles (0.2-1.0 m boxes, any yaw) all moved to new places on the 1e6-cell
+//   crop: its own work (bounds, then its costs written over the union of their old and new places; each the
+//   fastest of 3) and the whole update cycle with the static and inflation layers; medians over 21 moves.
 // Every whole-map time is the fastest of 7 (this VM's neighbours make single runs vary by 2x), alternated.
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <memory>
+#include <random>
+#include <string>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "bench_maps.h"
 #include "bench_util.h"
+#include "fleet_mapping/costmap/camera_obstacle_layer.h"
 #include "fleet_mapping/costmap/footprint.h"
 #include "fleet_mapping/costmap/inflation_layer.h"
 #include "fleet_mapping/costmap/layered_costmap.h"
@@ -105,6 +112,57 @@ void benchWholeMap(const fm::OccupancyGridData& willow) {
   std::printf("willow_inflation_over_distance_transform_all_threads: %.2f ratio\n", a / c_all);
 }
 
+// A box of random size (0.2-1.0 m a side) and yaw somewhere on a w x h metre map.
+fc::Polygon randomBox(std::mt19937& rng, double w, double h) {
+  std::uniform_real_distribution<double> side(0.2, 1.0), x(0.5, w - 0.5), y(0.5, h - 0.5), yaw(-M_PI, M_PI);
+  const double l = side(rng), b = side(rng), t = yaw(rng), cx = x(rng), cy = y(rng);
+  fc::Polygon p;
+  for (const auto& c : {Eigen::Vector2d(-l, -b), Eigen::Vector2d(l, -b), Eigen::Vector2d(l, b), Eigen::Vector2d(-l, b)})
+    p.emplace_back(cx + 0.5 * (std::cos(t) * c.x() - std::sin(t) * c.y()), cy + 0.5 * (std::sin(t) * c.x() + std::cos(t) * c.y()));
+  return p;
+}
+
+void benchCameraLayer(const fm::OccupancyGridData& map) {
+  fc::LayeredCostmap costmap(true);
+  auto st = std::make_shared<fc::StaticLayer>();
+  auto cams = std::make_shared<fc::CameraObstacleLayer>();
+  fc::InflationSettings inf;
+  inf.inflation_radius = 0.65, inf.cost_scaling_factor = 7.0;
+  auto inflation = std::make_shared<fc::InflationLayer>(inf);
+  costmap.addLayer(st, "static"), costmap.addLayer(cams, "camera_obstacles"), costmap.addLayer(inflation, "inflation");
+  costmap.setFootprint(fc::circleFootprint(0.53));
+  st->setMap(map);
+  std::mt19937 rng(11);
+  const double w = map.width * map.resolution, h = map.height * map.resolution;
+  for (int i = 0; i < 100; ++i) cams->setObstacle("o" + std::to_string(i), randomBox(rng, w, h));
+  costmap.updateMap(0, 0, 0);
+  std::vector<double> layer, cycle;
+  for (int rep = 0; rep < 21; ++rep) {
+    for (int i = 0; i < 100; ++i) cams->setObstacle("o" + std::to_string(i), randomBox(rng, w, h));
+    // The layer's own work, on a copy of the master.
+    fc::Costmap master = costmap.costmap();
+    auto t0 = Clock::now();
+    fc::Bounds b;
+    cams->updateBounds(0, 0, 0, b);
+    const double bounds_ms = msSince(t0);
+    const fc::CellBox box = master.cellsCovering({b.min_x, b.min_y}, {b.max_x, b.max_y});
+    std::vector<double> t;
+    for (int k = 0; k < 3; ++k) {
+      t0 = Clock::now();
+      cams->updateCosts(master, box);
+      t.push_back(msSince(t0));
+    }
+    layer.push_back(bounds_ms + fastest(t));
+    // The bounds above were taken: all 100 move again for the whole cycle.
+    for (int i = 0; i < 100; ++i) cams->setObstacle("o" + std::to_string(i), randomBox(rng, w, h));
+    t0 = Clock::now();
+    costmap.updateMap(0, 0, 0);
+    cycle.push_back(msSince(t0));
+  }
+  std::printf("camera_layer_100_obstacles_ms: %.3f ms\n", fm_bench::median(layer));
+  std::printf("costmap_update_100_obstacles_ms: %.3f ms\n", fm_bench::median(cycle));
+}
+
 }  // namespace
 
 int main() {
@@ -118,5 +176,6 @@ int main() {
   benchUpdate("1e6", fm_bench::upsampledCrop(willow, 380, 300, 200, 200, 5));
   benchUpdate("4e6", fm_bench::upsampledCrop(willow, 380, 300, 400, 400, 5));
   benchWholeMap(willow);
+  benchCameraLayer(fm_bench::upsampledCrop(willow, 380, 300, 200, 200, 5));
   return 0;
 }

@@ -7,6 +7,7 @@
 #include <memory>
 #include <random>
 
+#include "fleet_mapping/costmap/camera_obstacle_layer.h"
 #include "fleet_mapping/costmap/distance_field.h"
 #include "fleet_mapping/costmap/footprint.h"
 #include "fleet_mapping/costmap/inflation_layer.h"
@@ -290,4 +291,60 @@ TEST(Footprint, ParsesCostmap2dsFormatAndRefusesMalformedOnes) {
     EXPECT_FALSE(fc::parseFootprint(bad, p, why)) << bad;
     EXPECT_FALSE(why.empty());
   }
+}
+
+namespace {
+
+// An axis-aligned rectangle, map frame.
+fc::Polygon rect(double x0, double y0, double x1, double y1) { return {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}; }
+
+int lethalIn(const fc::Costmap& c, const fc::CellBox& b) {
+  int n = 0;
+  for (int y = b.y0; y < b.y1; ++y)
+    for (int x = b.x0; x < b.x1; ++x) n += c.cost(x, y) == fc::kLethal;
+  return n;
+}
+
+}  // namespace
+
+TEST(CameraObstacleLayer, AMovedObstacleUpdatesItsOldAndNewPlaceOnlyAndNeverAWall) {
+  fc::LayeredCostmap costmap(false);
+  auto map = std::make_shared<fc::StaticLayer>();
+  auto cams = std::make_shared<fc::CameraObstacleLayer>();
+  costmap.addLayer(map, "static");
+  costmap.addLayer(cams, "camera_obstacles");
+  map->setMap(grid(100, 100, 0.05, {{22, 22}}));  // a wall cell where the box will stand first
+  costmap.updateMap(0, 0, 0);
+  cams->setObstacle("box", rect(1.0, 1.0, 1.5, 1.25));  // cells 20..29 x 20..24
+  const fc::CellBox first = costmap.updateMap(0, 0, 0);
+  EXPECT_EQ(lethalIn(costmap.costmap(), {20, 20, 30, 25}), 50);
+  EXPECT_LE(first.width() * first.height(), 12 * 7) << "only round the obstacle";
+  cams->setObstacle("box", rect(3.0, 3.0, 3.5, 3.25));  // moved
+  const fc::CellBox moved = costmap.updateMap(0, 0, 0);
+  EXPECT_EQ(lethalIn(costmap.costmap(), {60, 60, 70, 65}), 50) << "at its new place";
+  EXPECT_EQ(lethalIn(costmap.costmap(), {20, 20, 30, 25}), 1) << "gone from the old one, but for the wall";
+  EXPECT_EQ(costmap.costmap().cost(22, 22), fc::kLethal);
+  EXPECT_TRUE(moved.contains(20, 20) && moved.contains(69, 64)) << "old and new place";
+  EXPECT_LT(costmap.costmap().cost(10, 80), fc::kLethal);
+  cams->removeObstacle("box");
+  costmap.updateMap(0, 0, 0);
+  EXPECT_EQ(lethalIn(costmap.costmap(), {60, 60, 70, 65}), 0);
+  EXPECT_TRUE(costmap.updateMap(0, 0, 0).empty()) << "nothing changed: nothing to update";
+}
+
+TEST(CameraObstacleLayer, FillsTheCellsWhoseCentresLieInsideATurnedFootprint) {
+  fc::Costmap c(fm::GridGeometry{200, 200, 0.01, {0.0, 0.0}, 0.0}, fc::kFreeSpace);
+  const double a = 0.5, h = 0.3;  // a 0.6 m x 0.6 m square turned by 0.5 rad round (1, 1)
+  fc::Polygon sq;
+  for (int k = 0; k < 4; ++k) {
+    const double t = a + k * M_PI / 2;
+    sq.emplace_back(1.0 + h * std::sqrt(2.0) * std::cos(t + M_PI / 4), 1.0 + h * std::sqrt(2.0) * std::sin(t + M_PI / 4));
+  }
+  fc::fillPolygon(c, sq, c.all(), fc::kLethal);
+  EXPECT_NEAR(lethalIn(c, c.all()), 3600, 60) << "its area in cells";
+  EXPECT_EQ(c.cost(100, 100), fc::kLethal);
+  fc::fillPolygon(c, rect(-1.0, -1.0, 5.0, 0.005), {0, 0, 50, 50}, fc::kLethal);
+  EXPECT_EQ(lethalIn(c, {0, 0, 200, 1}), 0) << "row 0's centres (y 0.005 m) are not below 0.005";
+  fc::fillPolygon(c, rect(-1.0, -1.0, 5.0, 0.006), {0, 0, 50, 50}, fc::kLethal);
+  EXPECT_EQ(lethalIn(c, {0, 0, 200, 1}), 50) << "only inside the box given";
 }
