@@ -47,6 +47,9 @@ void envelope(const int32_t* f, int32_t* d, int n, int q0, int q1, std::vector<i
 
 // The same within a radius r, in 16 bits: d[q] = min over |dx| <= r of dx^2 + f[q + dx], one shifted pass per
 // dx (8 lanes per SSE2 instruction; for small radii this beats the envelope). Results above r^2 mean "farther".
+#if defined(__x86_64__) && defined(__GNUC__)
+__attribute__((target_clones("avx2", "default")))  // 16 lanes where the CPU has them, chosen at load time
+#endif
 void bounded(const int16_t* f, int16_t* d, int n, int q0, int q1, int r) {
   std::copy(f + q0, f + q1, d + q0);
   for (int dx = 1; dx <= r; ++dx) {
