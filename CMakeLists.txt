@@ -188,7 +188,9 @@ target_link_libraries(serial_bridge_node fleet_mapping_serial_bridge ${catkin_LI
 add_library(fleet_mapping_infrastructure
   src/infrastructure/box_keypoints.cpp
   src/infrastructure/camera_model.cpp
-  src/infrastructure/box_triangulation.cpp)
+  src/infrastructure/box_triangulation.cpp
+  src/infrastructure/association.cpp
+  src/infrastructure/obstacle_tracker.cpp)
 target_link_libraries(fleet_mapping_infrastructure PUBLIC fleet_mapping_common)
 
 # ---- costmap: the pluginlib layers and the node that loads them ----

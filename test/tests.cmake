@@ -130,3 +130,6 @@ endif()
 
 # costmap_node refuses an unknown plugin type (naming the layers there are) and a malformed footprint at start.
 add_test(NAME costmap_node_refuses COMMAND bash ${PROJECT_SOURCE_DIR}/test/costmap_node_refuses.sh ${CMAKE_BINARY_DIR})
+
+catkin_add_gtest(test_infrastructure_tracking test/unit/test_infrastructure_tracking.cpp)
+target_link_libraries(test_infrastructure_tracking fleet_mapping_infrastructure GTest::gtest_main)
