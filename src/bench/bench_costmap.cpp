@@ -134,11 +134,14 @@ void benchCameraLayer(const fm::OccupancyGridData& map) {
   st->setMap(map);
   std::mt19937 rng(11);
   const double w = map.width * map.resolution, h = map.height * map.resolution;
-  for (int i = 0; i < 100; ++i) cams->setObstacle("o" + std::to_string(i), randomBox(rng, w, h));
+  auto moveAll = [&] {
+    for (int i = 0; i < 100; ++i) cams->setObstacle("o" + std::to_string(i), randomBox(rng, w, h));
+  };
+  moveAll();
   costmap.updateMap(0, 0, 0);
   std::vector<double> layer, cycle;
   for (int rep = 0; rep < 21; ++rep) {
-    for (int i = 0; i < 100; ++i) cams->setObstacle("o" + std::to_string(i), randomBox(rng, w, h));
+    moveAll();
     // The layer's own work, on a copy of the master.
     fc::Costmap master = costmap.costmap();
     auto t0 = Clock::now();
@@ -153,8 +156,7 @@ void benchCameraLayer(const fm::OccupancyGridData& map) {
       t.push_back(msSince(t0));
     }
     layer.push_back(bounds_ms + fastest(t));
-    // The bounds above were taken: all 100 move again for the whole cycle.
-    for (int i = 0; i < 100; ++i) cams->setObstacle("o" + std::to_string(i), randomBox(rng, w, h));
+    moveAll();  // the bounds above were taken: all 100 move again for the whole cycle
     t0 = Clock::now();
     costmap.updateMap(0, 0, 0);
     cycle.push_back(msSince(t0));

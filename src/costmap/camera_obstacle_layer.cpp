@@ -40,11 +40,11 @@ void CameraObstacleLayer::updateCosts(Costmap& master, const CellBox& box) {
 }
 
 void CameraObstacleLayer::reset() {
-  for (const auto& o : obstacles_) pending_.include(boundsOf(o.second));
+  pending_.include(allFootprints());
   obstacles_.clear();
 }
 
-Bounds CameraObstacleLayer::everything() const {
+Bounds CameraObstacleLayer::allFootprints() const {
   Bounds b;
   for (const auto& o : obstacles_) b.include(boundsOf(o.second));
   return b;

@@ -35,7 +35,7 @@ bool finiteView(const BoxView& v) {
 struct Projector {
   Eigen::Matrix3d R;
   Eigen::Vector3d t;
-  double fx, fy, cx, cy;
+  const PinholeIntrinsics* k;
   const std::array<Eigen::Vector2d, kKeypoints>* pixels;
 };
 
@@ -43,8 +43,7 @@ std::vector<Projector> projectors(const std::vector<BoxView>& views) {
   std::vector<Projector> out;
   for (const BoxView& v : views) {
     const Eigen::Isometry3d inv = v.camera->world_T_optical.inverse();
-    const PinholeIntrinsics& k = v.camera->k;
-    out.push_back({inv.linear(), inv.translation(), k.fx, k.fy, k.cx, k.cy, &v.pixels});
+    out.push_back({inv.linear(), inv.translation(), &v.camera->k, &v.pixels});
   }
   return out;
 }
@@ -57,9 +56,9 @@ void residuals(const Params& q, const std::vector<Projector>& views, Eigen::Vect
   for (const Projector& v : views)
     for (int k = 0; k < kKeypoints; ++k) {
       const Eigen::Vector3d c = v.R * pts[k] + v.t;
-      const bool in_front = c.z() > 1e-6;
-      r[i++] = in_front ? v.fx * c.x() / c.z() + v.cx - (*v.pixels)[k].x() : 1e3;
-      r[i++] = in_front ? v.fy * c.y() / c.z() + v.cy - (*v.pixels)[k].y() : 1e3;
+      const Eigen::Vector2d e = c.z() > 1e-6 ? CameraModel::pixelOf(*v.k, c) - (*v.pixels)[k] : Eigen::Vector2d(1e3, 1e3);
+      r[i++] = e.x();
+      r[i++] = e.y();
     }
 }
 

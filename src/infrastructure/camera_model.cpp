@@ -47,7 +47,7 @@ Ray CameraModel::ray(const Eigen::Vector2d& pixel) const {
 bool CameraModel::project(const Eigen::Vector3d& world, Eigen::Vector2d& pixel) const {
   const Eigen::Vector3d p = world_T_optical.inverse() * world;
   if (p.z() <= 1e-6) return false;
-  pixel = {k.fx * p.x() / p.z() + k.cx, k.fy * p.y() / p.z() + k.cy};
+  pixel = pixelOf(k, p);
   return true;
 }
 

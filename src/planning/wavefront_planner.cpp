@@ -45,8 +45,7 @@ void WavefrontPlanner::updateCostmap(const fc::Costmap& c, const fc::CellBox& ch
   const fc::CellBox box = changed.clipped(c.width(), c.height());
   for (int y = box.y0; y < box.y1; ++y)
     std::copy_n(&c.costs()[c.index(box.x0, y)], box.width(), &own_.costs()[own_.index(box.x0, y)]);
-  grid_.update(own_, s_, box);
-  gridChanged(box);
+  updateGrid(box);
 }
 
 bool WavefrontPlanner::updateCostmap(const fc::GridPatch& patch, std::string& why) {
@@ -56,8 +55,7 @@ bool WavefrontPlanner::updateCostmap(const fc::GridPatch& patch, std::string& wh
   for (int r = 0; r < patch.height; ++r)
     for (int c = 0; c < patch.width; ++c)
       own_.setCost(patch.x + c, patch.y + r, fc::occupancyToCost(patch.data[static_cast<size_t>(r) * patch.width + c]));
-  grid_.update(own_, s_, patch.box());
-  gridChanged(patch.box());
+  updateGrid(patch.box());
   return true;
 }
 
@@ -72,8 +70,7 @@ bool WavefrontPlanner::updateMap(const fc::GridPatch& patch, std::string& why) {
   if (!inflater_ || source_ != &inflater_->costmap()) return why = "a map update before any map", false;
   fc::CellBox changed;
   if (!inflater_->applyUpdate(patch, changed, why)) return false;
-  grid_.update(*source_, s_, changed);
-  gridChanged(changed);
+  updateGrid(changed);
   return true;
 }
 
@@ -97,7 +94,10 @@ int WavefrontPlanner::corridorCells() const {
   return static_cast<int>(std::ceil(s_.corridor_half_width / grid_.geometry().resolution));
 }
 
-void WavefrontPlanner::gridChanged(const fc::CellBox& box) { corridor_.update(grid_, box); }
+void WavefrontPlanner::updateGrid(const fc::CellBox& box) {
+  grid_.update(*source_, s_, box);
+  corridor_.update(grid_, box);
+}
 
 // Each search stamps the cells it reached 2 * generation_ (open) or one more (expanded): a new generation
 // forgets every stamp at once.
@@ -224,7 +224,7 @@ Plan WavefrontPlanner::plan(const Eigen::Vector2d& start, const Eigen::Vector2d&
   // A start in the inscribed zone: open the way out for this plan only.
   const auto opened = grid_.openEscape(*source_, s_, sc.x(), sc.y(), static_cast<uint8_t>(std::min(200, s_.maxCellCost() + 1)));
   const fc::CellBox escape = boxOf(opened, grid_);
-  gridChanged(escape);
+  corridor_.update(grid_, escape);
   const size_t limit = std::max<size_t>(2000, geo.cells() / 32);
   // A start boxed in is found by a small flood; then the corridor round the route over blocks, and the whole
   // grid when there is no such route or the corridor holds no path (a block left out can hide one).
@@ -244,7 +244,7 @@ Plan WavefrontPlanner::plan(const Eigen::Vector2d& start, const Eigen::Vector2d&
     plan.message = "ok";
   }
   grid_.restore(opened);
-  gridChanged(escape);
+  corridor_.update(grid_, escape);
   return found ? plan : fail(PlanStatus::NoPath);
 }
 

@@ -37,7 +37,7 @@ class Costmap2DLayer : public costmap_2d::Layer {
 
   // The wrapped layer writes into a copy of costmap_2d's master inside the box, copied back.
   void updateCosts(costmap_2d::Costmap2D& master, int min_i, int min_j, int max_i, int max_j) override {
-    if (!layer_ || !sameGeometry(master)) return;
+    if (!layer_ || !masterGeometry().sameGeometry(work_.geometry())) return;
     const fc::CellBox box = fc::CellBox{min_i, min_j, max_i, max_j}.clipped(work_.width(), work_.height());
     if (box.empty()) return;
     copyBox(master.getCharMap(), work_.costs().data(), box);
@@ -102,23 +102,18 @@ class Costmap2DLayer : public costmap_2d::Layer {
     g.resolution = m.getResolution(), g.origin = {m.getOriginX(), m.getOriginY()};
     return g;
   }
-  bool sameGeometry(const costmap_2d::Costmap2D& m) const {
-    return static_cast<int>(m.getSizeInCellsX()) == work_.width() &&
-           static_cast<int>(m.getSizeInCellsY()) == work_.height();
-  }
   // The wrapped layer sized its grid (a static layer given a new map): costmap_2d's master follows, as costmap_2d's
   // own static layer makes it (not a rolling window). Else the wrapped layer follows the master when that changed.
   void syncGeometry() {
     const GridGeometry wanted = shadow_.costmap().geometry(), master = masterGeometry();
-    if (!wanted.sameGeometry(set_) && wanted.width > 0 && wanted.yaw == 0.0 && !layered_costmap_->isRolling()) {
+    if (!wanted.sameGeometry(work_.geometry()) && wanted.width > 0 && wanted.yaw == 0.0 && !layered_costmap_->isRolling()) {
       layered_costmap_->resizeMap(wanted.width, wanted.height, wanted.resolution, wanted.origin.x(), wanted.origin.y(),
                                   true);  // then matchSize(): adopt()
       return;
     }
-    if (!master.sameGeometry(set_)) adopt(master);
+    if (!master.sameGeometry(work_.geometry())) adopt(master);
   }
-  void adopt(const GridGeometry& g) {
-    set_ = g;
+  void adopt(const GridGeometry& g) {  // work_ keeps the geometry last given to the wrapped layer
     work_.resize(g, fc::kNoInformation);
     shadow_.resizeMap(g);
   }
@@ -128,7 +123,6 @@ class Costmap2DLayer : public costmap_2d::Layer {
 
   fc::LayeredCostmap shadow_;  // gives the wrapped layer its parent: geometry and footprint
   fc::Costmap work_;
-  GridGeometry set_;        // the geometry last given to the wrapped layer
   ros::CallbackQueue queue_;  // the wrapped layer's subscriptions
   std::shared_ptr<fc::Layer> layer_;
 };

@@ -140,13 +140,12 @@ void MapperNode::onCloud(const sensor_msgs::PointCloud2::ConstPtr& msg) {
     return;
   }
   dirty_ = true;
-  const Eigen::Vector3d at = liftPose(mapper_->mapToOdom()) * odom_T_sensor.translation();
+  const Eigen::Isometry3d map_T_sensor = liftPose(mapper_->mapToOdom()) * odom_T_sensor;
   const double res = mapper_->settings().resolution;
-  sensor_cell_ = {static_cast<int>(std::floor(at.x() / res)), static_cast<int>(std::floor(at.y() / res))};
+  sensor_cell_ = {static_cast<int>(std::floor(map_T_sensor.translation().x() / res)),
+                  static_cast<int>(std::floor(map_T_sensor.translation().y() / res))};
   have_sensor_ = true;
-  if (point_map_) {
-    point_map_->insert(view, liftPose(mapper_->mapToOdom()) * odom_T_sensor);
-  }
+  if (point_map_) point_map_->insert(view, map_T_sensor);
   if (publish_band_scan_) publishBandScan(msg->header.stamp);
 }
 

@@ -20,15 +20,15 @@ class CameraObstacleLayer : public Layer {
   void updateBounds(double robot_x, double robot_y, double robot_yaw, Bounds& bounds) override;
   void updateCosts(Costmap& master, const CellBox& box) override;
   void reset() override;
-  void matchSize() override { pending_.include(everything()); }
+  void matchSize() override { pending_.include(allFootprints()); }
 
  private:
-  Bounds everything() const;
+  Bounds allFootprints() const;
   std::map<std::string, Polygon> obstacles_;
   Bounds pending_;  // the footprints changed since the last update
 };
 
-// Cells of c whose centres lie inside polygon (map frame), within box: lethal.
+// Cells of c whose centres lie inside polygon (map frame), within box, set to value.
 void fillPolygon(Costmap& c, const Polygon& polygon, const CellBox& box, uint8_t value);
 
 }  // namespace costmap

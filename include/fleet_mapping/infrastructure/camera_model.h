@@ -25,6 +25,10 @@ struct CameraModel {
   static Eigen::Isometry3d fromBodyRpy(const Eigen::Vector3d& position, const Eigen::Vector3d& rpy);
 
   Ray ray(const Eigen::Vector2d& pixel) const;
+  // Pixel of a point in the optical frame (in front of the camera: z > 0).
+  static Eigen::Vector2d pixelOf(const PinholeIntrinsics& k, const Eigen::Vector3d& optical) {
+    return {k.fx * optical.x() / optical.z() + k.cx, k.fy * optical.y() / optical.z() + k.cy};
+  }
   // Pixel of a world point; false when it is behind the camera (off-image pixels are returned as they are).
   bool project(const Eigen::Vector3d& world, Eigen::Vector2d& pixel) const;
   bool inImage(const Eigen::Vector2d& pixel, double border = 0.0) const;

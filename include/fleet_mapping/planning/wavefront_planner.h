@@ -53,7 +53,7 @@ class WavefrontPlanner {
   // True when the free cells 4-connected to from run out within limit cells without meeting other.
   bool boxedIn(const Eigen::Vector2i& from, const Eigen::Vector2i& other, size_t limit, Plan& plan);
   void nextGeneration();
-  void gridChanged(const costmap::CellBox& box);  // the search grid's cells of box changed
+  void updateGrid(const costmap::CellBox& box);  // box of the source changed: the search grid and the corridor follow
   void rebuildGrid();
   int corridorCells() const;
 

@@ -51,8 +51,10 @@ class MapperNode {
   double full_map_period_ = 120.0;  // s: the whole map at least this often (readers that missed an update)
   mapping::MapCanvas canvas_{4 * mapping::TiledGrid::kTileSize};  // the cells published
   MapChanges changes_;             // since the last publish, in ~update_tile tiles
-  double min_resize_period_ = 30.0;  // s (wall): the published grid takes a new size at most this often, unless
-  Eigen::Vector2i sensor_cell_{0, 0};  // the camera came within half a margin of its edge (the last cloud's, map cells)
+  // s (wall): the published grid takes a new size at most this often, unless the camera came within half a margin
+  // of its edge
+  double min_resize_period_ = 30.0;
+  Eigen::Vector2i sensor_cell_{0, 0};  // the camera at the last cloud, map cells
   bool have_sensor_ = false;
   ros::Time last_whole_;
   ros::WallTime last_resize_;
