@@ -23,8 +23,8 @@ find_package(PCL REQUIRED COMPONENTS common io filters segmentation features sea
 find_package(ompl REQUIRED)
 find_package(octomap QUIET)  # optional: bench_mapper compares against it when present
 
-add_message_files(FILES MapObject.msg BoxDetection.msg BoxDetectionArray.msg)
-add_service_files(FILES SaveMap.srv ObjectName.srv)
+add_message_files(FILES MapObject.msg BoxDetection.msg BoxDetectionArray.msg Obstacle.msg ObstacleArray.msg)
+add_service_files(FILES SaveMap.srv ObjectName.srv MoveObject.srv)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 
 catkin_package(
@@ -162,13 +162,15 @@ add_library(fleet_mapping_ros
   src/ros/box_detection_conversions.cpp
   src/ros/params.cpp
   src/ros/sim_node.cpp
+  src/ros/sim_cameras.cpp
   src/ros/mapper_node.cpp
   src/ros/planner_node.cpp
   src/ros/merge_node.cpp
   src/ros/recogniser_node.cpp)
 target_include_directories(fleet_mapping_ros PUBLIC ${catkin_INCLUDE_DIRS} ${CATKIN_DEVEL_PREFIX}/include)
 target_link_libraries(fleet_mapping_ros PUBLIC fleet_mapping_sim fleet_mapping_mapping fleet_mapping_planning
-  fleet_mapping_planning_ompl fleet_mapping_merging fleet_mapping_recognition fleet_mapping_infrastructure ${catkin_LIBRARIES})
+  fleet_mapping_planning_ompl fleet_mapping_merging fleet_mapping_recognition fleet_mapping_infrastructure
+  fleet_mapping_sim_detectors ${catkin_LIBRARIES})
 add_dependencies(fleet_mapping_ros ${catkin_EXPORTED_TARGETS} ${PROJECT_NAME}_generate_messages_cpp)
 
 # The rosserial host for the robot's microcontroller: ROS-free core (protocol session, asio serial port).
@@ -190,8 +192,13 @@ add_library(fleet_mapping_infrastructure
   src/infrastructure/camera_model.cpp
   src/infrastructure/box_triangulation.cpp
   src/infrastructure/association.cpp
-  src/infrastructure/obstacle_tracker.cpp)
+  src/infrastructure/obstacle_tracker.cpp
+  src/infrastructure/obstacle_locator.cpp
+  src/infrastructure/map_obstacle_edits.cpp)
 target_link_libraries(fleet_mapping_infrastructure PUBLIC fleet_mapping_common)
+# The simulator's infrastructure cameras: detections of Objectron's form from the world's true boxes.
+add_library(fleet_mapping_sim_detectors src/sim/box_detector.cpp)
+target_link_libraries(fleet_mapping_sim_detectors PUBLIC fleet_mapping_sim fleet_mapping_infrastructure)
 
 # ---- costmap: the pluginlib layers and the node that loads them ----
 # Debian's pluginlib is a CMake package of its own (pluginlib::pluginlib); Noetic's comes through catkin.

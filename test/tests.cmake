@@ -133,3 +133,10 @@ add_test(NAME costmap_node_refuses COMMAND bash ${PROJECT_SOURCE_DIR}/test/costm
 
 catkin_add_gtest(test_infrastructure_tracking test/unit/test_infrastructure_tracking.cpp)
 target_link_libraries(test_infrastructure_tracking fleet_mapping_infrastructure GTest::gtest_main)
+
+catkin_add_gtest(test_sim_box_detector test/unit/test_sim_box_detector.cpp)
+target_link_libraries(test_sim_box_detector fleet_mapping_sim_detectors GTest::gtest_main)
+
+catkin_add_gtest(test_infrastructure_map test/unit/test_infrastructure_map.cpp)
+target_link_libraries(test_infrastructure_map fleet_mapping_infrastructure GTest::gtest_main)
+target_compile_definitions(test_infrastructure_map PRIVATE FM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -38,6 +38,7 @@ SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {
   clock_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
   for (const auto& n : names) addRobot(n);
   if (publish_world_tf_) publishWorldTf();
+  cameras_ = std::make_unique<SimCameras>(nh_, pnh_, *sim_, world_frame_, static_tf_);
   ROS_INFO("sim: world '%s', %zu robot(s), camera %dx%d at %.1f Hz, real-time factor %.2f",
            sim_->world().name.c_str(), io_.size(), sim_->camera().intrinsics().width,
            sim_->camera().intrinsics().height, sim_->camera().settings().rate_hz, real_time_factor_);
@@ -143,6 +144,7 @@ void SimNode::run() {
     }
     if (odom_due) next_odom += odom_period;
     if (camera_due) next_camera += camera_period;
+    cameras_->publishIfDue(now);
     ros::spinOnce();
     if (real_time_factor_ <= 0.0) continue;
     const ros::WallTime due = wall0 + ros::WallDuration((sim_->time() - sim0) / real_time_factor_);

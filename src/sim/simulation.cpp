@@ -1,5 +1,7 @@
 #include "fleet_mapping/sim/simulation.h"
 
+#include <cmath>
+
 #include "fleet_mapping/common/pose_lift.h"
 #include "fleet_mapping/common/settings_error.h"
 #include "fleet_mapping/sim/collision.h"
@@ -83,6 +85,16 @@ Prism Simulation::body(const SimRobot& r) const {
   const Pose2D& pose = r.base.pose();
   const Pose2D centre = compose(pose, {0.5 * (lo.x() + hi.x()), 0.5 * (lo.y() + hi.y()), 0.0});
   return Prism::box({centre.x, centre.y}, hi - lo, pose.yaw, 0.0, r.model.height, "robot/" + r.name);
+}
+
+bool Simulation::moveObject(const std::string& name, double x, double y, double yaw) {
+  if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(yaw)) return false;
+  bool moved = false;
+  for (Prism& p : world_.prisms)
+    if (p.label == "object/" + name) p.center = Eigen::Vector2d(x, y), p.yaw = yaw, moved = true;
+  for (WorldObject& o : world_.objects)
+    if (o.name == name) o.position.head<2>() = Eigen::Vector2d(x, y);
+  return moved;
 }
 
 std::vector<Prism> Simulation::bodiesExcept(size_t i) const {

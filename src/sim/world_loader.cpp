@@ -162,14 +162,17 @@ void readTables(const Reader& r, const YAML::Node& root, World& w) {
 void readObjects(const Reader& r, const YAML::Node& root, World& w) {
   const YAML::Node objects = r.list(root, "objects");
   std::set<std::string> names;
+  for (const WorldObject& o : w.objects) names.insert(o.name);  // from the world this one extends
   for (size_t i = 0; objects && i < objects.size(); ++i) {
     const YAML::Node n = objects[i];
     const std::string f = Reader::item("objects", i);
-    r.keys(n, f, {"name", "shape", "center", "size", "radius", "height", "yaw", "z"});
+    r.keys(n, f, {"name", "shape", "label", "center", "size", "radius", "height", "yaw", "z"});
     WorldObject o;
     o.name = r.text(n, f, "name");
+    if (n["label"]) o.label = r.text(n, f, "label");
     if (!names.insert(o.name).second) r.fail(n["name"], f + ".name", "duplicate object name '" + o.name + "'");
     o.shape = r.text(n, f, "shape");
+    if (o.label.empty()) o.label = o.shape;
     const Eigen::Vector2d c = r.numbers(n, f, "center", 2);
     const double z = r.number(n, f, "z", 0.0);
     o.position = Eigen::Vector3d(c.x(), c.y(), z);
@@ -228,15 +231,35 @@ void readCameras(const Reader& r, const YAML::Node& root, World& w) {
   for (size_t i = 0; cams && i < cams.size(); ++i) {
     const YAML::Node n = cams[i];
     const std::string f = Reader::item("cameras", i);
-    r.keys(n, f, {"name", "position", "rpy", "width", "height", "hfov_deg"});
+    r.keys(n, f, {"name", "position", "rpy", "target", "width", "height", "hfov_deg"});
     InfrastructureCamera c;
     c.name = r.text(n, f, "name");
+    if (!std::regex_match(c.name, std::regex("[A-Za-z][A-Za-z0-9_]*"))) r.fail(n["name"], f + ".name", "not a valid ROS name");
     c.position = r.numbers(n, f, "position", 3);
+    if (n["rpy"] && n["target"]) r.fail(n, f, "give rpy or target, not both");
     c.rpy = n["rpy"] ? Eigen::Vector3d(r.numbers(n, f, "rpy", 3)) : Eigen::Vector3d::Zero();
+    c.has_target = static_cast<bool>(n["target"]);
+    if (c.has_target) c.target = r.numbers(n, f, "target", 3);
+    if (c.has_target && (c.target - c.position).norm() < 1e-6) r.fail(n["target"], f + ".target", "equals the position");
     c.width = static_cast<int>(r.positive(n, f, "width", 640));
     c.height = static_cast<int>(r.positive(n, f, "height", 480));
     c.hfov_deg = r.positive(n, f, "hfov_deg", 60.0);
     w.cameras.push_back(c);
+  }
+}
+
+// The world named by `extends`, at most 8 files deep (a file that extends itself is refused, not looped).
+World loadBase(const Reader& r, const YAML::Node& root) {
+  static thread_local int depth = 0;
+  if (depth >= 8) r.fail(root["extends"], "extends", "more than 8 files deep (does a file extend itself?)");
+  ++depth;
+  try {
+    World w = loadWorldFile(r.resolve(r.text(root, "", "extends")));
+    --depth;
+    return w;
+  } catch (...) {
+    --depth;
+    throw;
   }
 }
 
@@ -251,9 +274,10 @@ World parseWorld(const std::string& yaml_text, const std::string& source, const 
   }
   const Reader r(source, base_dir);
   if (!root.IsMap()) r.fail(root, "(top level)", "expected a mapping with walls, boxes, tables, objects, robots...");
-  r.keys(root, "", {"name", "wall_height", "wall_thickness", "walls", "map_image", "boxes", "cylinders", "tables",
+  r.keys(root, "", {"extends", "name", "wall_height", "wall_thickness", "walls", "map_image", "boxes", "cylinders", "tables",
                     "objects", "robots", "cameras"});
   World w;
+  if (root["extends"]) w = loadBase(r, root);  // then this file adds to it
   w.name = root["name"] ? r.text(root, "", "name") : source;
   Defaults d;
   d.wall_height = r.positive(root, "", "wall_height", d.wall_height);

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "fleet_mapping/ros/sim_cameras.h"
 #include "fleet_mapping/sim/simulation.h"
 
 namespace fleet_mapping {
@@ -38,6 +39,7 @@ class SimNode {
 
   ros::NodeHandle nh_, pnh_;
   std::unique_ptr<sim::Simulation> sim_;
+  std::unique_ptr<SimCameras> cameras_;  // the world's infrastructure cameras and move_object
   std::vector<RobotIo> io_;
   ros::Publisher clock_;
   tf2_ros::TransformBroadcaster tf_;

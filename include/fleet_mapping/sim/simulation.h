@@ -57,6 +57,10 @@ class Simulation {
   long findRobot(const std::string& name) const;  // -1 when unknown
 
   Eigen::Isometry3d cameraPose(size_t robot) const;  // world_T_optical
+  // Moves a world object to (x, y) with yaw (a cylinder ignores it); false when there is no such object.
+  bool moveObject(const std::string& name, double x, double y, double yaw);
+  std::vector<Prism> robotBodies() const { return bodiesExcept(robots_.size()); }
+  const RayCaster& caster() const { return caster_; }
   DepthImage renderCamera(size_t robot);             // next frame of that robot's camera
 
  private:

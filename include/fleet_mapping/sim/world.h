@@ -21,6 +21,7 @@ struct RobotSpawn {
 struct WorldObject {
   std::string name;
   std::string shape;  // "box" or "cylinder"
+  std::string label;  // its class for the infrastructure cameras' detector (default: the shape)
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  // centre of the footprint, base height
 };
 
@@ -29,6 +30,8 @@ struct InfrastructureCamera {
   std::string name;
   Eigen::Vector3d position = Eigen::Vector3d::Zero();
   Eigen::Vector3d rpy = Eigen::Vector3d::Zero();  // roll, pitch, yaw of the camera body (x forward)
+  bool has_target = false;                          // else rpy places it
+  Eigen::Vector3d target = Eigen::Vector3d::Zero();  // a point it looks at
   int width = 640;
   int height = 480;
   double hfov_deg = 60.0;
