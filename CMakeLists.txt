@@ -163,6 +163,8 @@ add_library(fleet_mapping_ros
   src/ros/params.cpp
   src/ros/sim_node.cpp
   src/ros/sim_cameras.cpp
+  src/ros/obstacle_node.cpp
+  src/ros/static_map_update_node.cpp
   src/ros/mapper_node.cpp
   src/ros/planner_node.cpp
   src/ros/merge_node.cpp
@@ -194,7 +196,8 @@ add_library(fleet_mapping_infrastructure
   src/infrastructure/association.cpp
   src/infrastructure/obstacle_tracker.cpp
   src/infrastructure/obstacle_locator.cpp
-  src/infrastructure/map_obstacle_edits.cpp)
+  src/infrastructure/map_obstacle_edits.cpp
+  src/infrastructure/infrastructure_params.cpp)
 target_link_libraries(fleet_mapping_infrastructure PUBLIC fleet_mapping_common)
 # The simulator's infrastructure cameras: detections of Objectron's form from the world's true boxes.
 add_library(fleet_mapping_sim_detectors src/sim/box_detector.cpp)
@@ -209,7 +212,8 @@ else()
   find_package(catkin REQUIRED COMPONENTS pluginlib)
   set(FM_PLUGINLIB ${catkin_LIBRARIES})
 endif()
-add_library(fleet_mapping_costmap_plugins SHARED src/plugins/static_layer_plugin.cpp src/plugins/inflation_layer_plugin.cpp)
+add_library(fleet_mapping_costmap_plugins SHARED src/plugins/static_layer_plugin.cpp src/plugins/inflation_layer_plugin.cpp
+  src/plugins/camera_obstacle_layer_plugin.cpp)
 target_link_libraries(fleet_mapping_costmap_plugins fleet_mapping_ros fleet_mapping_costmap ${FM_PLUGINLIB})
 add_executable(costmap_node src/nodes/costmap_node.cpp src/ros/costmap_node.cpp)
 target_link_libraries(costmap_node fleet_mapping_ros fleet_mapping_costmap ${FM_PLUGINLIB})
@@ -229,7 +233,7 @@ endif()
 
 # ---- nodes ----
 foreach(node sim_node depth_view_node scripted_drive_node mapper_node planner_node mission_node map_merge_node
-    recogniser_node)
+    recogniser_node obstacle_node static_map_update_node)
   add_executable(${node} src/nodes/${node}.cpp)
   target_link_libraries(${node} fleet_mapping_ros)
 endforeach()
@@ -262,6 +266,8 @@ fm_data_program(eval_merging src/eval/eval_merging.cpp fleet_mapping_merge_eval)
 fm_data_program(eval_recogniser src/eval/eval_recogniser.cpp fleet_mapping_recognition_eval)
 fm_data_program(eval_triangulation src/eval/eval_triangulation.cpp fleet_mapping_infrastructure)
 
+add_executable(world_map src/tools/world_map.cpp)
+target_link_libraries(world_map fleet_mapping_sim)
 add_executable(merge_maps src/tools/merge_maps.cpp)
 target_link_libraries(merge_maps fleet_mapping_merge_eval)
 

@@ -9,4 +9,8 @@
          base_class_type="fleet_mapping::costmap::Layer">
     <description>costmap_2d's inflation: lethal, inscribed, exponential decay out to inflation_radius.</description>
   </class>
+  <class name="fleet_mapping::CameraObstacleLayer" type="fleet_mapping::plugins::CameraObstacleLayer"
+         base_class_type="fleet_mapping::costmap::Layer">
+    <description>The infrastructure cameras' obstacles (fleet_mapping/ObstacleArray): footprints written lethal; a move updates the old and new footprint only.</description>
+  </class>
 </library>

@@ -3,7 +3,7 @@
      <ns>/map and <ns>/map -> <ns>/odom, (costmap:=true) the layered costmap on it (<ns>/costmap and
      <ns>/costmap_updates, the layers in costmap_config), (planning:=true) the planner (on the costmap, or on the
      raw map when costmap:=false): <ns>/goal_pose -> <ns>/goal_path, (mission:=true) the path follower
-     driving the tracks along it, and (recognition:=true) the depth-only object recogniser with its signature
+     driving the tracks along it (map_frame: the frame they plan and drive in), and (recognition:=true) the depth-only object recogniser with its signature
      library in object_library. -->
 <launch>
   <arg name="ns" default="robot1"/>
@@ -18,6 +18,7 @@
   <arg name="planner_config" default="$(find fleet_mapping)/config/planner.yaml"/>
   <arg name="mission" default="false"/>
   <arg name="recognition" default="false"/>
+  <arg name="map_frame" default="$(arg ns)/map"/>  <!-- "map": the robot localised on a building map (no mapper) -->
   <arg name="object_library" default="$(env HOME)/.ros/fleet_mapping/objects"/>
   <group ns="$(arg ns)">
     <param name="robot_description" command="$(find fleet_mapping)/scripts/prefix_urdf $(arg urdf) $(arg ns)"/>
@@ -26,10 +27,12 @@
     </node>
     <node if="$(arg costmap)" pkg="fleet_mapping" type="costmap_node" name="costmap" output="screen">
       <rosparam command="load" file="$(arg costmap_config)"/>
+      <param name="global_frame" value="$(arg map_frame)"/>
     </node>
     <node if="$(arg planning)" pkg="fleet_mapping" type="planner_node" name="planner" output="screen">
       <rosparam command="load" file="$(arg planner_config)"/>
       <param name="use_costmap" value="$(arg costmap)"/>
+      <param name="map_frame" value="$(arg map_frame)"/>
     </node>
     <node if="$(arg recognition)" pkg="fleet_mapping" type="recogniser_node" name="recogniser" output="screen">
       <rosparam command="load" file="$(find fleet_mapping)/config/recogniser.yaml"/>
@@ -37,6 +40,7 @@
     </node>
     <node if="$(arg mission)" pkg="fleet_mapping" type="mission_node" name="mission" output="screen">
       <rosparam command="load" file="$(find fleet_mapping)/config/mission.yaml"/>
+      <param name="map_frame" value="$(arg map_frame)"/>
     </node>
   </group>
   <include if="$(arg mapping)" file="$(find fleet_mapping)/launch/mapper.launch">

@@ -7,6 +7,7 @@
   <arg name="real_time_factor" default="1.0"/>
   <arg name="seed" default="1"/>
   <arg name="publish_world_tf" default="false"/>
+  <arg name="world_tf_from_truth" default="false"/>  <!-- world -> odom follows the truth: a perfect localiser -->
   <arg name="motor_topic" default="robot/motor"/>  <!-- hardware/motor: the firmware in simavr drives the tracks -->
   <param name="/use_sim_time" value="true"/>
   <node pkg="fleet_mapping" type="sim_node" name="sim" output="screen" required="true">
@@ -16,6 +17,7 @@
     <param name="real_time_factor" value="$(arg real_time_factor)"/>
     <param name="seed" value="$(arg seed)"/>
     <param name="publish_world_tf" value="$(arg publish_world_tf)"/>
+    <param name="world_tf_from_truth" value="$(arg world_tf_from_truth)"/>
     <param name="motor_topic" value="$(arg motor_topic)"/>
   </node>
 </launch>

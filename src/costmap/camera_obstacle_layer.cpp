@@ -20,6 +20,7 @@ Bounds boundsOf(const Polygon& p) {
 
 void CameraObstacleLayer::setObstacle(const std::string& id, const Polygon& footprint) {
   auto it = obstacles_.find(id);
+  if (it != obstacles_.end() && it->second == footprint) return;  // not moved: nothing to redo
   if (it != obstacles_.end()) pending_.include(boundsOf(it->second));
   pending_.include(boundsOf(footprint));
   obstacles_[id] = footprint;

@@ -69,9 +69,9 @@ EditCounts MapObstacleEdits::place(unsigned id, const Footprint& footprint, cons
     return refused;
   }
   Edits& e = edits_[id];
-  std::vector<const Footprint*> touched{&footprint};
-  if (e.placed && e.current != footprint) e.cleared.push_back(e.current), touched.push_back(&e.current);
-  else if (!e.placed && previous) e.cleared.push_back(*previous), touched.push_back(previous);
+  if (e.placed && e.current != footprint) e.cleared.push_back(e.current);  // moved: cleared where it was
+  else if (!e.placed && previous) e.cleared.push_back(*previous);          // where the source has it
+  const std::vector<const Footprint*> touched{&footprint, e.cleared.empty() ? &footprint : &e.cleared.back()};
   e.current = footprint, e.placed = true;
   const OccupancyGridData before = map_;
   replay();
@@ -126,14 +126,14 @@ void MapObstacleEdits::keepTouchingRing(const CellBox& box, std::vector<uint8_t>
   for (int y = box.y0 - 1; y <= box.y1; ++y)
     for (int x = box.x0 - 1; x <= box.x1; ++x) {
       if (!source_.inside(x, y)) continue;
-      const uint8_t c = box.contains(x, y) ? in[index(box, x, y)] : kOut;
+      const uint8_t c = box.contains(x, y) ? in[index(box, x, y)] : static_cast<uint8_t>(kOut);
       const int8_t v = source_.data[static_cast<size_t>(y) * source_.width + x];
       if (v < 0 || (c == kOut && v >= s_.occupied_threshold)) beyond.emplace_back(x, y);  // unknown: a wall's far side
       if (c == kInside && v >= s_.occupied_threshold) inside.emplace_back(x, y);
     }
   spreadInRing(box, in, beyond, kKept);
   spreadInRing(box, in, inside, kBlob);
-  for (uint8_t& c : in) c = c == kRing ? kKept : c;
+  for (uint8_t& c : in) c = c == kRing ? static_cast<uint8_t>(kKept) : c;
 }
 
 // From the seeds through occupied ring cells, which become value.

@@ -1,6 +1,7 @@
 #include "fleet_mapping/infrastructure/obstacle_tracker.h"
 
 #include <algorithm>
+#include <tuple>
 
 #include "fleet_mapping/common/settings_error.h"
 
@@ -20,25 +21,37 @@ void TrackerSettings::validate() const {
 
 ObstacleTracker::ObstacleTracker(const TrackerSettings& s) : s_(s) { s_.validate(); }
 
-ObstacleTracker::Track* ObstacleTracker::nearest(const std::string& label, const Eigen::Vector3d& at) {
-  Track* best = nullptr;
-  double best_d = s_.match_distance;
-  for (Track& t : tracks_) {
-    if (t.label != label) continue;
-    const double d = std::min(planar(t.candidate.centre, at), t.committed ? planar(t.placed.centre, at) : 1e300);
-    if (d <= best_d) best_d = d, best = &t;
-  }
-  return best;
+double ObstacleTracker::distance(const Track& t, const Eigen::Vector3d& at) const {
+  return std::min(planar(t.candidate.centre, at), t.committed ? planar(t.placed.centre, at) : 1e300);
+}
+
+// Estimate index -> track index (-1: a new object), one to one, nearest pairs first.
+std::vector<int> ObstacleTracker::match(const std::vector<std::pair<std::string, UprightBox>>& estimates) const {
+  std::vector<std::tuple<double, int, int>> pairs;
+  for (size_t e = 0; e < estimates.size(); ++e)
+    for (size_t t = 0; t < tracks_.size(); ++t) {
+      if (tracks_[t].label != estimates[e].first) continue;
+      const double d = distance(tracks_[t], estimates[e].second.centre);
+      if (d <= s_.match_distance) pairs.emplace_back(d, static_cast<int>(e), static_cast<int>(t));
+    }
+  std::sort(pairs.begin(), pairs.end());
+  std::vector<int> of_estimate(estimates.size(), -1);
+  std::vector<bool> taken(tracks_.size(), false);
+  for (const auto& [d, e, t] : pairs)
+    if (of_estimate[e] < 0 && !taken[t]) of_estimate[e] = t, taken[t] = true;
+  return of_estimate;
 }
 
 std::vector<ObstacleChange> ObstacleTracker::update(const std::vector<std::pair<std::string, UprightBox>>& estimates,
                                                     double now) {
-  for (const auto& [label, box] : estimates) {
-    Track* t = nearest(label, box.centre);
-    if (!t) {
-      tracks_.push_back(Track{next_id_++, label, false, {}, box, box, now, now});
+  const std::vector<int> matched = match(estimates);
+  for (size_t e = 0; e < estimates.size(); ++e) {
+    const UprightBox& box = estimates[e].second;
+    if (matched[e] < 0) {
+      tracks_.push_back(Track{next_id_++, estimates[e].first, false, {}, box, box, now, now});
       continue;
     }
+    Track* t = &tracks_[matched[e]];
     // Farther than settle_tolerance from where it came to rest: on the move, the clock starts again.
     if (planar(t->rest.centre, box.centre) > s_.settle_tolerance) t->since = now, t->rest = box;
     t->candidate = box, t->last_seen = now;

@@ -29,6 +29,7 @@ SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {
   params.read("motor_topic", motor_topic_);
   params.read("world_frame", world_frame_);
   params.read("publish_world_tf", publish_world_tf_);
+  params.read("world_tf_from_truth", world_tf_from_truth_);
   require(real_time_factor_ >= 0.0, "~real_time_factor", "must be >= 0 (0 = as fast as possible)");
   require(odom_rate_hz_ > 0.0, "~odom_rate_hz", "must be > 0");
   std::vector<std::string> names;
@@ -37,7 +38,7 @@ SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {
   sim_ = std::make_unique<sim::Simulation>(std::move(world), sim::readSimSettings(params));
   clock_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
   for (const auto& n : names) addRobot(n);
-  if (publish_world_tf_) publishWorldTf();
+  if (publish_world_tf_ && !world_tf_from_truth_) publishWorldTf();
   cameras_ = std::make_unique<SimCameras>(nh_, pnh_, *sim_, world_frame_, static_tf_);
   ROS_INFO("sim: world '%s', %zu robot(s), camera %dx%d at %.1f Hz, real-time factor %.2f",
            sim_->world().name.c_str(), io_.size(), sim_->camera().intrinsics().width,
@@ -109,6 +110,9 @@ void SimNode::publishOdometry(size_t i, const ros::Time& stamp) {
   for (int d : {0, 7, 14, 21, 28, 35}) odom.pose.covariance[d] = odom.twist.covariance[d] = 1e-3;
   io.odom.publish(odom);
   tf_.sendTransform(ros_conv::toTransform(r.odometry.pose(), odom.header.frame_id, odom.child_frame_id, stamp));
+  if (publish_world_tf_ && world_tf_from_truth_)  // a perfect localiser: world -> base_link is the truth
+    tf_.sendTransform(ros_conv::toTransform(compose(r.base.pose(), inverse(r.odometry.pose())), world_frame_,
+                                            odom.header.frame_id, stamp));
   geometry_msgs::PoseStamped truth;
   truth.header.stamp = stamp;
   truth.header.frame_id = world_frame_;

@@ -71,8 +71,14 @@ TEST(MapObstacleEdits, AMovedBoxIsClearedWhereItWasAndMarkedWhereItIs) {
   edits.setSource(mapped);  // the map republished, the box still drawn at its old place
   EXPECT_EQ(occupiedIn(edits.map(), rect(1.01, 0.99, 0.72, 0.52)), 0u) << "edits kept";
   EXPECT_GE(occupiedIn(edits.map(), new_place), 90u);
+  const fi::Footprint third = rect(3.5, 1.5, 0.6, 0.4);
+  const size_t at_new = occupiedIn(edits.map(), new_place);
+  const fi::EditCounts again = edits.place(7, third);  // moved on: cleared where the editor had put it
+  EXPECT_EQ(occupiedIn(edits.map(), new_place), 0u);
+  EXPECT_EQ(again.cleared, at_new);
+  EXPECT_EQ(again.marked, occupiedIn(edits.map(), third));
   edits.remove(7);
-  EXPECT_EQ(occupiedIn(edits.map(), new_place), 0u) << "gone";
+  EXPECT_EQ(occupiedIn(edits.map(), third), 0u) << "gone";
 }
 
 TEST(MapObstacleEdits, WallsStayWhenABoxAgainstThemOrAFootprintOverThemIsCleared) {

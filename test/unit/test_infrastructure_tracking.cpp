@@ -73,3 +73,35 @@ TEST(ObstacleTracker, AddsMovesAndRemovesAfterTheObjectStayed) {
   s.settle_tolerance = 0.0;
   EXPECT_THROW(s.validate(), fleet_mapping::SettingsError);
 }
+
+// Found in the office with cameras: a box 0.7 m from a post of the same class took both estimates in turn and never
+// settled. Side-by-side objects of one class are two tracks; when one moves, only it changes.
+TEST(ObstacleTracker, TwoBoxesSideBySideAreTwoTracksAndOnlyTheMovedOneChanges) {
+  fi::TrackerSettings s;
+  s.time_threshold = 5.0;
+  fi::ObstacleTracker t(s);
+  std::vector<fi::ObstacleChange> added;
+  double now = 0.0;
+  for (; now <= 6.0; now += 0.5) {  // the box alone first, then the post appears beside it
+    const auto c = t.update({{"box", at(2.0, 1.0)}}, now);
+    added.insert(added.end(), c.begin(), c.end());
+  }
+  ASSERT_EQ(added.size(), 1u);
+  for (const double end = now + 6.5; now <= end; now += 0.5) {
+    const auto c = int(now * 2) % 2 ? t.update({{"box", at(2.0, 1.0)}, {"box", at(1.5, 1.5)}}, now)
+                                                   : t.update({{"box", at(1.5, 1.5)}, {"box", at(2.0, 1.0)}}, now);
+    added.insert(added.end(), c.begin(), c.end());
+  }
+  ASSERT_EQ(t.tracks(), 2u);
+  ASSERT_EQ(added.size(), 2u) << "the post added too";
+  const int box = std::fabs(added[0].new_box.centre.x() - 2.0) < 1e-9 ? added[0].id : added[1].id;
+  std::vector<fi::ObstacleChange> moved;
+  for (double end = now + 7.0; now < end; now += 0.5) {
+    const auto c = t.update({{"box", at(3.8, 3.0)}, {"box", at(1.5, 1.5)}}, now);
+    moved.insert(moved.end(), c.begin(), c.end());
+  }
+  ASSERT_EQ(moved.size(), 1u);
+  EXPECT_EQ(moved[0].id, box);
+  EXPECT_NEAR(moved[0].old_box.centre.x(), 2.0, 1e-9);
+  EXPECT_NEAR(moved[0].new_box.centre.x(), 3.8, 1e-9);
+}

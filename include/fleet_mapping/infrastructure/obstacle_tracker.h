@@ -1,8 +1,9 @@
 #pragma once
 // One track per object over time, and the changes the map should take (the seed's rule): an object that came to
 // rest more than distance_threshold from where the map has it, and stayed time_threshold, moves there in the map;
-// one that appears and stays is added; one unseen for time_threshold is taken out. Estimates join the track of
-// their class nearest them within match_distance. Seconds, metres, map frame.
+// one that appears and stays is added; one unseen for time_threshold is taken out. Estimates join tracks of their
+// class within match_distance one to one, nearest pairs first (two boxes side by side stay two tracks).
+// Seconds, metres, map frame.
 #include <string>
 #include <vector>
 
@@ -40,7 +41,8 @@ class ObstacleTracker {
     UprightBox placed, candidate, rest;  // rest: where it was when it last came to rest (at `since`)
     double since = 0.0, last_seen = 0.0;
   };
-  Track* nearest(const std::string& label, const Eigen::Vector3d& at);
+  double distance(const Track& t, const Eigen::Vector3d& at) const;
+  std::vector<int> match(const std::vector<std::pair<std::string, UprightBox>>& estimates) const;
 
   TrackerSettings s_;
   std::vector<Track> tracks_;

@@ -1,10 +1,16 @@
 #pragma once
-// fleet_mapping/BoxDetection <-> the infrastructure core's 9 pixel keypoints (Objectron's order).
+// fleet_mapping/BoxDetection <-> the infrastructure core's 9 pixel keypoints (Objectron's order); CameraInfo -> a
+// camera model; footprints <-> geometry_msgs/Polygon.
+#include <geometry_msgs/Polygon.h>
+#include <sensor_msgs/CameraInfo.h>
+
 #include <array>
 #include <string>
+#include <vector>
 
 #include "fleet_mapping/BoxDetection.h"
 #include "fleet_mapping/infrastructure/box_keypoints.h"
+#include "fleet_mapping/infrastructure/camera_model.h"
 
 namespace fleet_mapping {
 namespace ros_conv {
@@ -16,6 +22,11 @@ bool keypointsOf(const fleet_mapping::BoxDetection& d, BoxPixels& pixels, std::s
 // A detection of 9 pixel keypoints in an image of width x height (normalised ones filled in; no 3D keypoints).
 fleet_mapping::BoxDetection toBoxDetectionMsg(const std::string& label, double score, const BoxPixels& pixels, int width,
                                               int height);
+
+// Pinhole intrinsics from a CameraInfo's K (distortion ignored: rectified images); false (why) when unusable.
+bool intrinsicsOf(const sensor_msgs::CameraInfo& info, PinholeIntrinsics& k, std::string& why);
+geometry_msgs::Polygon toPolygonMsg(const std::vector<Eigen::Vector2d>& points);
+std::vector<Eigen::Vector2d> fromPolygonMsg(const geometry_msgs::Polygon& p);
 
 }  // namespace ros_conv
 }  // namespace fleet_mapping
