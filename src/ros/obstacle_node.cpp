@@ -86,15 +86,18 @@ bool ObstacleNode::frameOf(const Camera& c, fi::CameraFrame& frame) {
                       c.detections->header.frame_id.c_str(), e.what());
     return false;
   }
+  std::string ignored;  // every reason, once per frame: one throttled line says them all
+  int bad = 0;
   for (const BoxDetection& d : c.detections->detections) {
     fi::BoxObservation o;
     if (!ros_conv::keypointsOf(d, o.pixels, why)) {
-      ROS_WARN_THROTTLE(10.0, "obstacles: camera %s: a '%s' detection ignored: %s", c.name.c_str(), d.label.c_str(), why.c_str());
+      ++bad, ignored += (ignored.empty() ? "" : "; ") + d.label + ": " + why;
       continue;
     }
     o.label = d.label, o.score = std::isfinite(d.score) ? d.score : 0.0;
     frame.boxes.push_back(o);
   }
+  if (bad) ROS_WARN_THROTTLE(10.0, "obstacles: camera %s: %d detection(s) ignored (%s)", c.name.c_str(), bad, ignored.c_str());
   return true;
 }
 
