@@ -3,14 +3,7 @@
 # the layers there are) and a malformed footprint. Arg: the build directory.
 set -eo pipefail
 build=$(cd "$1" && pwd)
-export PATH=/usr/bin:$PATH
-source "$build/devel/setup.bash"
-port=$(( 20000 + RANDOM % 20000 ))
-export ROS_MASTER_URI="http://localhost:$port"
-roscore -p "$port" >/dev/null 2>&1 &
-core=$!
-trap 'kill $core 2>/dev/null; wait $core 2>/dev/null || true' EXIT
-for _ in $(seq 50); do rosparam list >/dev/null 2>&1 && break; sleep 0.2; done
+source "$(dirname "$0")/helpers/roscore.sh"
 node="$build/devel/lib/fleet_mapping/costmap_node"
 failed=0
 # expect NAME WANT...: the node exits 1 and its output holds every WANT.

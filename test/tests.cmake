@@ -135,6 +135,10 @@ endif()
 
 # costmap_node refuses an unknown plugin type (naming the layers there are) and a malformed footprint at start.
 add_test(NAME costmap_node_refuses COMMAND bash ${PROJECT_SOURCE_DIR}/test/costmap_node_refuses.sh ${CMAKE_BINARY_DIR})
+# The Objectron detector (Python): Objectron's result form on MediaPipe's recorded results, and its refusal.
+add_test(NAME objectron_conversion COMMAND /usr/bin/python3 -m unittest discover -s ${PROJECT_SOURCE_DIR}/test/python)
+add_test(NAME objectron_detector_refuses
+  COMMAND bash ${PROJECT_SOURCE_DIR}/test/objectron_detector_refuses.sh ${CMAKE_BINARY_DIR})
 
 catkin_add_gtest(test_infrastructure_tracking test/unit/test_infrastructure_tracking.cpp)
 target_link_libraries(test_infrastructure_tracking fleet_mapping_infrastructure GTest::gtest_main)
