@@ -5,8 +5,10 @@
 
 #include <filesystem>
 
+#include "fleet_mapping/common/map_file.h"
 #include "fleet_mapping/common/param_source.h"
 #include "fleet_mapping/common/settings_error.h"
+#include "fleet_mapping/infrastructure/infrastructure_params.h"
 #include "fleet_mapping/mapping/mapper_params.h"
 #include "fleet_mapping/merging/merge_params.h"
 #include "fleet_mapping/planning/planner_params.h"
@@ -17,6 +19,18 @@
 
 namespace fs = fleet_mapping::sim;
 using fleet_mapping::YamlParamSource;
+
+namespace {
+
+void readCostmap(const YamlParamSource& p) {
+  fleet_mapping::costmap::readStaticLayerSettings(p, "static_layer/");
+  fleet_mapping::costmap::readInflationSettings(p, "inflation_layer/");
+  double padding = -1.0;
+  EXPECT_TRUE(p.get("footprint_padding", padding));
+  EXPECT_GE(padding, 0.0);
+}
+
+}  // namespace
 
 TEST(ConfigFiles, EveryNodeConfigHasAReaderAndValidates) {
   const std::map<std::string, std::function<void(const YamlParamSource&)>> readers = {
@@ -48,13 +62,20 @@ TEST(ConfigFiles, EveryNodeConfigHasAReaderAndValidates) {
          fleet_mapping::merging::readMergeNodeSettings(p);
          EXPECT_TRUE(fleet_mapping::merging::readInitialPose(p, "robot2"));
        }},
-      {"costmap.yaml",
+      {"costmap.yaml", readCostmap},
+      {"costmap_cameras.yaml",
        [](const YamlParamSource& p) {
-         fleet_mapping::costmap::readStaticLayerSettings(p, "static_layer/");
-         fleet_mapping::costmap::readInflationSettings(p, "inflation_layer/");
-         double padding = -1.0;
-         EXPECT_TRUE(p.get("footprint_padding", padding));
-         EXPECT_GE(padding, 0.0);
+         readCostmap(p);
+         std::string topic;
+         EXPECT_TRUE(p.get("camera_layer/obstacles_topic", topic));
+         EXPECT_EQ(topic, "/obstacles");
+       }},
+      {"infrastructure.yaml",
+       [](const YamlParamSource& p) {
+         namespace fi = fleet_mapping::infrastructure;
+         fi::readLocatorSettings(p);
+         EXPECT_EQ(fi::readTrackerSettings(p).time_threshold, 60.0);
+         fi::readMapEditSettings(p);
        }},
       {"mapper.yaml",
        [](const YamlParamSource& p) {
@@ -77,6 +98,18 @@ TEST(ConfigFiles, EveryWorldLoads) {
   size_t checked = 0;
   for (const auto& entry : std::filesystem::directory_iterator(fm_test::sourcePath("config/worlds"))) {
     EXPECT_NO_THROW(fs::loadWorldFile(entry.path().string())) << entry.path();
+    ++checked;
+  }
+  EXPECT_GE(checked, 1u);
+}
+
+// The building maps shipped for robots localised on them (config/maps, made by world_map from the worlds).
+TEST(ConfigFiles, EveryMapLoadsAndHasWalls) {
+  size_t checked = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(fm_test::sourcePath("config/maps"))) {
+    if (entry.path().extension() != ".yaml") continue;
+    const fleet_mapping::OccupancyGridData m = fleet_mapping::loadMapFile(entry.path().string());
+    EXPECT_GT(std::count_if(m.data.begin(), m.data.end(), [](int8_t v) { return v >= 50; }), 100) << entry.path();
     ++checked;
   }
   EXPECT_GE(checked, 1u);
