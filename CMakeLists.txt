@@ -199,6 +199,15 @@ add_library(fleet_mapping_infrastructure
   src/infrastructure/map_obstacle_edits.cpp
   src/infrastructure/infrastructure_params.cpp)
 target_link_libraries(fleet_mapping_infrastructure PUBLIC fleet_mapping_common)
+# Exploration: frontier detectors (RRT, wavefront), filter, travel distance, assigner.
+add_library(fleet_mapping_exploration
+  src/exploration/frontier.cpp
+  src/exploration/wavefront_frontier_detector.cpp
+  src/exploration/rrt_frontier_detector.cpp
+  src/exploration/frontier_filter.cpp
+  src/exploration/travel_distance.cpp
+  src/exploration/frontier_assigner.cpp)
+target_link_libraries(fleet_mapping_exploration PUBLIC fleet_mapping_common)
 # The simulator's infrastructure cameras: detections of Objectron's form from the world's true boxes.
 add_library(fleet_mapping_sim_detectors src/sim/box_detector.cpp)
 target_link_libraries(fleet_mapping_sim_detectors PUBLIC fleet_mapping_sim fleet_mapping_infrastructure)
