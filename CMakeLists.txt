@@ -130,8 +130,9 @@ target_link_libraries(fleet_mapping_merge_eval PUBLIC fleet_mapping_merging)
 
 
 # Offline evaluation: the simulator driving the mapper, scored against ground truth (ROS-free).
-add_library(fleet_mapping_eval src/eval/mapping_run.cpp)
-target_link_libraries(fleet_mapping_eval PUBLIC fleet_mapping_sim fleet_mapping_mapping)
+add_library(fleet_mapping_eval src/eval/mapping_run.cpp src/eval/exploration_run.cpp)
+target_link_libraries(fleet_mapping_eval PUBLIC fleet_mapping_sim fleet_mapping_mapping fleet_mapping_exploration
+  fleet_mapping_planning)
 
 # Depth-only object recognition: PCL in its .cpp files only.
 add_library(fleet_mapping_recognition
@@ -271,6 +272,7 @@ fm_data_program(bench_recogniser src/bench/bench_recogniser.cpp fleet_mapping_re
 
 # ---- evaluation programs ----
 fm_data_program(eval_mapping src/eval/eval_mapping.cpp fleet_mapping_eval)
+fm_data_program(bench_exploration src/bench/bench_exploration.cpp fleet_mapping_eval)
 fm_data_program(eval_merging src/eval/eval_merging.cpp fleet_mapping_merge_eval)
 fm_data_program(eval_recogniser src/eval/eval_recogniser.cpp fleet_mapping_recognition_eval)
 fm_data_program(eval_triangulation src/eval/eval_triangulation.cpp fleet_mapping_infrastructure)

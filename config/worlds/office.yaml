@@ -31,4 +31,5 @@ objects:
 robots:
   - {name: robot1, pose: [1.5, 3.0, 0.0]}
   - {name: robot2, pose: [10.0, 4.0, 3.14159]}
+  - {name: robot3, pose: [5.5, 7.2, 3.14159]}  # for three-robot exploration
 cameras: []  # fixed infrastructure cameras: {name, position: [x, y, z], rpy: [r, p, y], width, height, hfov_deg}

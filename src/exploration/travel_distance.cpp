@@ -16,12 +16,12 @@ std::vector<uint8_t> standableCells(const OccupancyGridData& g, double robot_rad
   cv::Mat dist;
   cv::distanceTransform(open, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE);
   const float need = static_cast<float>(robot_radius / g.resolution);
-  for (size_t i = 0; i < g.cells(); ++i) out[i] = isFree(g.data[i]) && dist.at<float>(static_cast<int>(i)) > need;
+  for (size_t i = 0; i < g.cells(); ++i) out[i] = !isOccupied(g.data[i]) && dist.at<float>(static_cast<int>(i)) > need;
   return out;
 }
 
 TravelDistance::TravelDistance(const OccupancyGridData& g, const std::vector<uint8_t>& standable,
-                               const Eigen::Vector2d& from)
+                               const Eigen::Vector2d& from, double escape_radius)
     : geometry_(g), metres_(g.cells(), std::numeric_limits<float>::infinity()) {
   const Eigen::Vector2i s = g.cellOf(from);
   if (!g.inside(s.x(), s.y()) || standable.size() != g.cells()) return;
@@ -31,6 +31,12 @@ TravelDistance::TravelDistance(const OccupancyGridData& g, const std::vector<uin
   metres_[start] = 0.0f;
   open.push({0.0f, start});
   const float res = static_cast<float>(g.resolution), diag = res * static_cast<float>(M_SQRT2);
+  const int escape = static_cast<int>(std::ceil(escape_radius / g.resolution));
+  // Standable cells, and near the start any that is not occupied: a robot pressed against a wall can leave it.
+  auto passable = [&](int x, int y) {
+    const int i = y * g.width + x;
+    return standable[i] || (!isOccupied(g.data[i]) && (x - s.x()) * (x - s.x()) + (y - s.y()) * (y - s.y()) <= escape * escape);
+  };
   while (!open.empty()) {
     const auto [d, c] = open.top();
     open.pop();
@@ -39,8 +45,8 @@ TravelDistance::TravelDistance(const OccupancyGridData& g, const std::vector<uin
     for (int dy = -1; dy <= 1; ++dy)
       for (int dx = -1; dx <= 1; ++dx) {
         const int x = cx + dx, y = cy + dy;
-        if ((!dx && !dy) || !g.inside(x, y) || !standable[y * g.width + x]) continue;
-        if (dx && dy && (!standable[cy * g.width + x] || !standable[y * g.width + cx])) continue;
+        if ((!dx && !dy) || !g.inside(x, y) || !passable(x, y)) continue;
+        if (dx && dy && (!passable(x, cy) || !passable(cx, y))) continue;
         const float nd = d + (dx && dy ? diag : res);
         if (nd < metres_[y * g.width + x]) metres_[y * g.width + x] = nd, open.push({nd, y * g.width + x});
       }

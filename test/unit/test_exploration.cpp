@@ -101,7 +101,7 @@ TEST(RrtFrontiers, RealWillowPartlyKnownBothDetectorsFindItsEdge) {
   const auto standable = fe::standableCells(g, 0.5);
   for (int y = g.height / 2; y < g.height && start.x() < 0; ++y)
     for (int x = g.width / 2; x < g.width; ++x)
-      if (standable[y * g.width + x]) {
+      if (standable[y * g.width + x] && fe::isFree(g.at(x, y))) {
         start = g.centreOf({x, y});
         break;
       }
@@ -141,7 +141,7 @@ TEST(FrontierFilter, ClustersDropsKnownAndCrampedPointsAndMeasuresGain) {
   EXPECT_NEAR(fe::informationGain(pocket, {5.9, 6.25}, {}), 0.25, 0.1) << "a 0.5 m x 0.5 m pocket";
 }
 
-TEST(TravelDistance, GoesRoundWallsNeverThroughUnknownOrCorners) {
+TEST(TravelDistance, GoesRoundWallsNeverThroughThemOrCorners) {
   fm::OccupancyGridData g = room(10.0);
   setRect(g, 5.0, 0.0, 5.1, 8.0, 100);  // a wall from the south with a gap at the north
   const auto standable = fe::standableCells(g, 0.3);

@@ -1,7 +1,8 @@
 #pragma once
-// How far a robot must drive to each cell: Dijkstra from the robot over the cells it can stand on (free, and at
-// least robot_radius from every obstacle), 8-connected (diagonals cost sqrt 2, never between two blocked sides).
-// Unknown cells are not driven through. The assigner's path cost, not the straight-line distance.
+// How far a robot must drive to each cell: Dijkstra from the robot over the cells it can stand on (not occupied,
+// and more than robot_radius from every obstacle), 8-connected (diagonals cost sqrt 2, never between two blocked
+// sides). Unknown cells count as passable, as the planner takes them. The assigner's path cost, not the
+// straight-line distance.
 #include <limits>
 #include <vector>
 
@@ -13,8 +14,10 @@ namespace exploration {
 class TravelDistance {
  public:
   static constexpr double kUnreachable = std::numeric_limits<double>::infinity();
-  // standable: cells a robot's centre may be on (see standableCells).
-  TravelDistance(const OccupancyGridData& g, const std::vector<uint8_t>& standable, const Eigen::Vector2d& from);
+  // standable: cells a robot's centre may be on (see standableCells); within escape_radius of from, any cell not
+  // occupied is passable too (a robot that stands nearer a wall than its radius can still leave).
+  TravelDistance(const OccupancyGridData& g, const std::vector<uint8_t>& standable, const Eigen::Vector2d& from,
+                 double escape_radius = 0.6);
   double to(const Eigen::Vector2d& p) const;  // metres, kUnreachable when it cannot get there
 
  private:
@@ -22,8 +25,7 @@ class TravelDistance {
   std::vector<float> metres_;
 };
 
-// Free cells farther than robot_radius from any occupied one (1), else 0. The robot's own cell is added by
-// TravelDistance (a robot that stands too near a wall can still leave it).
+// Cells not occupied and farther than robot_radius from any occupied one (1), else 0.
 std::vector<uint8_t> standableCells(const OccupancyGridData& g, double robot_radius);
 
 }  // namespace exploration
