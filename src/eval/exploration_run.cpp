@@ -26,8 +26,9 @@ struct Bot {
   size_t index;  // in the simulation
   std::unique_ptr<planning::PathFollower> follower;
   std::unique_ptr<fx::RrtFrontierDetector> local;
-  bool has_goal = false;
-  Eigen::Vector2d goal = Eigen::Vector2d::Zero();
+  bool has_goal = false, looking = false;  // looking: at the approach point, turning to face the frontier
+  Eigen::Vector2d goal = Eigen::Vector2d::Zero(), approach = Eigen::Vector2d::Zero();
+  double look_until = 0.0;
   double best_distance = 1e9, progress_at = 0.0, next_replan = 0.0;
   Pose2D last;
 };
@@ -39,7 +40,9 @@ class Run {
       : o_(o), model_(robot::parseRobotModel(o.urdf_xml)), sim_(world, o.sim), mapper_(mapperSettings(), matcher()),
         global_(o.rrt_settings), assigner_(o.assigner) {
     planning::PlannerSettings ps;
-    ps.robot_radius = model_.footprintRadius() + 0.05;  // the planner node's circumscribed radius + safety margin
+    ps.robot_radius = model_.footprintRadius() + o.safety_margin;  // circumscribed: it turns on the spot
+    // Paths may cross unknown cells (the planner's default), but goals are where a robot stands in known free
+    // space clear of the unknown by its radius (approach points): no unseen table corners at the end of a path.
     planner_ = std::make_unique<planning::WavefrontPlanner>(ps);
     o_.filter.robot_radius = std::max(o_.filter.robot_radius, ps.robot_radius);  // frontiers the planner accepts
     fx::RrtSettings local = o.rrt_settings;
@@ -104,14 +107,31 @@ class Run {
       res_.distance += std::hypot(pose.x - b.last.x, pose.y - b.last.y);
       b.last = pose;
       if (!b.has_goal) res_.idle_time += sim_.dt();
+      if (b.looking) {
+        look(b, pose);
+        continue;
+      }
       if (!b.follower->active()) {
         sim_.commandTracks(b.index, 0.0, 0.0);
         continue;
       }
       const planning::FollowCommand c = b.follower->step(pose, sim_.time());
       sim_.commandTracks(b.index, c.left, c.right);
-      if (c.done) finish(b, c.status != "at the goal");
+      if (c.done && c.status == "at the goal") b.looking = true, b.look_until = sim_.time() + 8.0;
+      else if (c.done) finish(b, true);
     }
+  }
+
+  // At the approach point: turn on the spot until the camera faces the frontier, then the goal is done.
+  void look(Bot& b, const Pose2D& pose) {
+    const double error = wrapAngle(std::atan2(b.goal.y() - pose.y, b.goal.x() - pose.x) - pose.yaw);
+    if (std::abs(error) < 0.2 || sim_.time() > b.look_until) {
+      sim_.commandTracks(b.index, 0.0, 0.0);
+      b.looking = false;
+      return finish(b, false);
+    }
+    const double v = std::copysign(0.15, error);  // track speeds of a slow turn in place
+    sim_.commandTracks(b.index, -v, v);
   }
 
   void mapFrames() {
@@ -134,8 +154,9 @@ class Run {
   bool cycle() {
     const OccupancyGridData grid = withSwept(mapper_.occupancy());
     measureCoverage(grid);
-    const std::vector<fx::Frontier> frontiers = fx::filterFrontiers(grid, frontierPoints(grid), o_.filter);
     const std::vector<uint8_t> standable = fx::standableCells(grid, o_.filter.robot_radius);
+    standable_known_ = fx::standableKnownCells(grid, o_.filter.robot_radius + 0.5 * grid.resolution);
+    const std::vector<fx::Frontier> frontiers = fx::filterFrontiers(grid, frontierPoints(grid), o_.filter);
     std::vector<std::unique_ptr<fx::TravelDistance>> travel;
     std::vector<fx::RobotPlan> plans;
     for (Bot& b : bots_) {
@@ -144,11 +165,23 @@ class Run {
       plans.push_back({"", {p.x, p.y}, b.has_goal, b.goal, travel.back().get()});
       checkProgress(b, p);
     }
-    const std::vector<fx::Assignment> a = assigner_.assign(frontiers, plans, sim_.time());
+    const std::vector<fx::Assignment> a = assigner_.assign(approachable(grid, frontiers), plans, sim_.time());
     for (size_t i = 0; i < bots_.size(); ++i) steer(bots_[i], a[i], grid);
     // Explored: no robot has anywhere to go (no frontier, or none any robot can reach that has not failed).
     return std::any_of(a.begin(), a.end(), [](const fx::Assignment& x) { return x.has_goal; }) ||
            std::any_of(bots_.begin(), bots_.end(), [](const Bot& b) { return b.has_goal; });
+  }
+
+  // The frontiers a robot can be sent to see: each with an approach point (approach_, by frontier point).
+  std::vector<fx::Frontier> approachable(const OccupancyGridData& grid, const std::vector<fx::Frontier>& frontiers) {
+    std::vector<fx::Frontier> out;
+    approach_.clear();
+    for (const fx::Frontier& f : frontiers) {
+      Eigen::Vector2d at;
+      if (!fx::approachPoint(grid, standable_known_, f.point, 0.8 * o_.filter.sensor_range, at)) continue;
+      out.push_back(f), approach_.push_back({f.point, at});
+    }
+    return out;
   }
 
   // Where a robot has stood is free, though its camera never sees the floor right under and before it.
@@ -204,7 +237,7 @@ class Run {
   // No 0.2 m nearer its goal for no_progress_time: the goal failed.
   void checkProgress(Bot& b, const Pose2D& p) {
     if (!b.has_goal) return;
-    const double d = std::hypot(b.goal.x() - p.x, b.goal.y() - p.y);
+    const double d = std::hypot(b.approach.x() - p.x, b.approach.y() - p.y);
     if (d < b.best_distance - 0.2) b.best_distance = d, b.progress_at = sim_.time();
     if (sim_.time() - b.progress_at > o_.no_progress_time) finish(b, true);
   }
@@ -212,16 +245,19 @@ class Run {
   void steer(Bot& b, const fx::Assignment& a, const OccupancyGridData& grid) {
     if (!a.has_goal) return;
     const bool same = b.has_goal && (a.frontier.point - b.goal).norm() < o_.assigner.goal_match;
-    if (same && sim_.time() < b.next_replan) return;
+    if (same && (b.looking || sim_.time() < b.next_replan)) return;
     const Pose2D p = sim_.robot(b.index).base.pose();
-    const planning::Plan plan = planner_->plan(grid, {p.x, p.y}, a.frontier.point);
+    Eigen::Vector2d approach = a.frontier.point;
+    for (const auto& [frontier, at] : approach_)
+      if ((frontier - a.frontier.point).norm() < 1e-9) approach = at;
+    const planning::Plan plan = planner_->plan(grid, {p.x, p.y}, approach);
     if (!plan.ok()) {
       assigner_.blacklist(a.frontier.point, sim_.time()), ++res_.failed_goals;
       if (same) finish(b, false);
       return;
     }
     if (!same) b.best_distance = 1e9, b.progress_at = sim_.time(), ++res_.goals;
-    b.has_goal = true, b.goal = a.frontier.point, b.next_replan = sim_.time() + 2.0;
+    b.has_goal = true, b.goal = a.frontier.point, b.approach = approach, b.next_replan = sim_.time() + 2.0;
     b.follower->setPath(plan.path);
   }
 
@@ -235,6 +271,8 @@ class Run {
   std::vector<Bot> bots_;
   OccupancyGridData truth_;
   std::vector<Eigen::Vector2d> swept_;  // robots' positions every 0.1 m
+  std::vector<uint8_t> standable_known_;  // this cycle's cells a robot may be sent to
+  std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> approach_;  // this cycle's frontier -> approach point
   size_t reachable_ = 0;
   ExplorationRunResult res_;
 };

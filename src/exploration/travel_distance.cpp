@@ -1,6 +1,7 @@
 #include "fleet_mapping/exploration/travel_distance.h"
 
 #include <opencv2/imgproc.hpp>
+#include <algorithm>
 #include <queue>
 
 #include "fleet_mapping/exploration/frontier.h"
@@ -8,16 +9,56 @@
 namespace fleet_mapping {
 namespace exploration {
 
-std::vector<uint8_t> standableCells(const OccupancyGridData& g, double robot_radius) {
+namespace {
+
+// Cells farther than radius from every cell blocked(v) holds for (and not blocked themselves).
+template <class Blocked>
+std::vector<uint8_t> clearOf(const OccupancyGridData& g, double radius, Blocked blocked) {
   std::vector<uint8_t> out(g.cells(), 0);
   if (g.cells() == 0 || g.data.size() != g.cells()) return out;
-  cv::Mat open(g.height, g.width, CV_8U);  // 0 at obstacles: the distance transform measures to them
-  for (size_t i = 0; i < g.cells(); ++i) open.data[i] = isOccupied(g.data[i]) ? 0 : 255;
+  cv::Mat open(g.height, g.width, CV_8U);  // 0 where blocked: the distance transform measures to those
+  for (size_t i = 0; i < g.cells(); ++i) open.data[i] = blocked(g.data[i]) ? 0 : 255;
   cv::Mat dist;
   cv::distanceTransform(open, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE);
-  const float need = static_cast<float>(robot_radius / g.resolution);
-  for (size_t i = 0; i < g.cells(); ++i) out[i] = !isOccupied(g.data[i]) && dist.at<float>(static_cast<int>(i)) > need;
+  const float need = static_cast<float>(radius / g.resolution);
+  for (size_t i = 0; i < g.cells(); ++i) out[i] = !blocked(g.data[i]) && dist.at<float>(static_cast<int>(i)) > need;
   return out;
+}
+
+bool lineOfSight(const OccupancyGridData& g, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  const int steps = std::max(1, static_cast<int>(std::ceil(2.0 * (b - a).norm() / g.resolution)));
+  for (int i = 1; i < steps; ++i) {
+    const Eigen::Vector2i c = g.cellOf(a + (b - a) * (static_cast<double>(i) / steps));
+    if (g.inside(c.x(), c.y()) && isOccupied(g.at(c.x(), c.y()))) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+std::vector<uint8_t> standableCells(const OccupancyGridData& g, double robot_radius) {
+  return clearOf(g, robot_radius, [](int8_t v) { return isOccupied(v); });
+}
+
+std::vector<uint8_t> standableKnownCells(const OccupancyGridData& g, double robot_radius) {
+  return clearOf(g, robot_radius, [](int8_t v) { return !isFree(v); });
+}
+
+bool approachPoint(const OccupancyGridData& g, const std::vector<uint8_t>& standable, const Eigen::Vector2d& p,
+                   double max_distance, Eigen::Vector2d& out) {
+  if (standable.size() != g.cells()) return false;
+  const Eigen::Vector2i c = g.cellOf(p);
+  const int n = static_cast<int>(std::ceil(max_distance / g.resolution));
+  std::vector<std::pair<int, Eigen::Vector2i>> candidates;  // squared cell distance, cell
+  for (int y = c.y() - n; y <= c.y() + n; ++y)
+    for (int x = c.x() - n; x <= c.x() + n; ++x) {
+      const int d2 = (x - c.x()) * (x - c.x()) + (y - c.y()) * (y - c.y());
+      if (d2 <= n * n && g.inside(x, y) && standable[static_cast<size_t>(y) * g.width + x]) candidates.push_back({d2, {x, y}});
+    }
+  std::sort(candidates.begin(), candidates.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (const auto& [d2, cell] : candidates)
+    if (lineOfSight(g, g.centreOf(cell), p)) return out = g.centreOf(cell), true;
+  return false;
 }
 
 TravelDistance::TravelDistance(const OccupancyGridData& g, const std::vector<uint8_t>& standable,

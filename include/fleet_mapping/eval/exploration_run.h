@@ -19,6 +19,7 @@ struct ExplorationRunOptions {
   std::string urdf_xml;                          // unprefixed robot description
   bool rrt = true;                               // false: the wavefront baseline
   double resolution = 0.05;                      // m: the map the fleet builds and plans on
+  double safety_margin = 0.05;                   // m beyond the circumscribed radius (the planner node's)
   double time_limit = 900.0;                     // s (simulated)
   double cycle = 1.0;                            // s between frontier updates and assignments
   int global_iterations = 300, local_iterations = 100;  // RRT steps per cycle

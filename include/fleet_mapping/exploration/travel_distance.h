@@ -27,6 +27,13 @@ class TravelDistance {
 
 // Cells not occupied and farther than robot_radius from any occupied one (1), else 0.
 std::vector<uint8_t> standableCells(const OccupancyGridData& g, double robot_radius);
+// Known free cells farther than robot_radius from anything occupied or unknown: where a robot that drives only
+// through what its camera has seen can stand.
+std::vector<uint8_t> standableKnownCells(const OccupancyGridData& g, double robot_radius);
+// The standable cell nearest p within max_distance, with a clear line of sight to p over non-occupied cells
+// (a robot there sees p); false when there is none.
+bool approachPoint(const OccupancyGridData& g, const std::vector<uint8_t>& standable, const Eigen::Vector2d& p,
+                   double max_distance, Eigen::Vector2d& out);
 
 }  // namespace exploration
 }  // namespace fleet_mapping
