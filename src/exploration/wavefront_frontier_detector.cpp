@@ -12,11 +12,12 @@ constexpr int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1}, kDy[8] = {0, 0, 1, -1, 1, -1
 
 // The frontier cells joined (8-connected) to seed, marked in done; returns them.
 std::vector<int> frontierCluster(const OccupancyGridData& g, int seed, std::vector<uint8_t>& done) {
-  std::vector<int> cluster{seed}, todo{seed};
+  std::vector<int> cluster{seed};
+  std::deque<int> todo{seed};  // breadth first: consecutive cells lie together, so pieces of the list are pieces of edge
   done[seed] = 2;
   while (!todo.empty()) {
-    const int c = todo.back();
-    todo.pop_back();
+    const int c = todo.front();
+    todo.pop_front();
     for (int k = 0; k < 8; ++k) {
       const int x = c % g.width + kDx[k], y = c / g.width + kDy[k];
       if (!g.inside(x, y) || done[y * g.width + x] == 2 || !isFrontierCell(g, x, y)) continue;
@@ -43,7 +44,10 @@ Frontier frontierOf(const OccupancyGridData& g, const std::vector<int>& cluster)
 
 }  // namespace
 
-void WavefrontSettings::validate() const { require(min_cells >= 1, "wavefront min_cells", "must be >= 1"); }
+void WavefrontSettings::validate() const {
+  require(min_cells >= 1, "wavefront min_cells", "must be >= 1");
+  require(max_cells >= min_cells, "wavefront max_cells", "must be >= min_cells");
+}
 
 std::vector<Frontier> detectWavefrontFrontiers(const OccupancyGridData& g, const std::vector<Eigen::Vector2d>& starts,
                                                const WavefrontSettings& s) {
@@ -67,7 +71,10 @@ std::vector<Frontier> detectWavefrontFrontiers(const OccupancyGridData& g, const
         continue;
       }
       const std::vector<int> cluster = frontierCluster(g, y * g.width + x, done);
-      if (static_cast<int>(cluster.size()) >= s.min_cells) out.push_back(frontierOf(g, cluster));
+      if (static_cast<int>(cluster.size()) < s.min_cells) continue;
+      for (size_t i = 0; i < cluster.size(); i += s.max_cells)  // a long edge: pieces, in the order it was walked
+        out.push_back(frontierOf(g, std::vector<int>(cluster.begin() + i,
+                                                     cluster.begin() + std::min(cluster.size(), i + s.max_cells))));
       wave.insert(wave.end(), cluster.begin(), cluster.end());  // free cells too: the wave goes on through them
     }
   }

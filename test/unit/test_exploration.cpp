@@ -56,10 +56,16 @@ TEST(WavefrontFrontiers, FindsTheReachableEdgeOfTheKnownOnly) {
   setRect(g, 0.1, 8.0, 3.1, 8.1, 100);
   setRect(g, 0.5, 9.0, 1.0, 9.5, -1);     // ...with an unknown pocket in it, unreachable
   const auto f = fe::detectWavefrontFrontiers(g, {{2.5, 5.0}});
-  ASSERT_EQ(f.size(), 2u);
-  const fe::Frontier& edge = f[0].cells > f[1].cells ? f[0] : f[1];
-  EXPECT_NEAR(edge.point.x(), 4.975, 0.06);
-  EXPECT_GT(edge.cells, 150);
+  int edge_cells = 0, pocket_cells = 0;
+  for (const auto& piece : f) {
+    EXPECT_LE(piece.cells, 30) << "long edges come in pieces";
+    const bool on_edge = std::abs(piece.point.x() - 4.975) < 0.06;
+    const bool by_pocket = (piece.point - Eigen::Vector2d(1.5, 1.5)).lpNorm<Eigen::Infinity>() < 0.6;
+    EXPECT_TRUE(on_edge || by_pocket) << piece.point.transpose() << ": the closed-off pocket is not reachable";
+    (on_edge ? edge_cells : pocket_cells) += piece.cells;
+  }
+  EXPECT_GT(edge_cells, 150);
+  EXPECT_GT(pocket_cells, 40);
   EXPECT_TRUE(fe::detectWavefrontFrontiers(room(20.0), {{2.5, 5.0}}).empty()) << "all known: explored";
   EXPECT_TRUE(fe::detectWavefrontFrontiers(fm::OccupancyGridData{}, {{0, 0}}).empty()) << "no map";
 }

@@ -18,8 +18,9 @@ struct ExplorationRunOptions {
   std::vector<std::string> robots = {"robot1"};  // spawn points of the world file
   std::string urdf_xml;                          // unprefixed robot description
   bool rrt = true;                               // false: the wavefront baseline
-  double resolution = 0.05;                      // m: the map the fleet builds and plans on
-  double safety_margin = 0.05;                   // m beyond the circumscribed radius (the planner node's)
+  double resolution = 0.04;                      // m: the map the fleet builds and plans on (at 5 cm the mapped
+                                                 // walls leave the office's 1.2 m door 1.03 m: too narrow)
+  double safety_margin = 0.0;                    // m beyond the circumscribed radius (the planner node adds 0.05)
   double time_limit = 900.0;                     // s (simulated)
   double cycle = 1.0;                            // s between frontier updates and assignments
   int global_iterations = 300, local_iterations = 100;  // RRT steps per cycle
