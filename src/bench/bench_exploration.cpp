@@ -27,7 +27,8 @@ struct Case {
   double time_to_95 = -1.0, coverage = 0.0;
 };
 
-Case runCase(const std::string& root, const std::string& world_name, int robots, bool rrt, unsigned& collisions) {
+Case runCase(const std::string& root, const std::string& world_name, int robots, bool rrt, int seed,
+            unsigned& collisions) {
   const fm::sim::World world = fm::sim::loadWorldFile(root + "/config/worlds/" + world_name + ".yaml");
   fm::eval::ExplorationRunOptions o;
   o.urdf_xml = fm::readTextFile(root + "/urdf/tracked_robot.urdf");
@@ -38,9 +39,11 @@ Case runCase(const std::string& root, const std::string& world_name, int robots,
   o.robots.clear();
   for (int i = 1; i <= robots; ++i) o.robots.push_back("robot" + std::to_string(i));
   o.rrt = rrt;
+  o.sim.seed = static_cast<uint64_t>(seed), o.rrt_settings.seed = static_cast<uint64_t>(seed);
   const auto t0 = Clock::now();
   const fm::eval::ExplorationRunResult r = fm::eval::runExplorationInSim(world, o);
-  const std::string tag = world_name + "_" + (rrt ? "rrt" : "wavefront") + "_" + std::to_string(robots);
+  const std::string tag = world_name + "_" + (rrt ? "rrt" : "wavefront") + "_" + std::to_string(robots) + "_seed" +
+                          std::to_string(seed);
   std::printf("%s_time_to_95: %.1f s\n", tag.c_str(), r.time_to_target);
   std::printf("%s_final_coverage: %.3f fraction\n", tag.c_str(), r.final_coverage);
   std::printf("%s_ended_by_itself: %d bool\n", tag.c_str(), r.explored ? 1 : 0);
@@ -89,18 +92,21 @@ int main() {
   benchWillowGlobalDetector();
   unsigned collisions = 0;
   double coverage_min = 1.0;
-  Case one, three;
+  int unfinished = 0;
+  std::vector<double> one, three;  // RRT time to 95 % over the seeds
   for (const bool rrt : {true, false})
-    for (int robots = 1; robots <= 3; ++robots) {
-      const Case c = runCase(root, "office", robots, rrt, collisions);
-      coverage_min = std::min(coverage_min, c.coverage);
-      if (rrt && robots == 1) one = c;
-      if (rrt && robots == 3) three = c;
-    }
-  if (one.time_to_95 > 0 && three.time_to_95 > 0)
-    std::printf("office_time_to_95_3_over_1_robot: %.2f ratio\n", three.time_to_95 / one.time_to_95);
-  else
-    std::printf("office_time_to_95_3_over_1_robot: nan ratio (a run never reached 95 %%)\n");
+    for (int robots = 1; robots <= 3; ++robots)
+      for (int seed = 1; seed <= 3; ++seed) {  // the simulator's noise and the RRT's samples
+        const Case c = runCase(root, "office", robots, rrt, seed, collisions);
+        coverage_min = std::min(coverage_min, c.coverage);
+        unfinished += c.time_to_95 < 0.0;
+        if (rrt && robots == 1 && c.time_to_95 > 0) one.push_back(c.time_to_95);
+        if (rrt && robots == 3 && c.time_to_95 > 0) three.push_back(c.time_to_95);
+      }
+  if (!one.empty() && !three.empty())
+    std::printf("office_time_to_95_3_over_1_robot: %.2f ratio (medians over the seeds that reached 95 %%)\n",
+                median(three) / median(one));
+  std::printf("office_runs_below_95: %d count (of 18)\n", unfinished);
   std::printf("office_coverage_min: %.3f fraction\n", coverage_min);
   std::printf("collisions: %u count\n", collisions);
   return 0;

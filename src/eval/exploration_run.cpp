@@ -41,6 +41,7 @@ class Run {
         global_(o.rrt_settings), assigner_(o.assigner) {
     planning::PlannerSettings ps;
     ps.robot_radius = model_.footprintRadius() + o.safety_margin;  // circumscribed: it turns on the spot
+    ps.unknown_cost = o.unknown_cost;  // paths keep to what the cameras have seen where they can
     // Paths may cross unknown cells (the planner's default), but goals are where a robot stands in known free
     // space clear of the unknown by its radius (approach points): no unseen table corners at the end of a path.
     planner_ = std::make_unique<planning::WavefrontPlanner>(ps);

@@ -20,6 +20,8 @@ struct ExplorationRunOptions {
   bool rrt = true;                               // false: the wavefront baseline
   double resolution = 0.04;                      // m: the map the fleet builds and plans on (at 5 cm the mapped
                                                  // walls leave the office's 1.2 m door 1.03 m: too narrow)
+  int unknown_cost = 60;                         // planner's extra step cost near unseen space (its default 10):
+                                                 // at 10 paths cut through the unknown into unseen table faces
   double safety_margin = 0.0;                    // m beyond the circumscribed radius (the planner node adds 0.05)
   double time_limit = 900.0;                     // s (simulated)
   double cycle = 1.0;                            // s between frontier updates and assignments
