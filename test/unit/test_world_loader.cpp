@@ -20,7 +20,8 @@ std::string errorOf(const std::string& yaml) {
 TEST(WorldLoader, ShippedOfficeWorldHasEverything) {
   const fs::World w = fs::loadWorldFile(fm_test::sourcePath("config/worlds/office.yaml"));
   EXPECT_EQ(w.name, "office");
-  EXPECT_EQ(w.robots.size(), 2u);
+  EXPECT_EQ(w.robots.size(), 3u);  // robot3 for three-robot exploration
+  EXPECT_TRUE(w.findRobot("robot3"));
   EXPECT_EQ(w.objects.size(), 3u);
   size_t legs = 0, walls = 0;
   for (const auto& p : w.prisms) {
