@@ -99,7 +99,7 @@ FollowCommand PathFollower::startBackOff(const Pose2D& robot, double t) {
     FollowCommand c = command(0.0, 0.0, "stuck: stalled " + std::to_string(recoveries_) + " times, gave up");
     return c.done = true, c;
   }
-  mode_ = Mode::BackOff, backoff_from_ = robot, backoff_start_ = t;
+  mode_ = Mode::BackOff, backoff_from_ = robot, backoff_start_ = t, backoff_sign_ = -1.0;
   return command(-s_.backoff_speed, 0.0, "stalled: backing off");
 }
 
@@ -109,9 +109,15 @@ FollowCommand PathFollower::step(const Pose2D& robot, double t) {
   const double to_goal = (path_.back() - Eigen::Vector2d(robot.x, robot.y)).norm();
   if (to_goal <= s_.goal_tolerance) return c.done = true, c.status = "at the goal", c;
   if (mode_ == Mode::BackOff) {
-    const bool far = std::hypot(robot.x - backoff_from_.x, robot.y - backoff_from_.y) >= s_.backoff_distance;
+    const double moved = std::hypot(robot.x - backoff_from_.x, robot.y - backoff_from_.y);
+    // Reversing refused too (pinned from behind, e.g. a bin in the camera's blind range): ease forward instead.
+    if (backoff_sign_ < 0.0 && moved < s_.stall.min_travel && t - backoff_start_ > s_.stall.window)
+      backoff_sign_ = 1.0, backoff_from_ = robot, backoff_start_ = t;
+    const bool far = moved >= s_.backoff_distance;
     const bool late = t - backoff_start_ > 2.0 * s_.backoff_distance / s_.backoff_speed + 1.0;
-    if (!far && !late) return command(-s_.backoff_speed, 0.0, "stalled: backing off");
+    if (!far && !late)
+      return command(backoff_sign_ * s_.backoff_speed, 0.0,
+                     backoff_sign_ < 0.0 ? "stalled: backing off" : "stalled: cannot reverse, easing forward");
     mode_ = Mode::Align;  // look again before driving on: the planner has had time to see the obstacle
   }
   c = follow(robot, to_goal);

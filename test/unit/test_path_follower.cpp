@@ -142,6 +142,23 @@ TEST(PathFollower, AStalledRobotBacksOffRetriesThenGivesUp) {
   EXPECT_TRUE(reversed);
 }
 
+// Found in bench_exploration: a robot with a bin behind it and a table corner ahead reversed into the bin, turned
+// into it, and looped stall -> back off -> align for 800 s. When reversing is refused too it eases forward.
+TEST(PathFollower, PinnedFromBehindItEasesForwardInsteadOfReversing) {
+  fp::FollowerSettings s;
+  fp::PathFollower f(s);
+  const std::vector<Eigen::Vector2d> path{{0, 0}, {0, 3}};  // to the left: it must turn, and turning is refused
+  f.setPath(path);
+  bool eased = false;
+  const fm::Pose2D pinned{0.0, 0.0, 0.0};
+  for (double t = 0.0; t < 20.0 && !eased; t += 0.05) {
+    const fp::FollowCommand c = f.step(pinned, t);  // nothing it commands moves it
+    eased = c.linear > 0.0 && c.status.find("easing forward") != std::string::npos;
+  }
+  EXPECT_TRUE(eased) << "it only ever reversed";
+  // Free to reverse: it backs off as before (the stalled-robot test above drives that case).
+}
+
 TEST(PathFollower, SettingsAreValidated) {
   fp::FollowerSettings s;
   s.align_angle = 1.0;  // more than turn_in_place_angle

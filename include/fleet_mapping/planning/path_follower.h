@@ -4,7 +4,7 @@
 // is large), slow down near the goal, stop within the tolerance. Metres, radians, seconds, map frame.
 // Beyond the thesis: on a new goal it first turns to face the path (the camera sees where it will drive),
 // the aim point is pulled in at corners so the robot does not cut them, and a stalled robot backs off
-// and tries again, giving up after max_recoveries stalls.
+// and tries again (easing forward instead when it cannot reverse either), giving up after max_recoveries stalls.
 #include <Eigen/Core>
 #include <string>
 #include <vector>
@@ -69,6 +69,7 @@ class PathFollower {
   int recoveries_ = 0;
   Pose2D backoff_from_;
   double backoff_start_ = 0.0;
+  double backoff_sign_ = -1.0;  // -1 reversing; +1 when reversing was refused for a stall window
 };
 
 }  // namespace planning
