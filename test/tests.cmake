@@ -149,8 +149,6 @@ target_link_libraries(test_sim_box_detector fleet_mapping_sim_detectors GTest::g
 
 catkin_add_gtest(test_infrastructure_map test/unit/test_infrastructure_map.cpp)
 target_link_libraries(test_infrastructure_map fleet_mapping_infrastructure GTest::gtest_main)
-target_compile_definitions(test_infrastructure_map PRIVATE FM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 catkin_add_gtest(test_exploration test/unit/test_exploration.cpp)
 target_link_libraries(test_exploration fleet_mapping_exploration GTest::gtest_main)
-target_compile_definitions(test_exploration PRIVATE FM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
