@@ -17,3 +17,5 @@ backoff_speed: 0.1          # m/s
 max_recoveries: 3           # stalls per goal before it stops and reports "stuck"
 rate_hz: 20.0
 pose_timeout: 0.5           # s: an older robot pose stops the robot
+align_at_goal: false        # true: at the goal, turn on the spot to the goal pose's heading (exploration sets it)
+yaw_tolerance: 0.15         # rad: that heading is reached this well

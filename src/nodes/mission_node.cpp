@@ -1,6 +1,7 @@
 // The mission: follows <ns>/goal_path with the robot's pose from TF, publishes left/right track speeds
 // (robot/motor/{left,right}/speed, m/s) and cmd_vel; stops at the goal and when the path is empty or the
-// pose goes stale. Params: config/mission.yaml.
+// pose goes stale. With ~align_at_goal it turns at the goal to the path's last heading (the goal pose's, from
+// the planner). Params: config/mission.yaml.
 #include <geometry_msgs/Twist.h>
 #include <nav_msgs/Path.h>
 #include <ros/ros.h>
@@ -10,6 +11,7 @@
 #include <tf2_ros/transform_listener.h>
 
 #include <cstdio>
+#include <optional>
 
 #include "fleet_mapping/planning/path_follower.h"
 #include "fleet_mapping/planning/planner_params.h"
@@ -37,12 +39,14 @@ int main(int argc, char** argv) {
   std::string map_frame = fm::ros_conv::tfPrefixForNamespace(nh.getNamespace()) + "map";
   std::string base_frame = fm::ros_conv::tfPrefixForNamespace(nh.getNamespace()) + "base_link";
   double rate = 20.0, pose_timeout = 0.5;
+  bool align_at_goal = false;
   try {
     follower = std::make_unique<fm::planning::PathFollower>(readSettings(params, nh));
     params.read("map_frame", map_frame);
     params.read("base_frame", base_frame);
     params.read("rate_hz", rate);
     params.read("pose_timeout", pose_timeout);
+    params.read("align_at_goal", align_at_goal);
   } catch (const std::exception& e) {
     ROS_FATAL("mission: %s", e.what());
     std::fprintf(stderr, "mission: %s\n", e.what());
@@ -59,7 +63,9 @@ int main(int argc, char** argv) {
   ros::Subscriber sub = nh.subscribe<nav_msgs::Path>("goal_path", 1, [&](const nav_msgs::Path::ConstPtr& m) {
     std::vector<Eigen::Vector2d> path;
     for (const auto& p : m->poses) path.emplace_back(p.pose.position.x, p.pose.position.y);
-    follower->setPath(path);
+    std::optional<double> yaw;
+    if (align_at_goal && !m->poses.empty()) yaw = fm::ros_conv::toPose2D(m->poses.back().pose).yaw;
+    follower->setPath(path, yaw);
     have_path = follower->active();
   });
   auto send = [&](const fm::planning::FollowCommand& c) {

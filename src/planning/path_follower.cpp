@@ -26,6 +26,7 @@ void FollowerSettings::validate() const {
   require(turn_in_place_angle > 0.0 && turn_in_place_angle < M_PI, "turn_in_place_angle", "must be in (0, pi)");
   require(align_angle > 0.0 && align_angle <= turn_in_place_angle, "align_angle", "must be in (0, turn_in_place_angle]");
   require(goal_tolerance > 0.0, "goal_tolerance", "must be > 0 m");
+  require(yaw_tolerance > 0.0, "yaw_tolerance", "must be > 0 rad");
   require(slow_radius >= 0.0, "slow_radius", "must be >= 0 m");
   require(track_width > 0.0 && max_track_speed > 0.0, "track_width/max_track_speed", "must be > 0");
   stall.validate();
@@ -35,12 +36,13 @@ void FollowerSettings::validate() const {
 
 PathFollower::PathFollower(const FollowerSettings& s) : s_(s), stall_(s.stall) { s_.validate(); }
 
-void PathFollower::setPath(const std::vector<Eigen::Vector2d>& path) {
+void PathFollower::setPath(const std::vector<Eigen::Vector2d>& path, std::optional<double> final_yaw) {
   const bool new_goal = !has_goal_ || path.empty() || (path.back() - goal_).norm() > s_.goal_tolerance;
   if (!new_goal && gave_up_) return;  // replans towards a goal it gave up on do not restart it
   if (new_goal) mode_ = Mode::Align, recoveries_ = 0, gave_up_ = false, stall_.reset();
   has_goal_ = !path.empty();
   if (has_goal_) goal_ = path.back();
+  final_yaw_ = final_yaw;
   // Densify to 5 cm so "closest" and "ahead" mean something on long straight segments.
   path_.clear();
   for (size_t i = 0; i + 1 < path.size(); ++i) {
@@ -92,6 +94,15 @@ FollowCommand PathFollower::follow(const Pose2D& robot, double to_goal) {
   return command(s_.max_linear * std::cos(err) * std::max(0.2, slow), angular, "following");
 }
 
+// At the goal: done, or first turning on the spot to the final heading.
+FollowCommand PathFollower::atGoal(const Pose2D& robot) const {
+  const double err = final_yaw_ ? wrapAngle(*final_yaw_ - robot.yaw) : 0.0;
+  if (std::abs(err) > s_.yaw_tolerance)
+    return command(0.0, std::clamp(s_.heading_gain * err, -s_.max_angular, s_.max_angular), "turning to the goal heading");
+  FollowCommand c;
+  return c.done = true, c.status = "at the goal", c;
+}
+
 FollowCommand PathFollower::startBackOff(const Pose2D& robot, double t) {
   stall_.reset();
   if (++recoveries_ > s_.max_recoveries) {
@@ -107,7 +118,7 @@ FollowCommand PathFollower::step(const Pose2D& robot, double t) {
   FollowCommand c;
   if (path_.empty()) return c.done = true, c.status = "no path", c;
   const double to_goal = (path_.back() - Eigen::Vector2d(robot.x, robot.y)).norm();
-  if (to_goal <= s_.goal_tolerance) return c.done = true, c.status = "at the goal", c;
+  if (to_goal <= s_.goal_tolerance) return atGoal(robot);
   if (mode_ == Mode::BackOff) {
     const double moved = std::hypot(robot.x - backoff_from_.x, robot.y - backoff_from_.y);
     // Reversing refused too (pinned from behind, e.g. a bin in the camera's blind range): ease forward instead.

@@ -33,6 +33,7 @@ FollowerSettings readFollowerSettings(const ParamSource& p) {
   p.read("heading_gain", s.heading_gain);
   p.read("turn_in_place_angle", s.turn_in_place_angle);
   p.read("goal_tolerance", s.goal_tolerance);
+  p.read("yaw_tolerance", s.yaw_tolerance);
   p.read("slow_radius", s.slow_radius);
   p.read("max_track_speed", s.max_track_speed);
   p.read("corner_cut", s.corner_cut);

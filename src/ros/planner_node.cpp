@@ -93,6 +93,9 @@ void PlannerNode::onGoal(const geometry_msgs::PoseStamped::ConstPtr& msg) {
   try {
     const auto in_map = tf_buffer_.transform(*msg, map_frame_, ros::Duration(tf_timeout_));
     goal_ = Eigen::Vector2d(in_map.pose.position.x, in_map.pose.position.y);
+    const auto& q = in_map.pose.orientation;
+    goal_yaw_.reset();
+    if (q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w > 0.25) goal_yaw_ = ros_conv::toPose2D(in_map.pose).yaw;
   } catch (const tf2::TransformException& e) {
     goal_.reset();
     publish({}, std::string("goal not in ") + map_frame_ + ": " + e.what());
@@ -134,7 +137,8 @@ void PlannerNode::publish(const planning::Plan& plan, const std::string& status)
     geometry_msgs::PoseStamped p;
     p.header = msg.header;
     const Eigen::Vector2d d = path_[std::min(i + 1, path_.size() - 1)] - path_[i > 0 && i + 1 == path_.size() ? i - 1 : i];
-    p.pose = ros_conv::toPose({path_[i].x(), path_[i].y(), std::atan2(d.y(), d.x())});
+    const bool last = i + 1 == path_.size() && goal_yaw_;
+    p.pose = ros_conv::toPose({path_[i].x(), path_[i].y(), last ? *goal_yaw_ : std::atan2(d.y(), d.x())});
     msg.poses.push_back(p);
   }
   path_pub_.publish(msg);

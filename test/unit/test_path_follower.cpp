@@ -167,3 +167,18 @@ TEST(PathFollower, SettingsAreValidated) {
   s.stall.min_travel = 0.0;
   EXPECT_THROW(fp::PathFollower{s}, std::exception);
 }
+
+// A goal pose's heading (exploration faces its frontier): at the goal the robot turns on the spot to it.
+TEST(PathFollower, AFinalHeadingIsReachedOnTheSpotAtTheGoal) {
+  fp::PathFollower f{fp::FollowerSettings{}};
+  const std::vector<Eigen::Vector2d> path{{0, 0}, {2, 0}};
+  f.setPath(path, M_PI / 2);
+  const Drive d = drive(f, path, {0, 0, 0}, 60.0);
+  ASSERT_TRUE(d.last.done);
+  EXPECT_EQ(d.last.status, "at the goal");
+  EXPECT_LT(std::hypot(d.end.x - 2.0, d.end.y), 0.12);
+  EXPECT_LT(std::abs(fm::wrapAngle(d.end.yaw - M_PI / 2)), 0.15 + 1e-9) << d.end.yaw;
+  fp::PathFollower g{fp::FollowerSettings{}};  // without one it stops facing along its path
+  g.setPath(path);
+  EXPECT_LT(std::abs(drive(g, path, {0, 0, 0}, 60.0).end.yaw), 0.5);
+}

@@ -5,7 +5,9 @@
 // Beyond the thesis: on a new goal it first turns to face the path (the camera sees where it will drive),
 // the aim point is pulled in at corners so the robot does not cut them, and a stalled robot backs off
 // and tries again (easing forward instead when it cannot reverse either), giving up after max_recoveries stalls.
+// A path may carry a final heading (a goal pose's yaw): at the goal the robot turns on the spot to it.
 #include <Eigen/Core>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,6 +26,7 @@ struct FollowerSettings {
   double turn_in_place_angle = 0.6; // rad: a larger heading error turns on the spot first
   double align_angle = 0.1;         // rad: on a new goal, turn on the spot until facing the path this well
   double goal_tolerance = 0.08;     // m
+  double yaw_tolerance = 0.15;      // rad: at the goal, a final heading is reached this well
   double slow_radius = 0.5;         // m: speed falls linearly to the goal inside this
   double track_width = 0.4;         // m (the node reads the URDF)
   double max_track_speed = 0.5;     // m/s per track; both scale down together
@@ -46,7 +49,7 @@ class PathFollower {
   explicit PathFollower(const FollowerSettings& s);
   // A new path; a new goal (not a replan towards the same one) also restarts alignment and recoveries.
   // After giving up, paths to the same goal are ignored until another goal comes.
-  void setPath(const std::vector<Eigen::Vector2d>& path);
+  void setPath(const std::vector<Eigen::Vector2d>& path, std::optional<double> final_yaw = std::nullopt);
   FollowCommand step(const Pose2D& robot, double t);
   bool active() const { return !path_.empty(); }  // has a path to follow (not given up)
   size_t closestIndex() const { return closest_; }
@@ -57,6 +60,7 @@ class PathFollower {
   size_t aimIndex(const Eigen::Vector2d& at);  // advances closest_
   FollowCommand command(double linear, double angular, const std::string& status) const;
   FollowCommand follow(const Pose2D& robot, double to_goal);
+  FollowCommand atGoal(const Pose2D& robot) const;
   FollowCommand startBackOff(const Pose2D& robot, double t);
 
   FollowerSettings s_;
@@ -64,6 +68,7 @@ class PathFollower {
   size_t closest_ = 0;
   Mode mode_ = Mode::Align;
   Eigen::Vector2d goal_ = Eigen::Vector2d::Zero();
+  std::optional<double> final_yaw_;
   bool has_goal_ = false, gave_up_ = false;
   StallMonitor stall_;
   int recoveries_ = 0;

@@ -3,7 +3,8 @@
 // frame) and a status line out. With ~use_costmap it plans on <ns>/costmap + <ns>/costmap_updates (a
 // costmap_node's, costmap_2d's values); without, on <ns>/map + <ns>/map_updates, inflated here by the same
 // static and inflation layers. Plans from the robot's pose in TF; plans again when a change blocks the path.
-// Every failure publishes an empty path with the reason, never a stale path.
+// Every failure publishes an empty path with the reason, never a stale path. The path's last pose carries the
+// goal's heading.
 #include <geometry_msgs/PoseStamped.h>
 #include <map_msgs/OccupancyGridUpdate.h>
 #include <nav_msgs/OccupancyGrid.h>
@@ -40,6 +41,7 @@ class PlannerNode {
   std::unique_ptr<planning::OmplPlanner> ompl_;
   bool use_costmap_ = false, replan_check_ = true;
   std::optional<Eigen::Vector2d> goal_;  // map frame
+  std::optional<double> goal_yaw_;       // the goal's heading, on the path's last pose (none: a zero quaternion)
   std::vector<Eigen::Vector2d> path_;
   std::string map_frame_, base_frame_;
   double tf_timeout_ = 0.2;
