@@ -23,7 +23,8 @@ find_package(PCL REQUIRED COMPONENTS common io filters segmentation features sea
 find_package(ompl REQUIRED)
 find_package(octomap QUIET)  # optional: bench_mapper compares against it when present
 
-add_message_files(FILES MapObject.msg BoxDetection.msg BoxDetectionArray.msg Obstacle.msg ObstacleArray.msg)
+add_message_files(FILES MapObject.msg BoxDetection.msg BoxDetectionArray.msg Obstacle.msg ObstacleArray.msg
+  RobotExploration.msg ExplorationStatus.msg)
 add_service_files(FILES SaveMap.srv ObjectName.srv MoveObject.srv)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 
@@ -207,7 +208,10 @@ add_library(fleet_mapping_exploration
   src/exploration/rrt_frontier_detector.cpp
   src/exploration/frontier_filter.cpp
   src/exploration/travel_distance.cpp
-  src/exploration/frontier_assigner.cpp)
+  src/exploration/frontier_assigner.cpp
+  src/exploration/explorer.cpp
+  src/exploration/explorer_params.cpp
+  src/exploration/exploration_map.cpp)
 target_link_libraries(fleet_mapping_exploration PUBLIC fleet_mapping_common)
 # The simulator's infrastructure cameras: detections of Objectron's form from the world's true boxes.
 add_library(fleet_mapping_sim_detectors src/sim/box_detector.cpp)
@@ -228,6 +232,8 @@ target_link_libraries(fleet_mapping_costmap_plugins fleet_mapping_ros fleet_mapp
 add_executable(costmap_node src/nodes/costmap_node.cpp src/ros/costmap_node.cpp)
 target_link_libraries(costmap_node fleet_mapping_ros fleet_mapping_costmap ${FM_PLUGINLIB})
 add_dependencies(costmap_node fleet_mapping_costmap_plugins)
+add_executable(exploration_node src/nodes/exploration_node.cpp src/ros/exploration_node.cpp src/ros/exploration_markers.cpp)
+target_link_libraries(exploration_node fleet_mapping_ros fleet_mapping_exploration)
 
 # Where costmap_2d is installed (Noetic): one costmap_2d::Layer that runs any fleet_mapping layer in move_base's
 # costmaps (costmap_2d_plugins.xml). Debian 12 has no costmap_2d: then it is not built.

@@ -17,6 +17,7 @@
   <arg name="planning" default="true"/>
   <arg name="planner_config" default="$(find fleet_mapping)/config/planner.yaml"/>
   <arg name="mission" default="false"/>
+  <arg name="align_at_goal" default="false"/>  <!-- the mission turns to the goal pose's heading at the end -->
   <arg name="recognition" default="false"/>
   <arg name="map_frame" default="$(arg ns)/map"/>  <!-- "map": the robot localised on a building map (no mapper) -->
   <arg name="object_library" default="$(env HOME)/.ros/fleet_mapping/objects"/>
@@ -40,6 +41,7 @@
     </node>
     <node if="$(arg mission)" pkg="fleet_mapping" type="mission_node" name="mission" output="screen">
       <rosparam command="load" file="$(find fleet_mapping)/config/mission.yaml"/>
+      <param name="align_at_goal" value="$(arg align_at_goal)"/>
       <param name="map_frame" value="$(arg map_frame)"/>
     </node>
   </group>

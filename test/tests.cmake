@@ -150,5 +150,7 @@ target_link_libraries(test_sim_box_detector fleet_mapping_sim_detectors GTest::g
 catkin_add_gtest(test_infrastructure_map test/unit/test_infrastructure_map.cpp)
 target_link_libraries(test_infrastructure_map fleet_mapping_infrastructure GTest::gtest_main)
 
+catkin_add_gtest(test_explorer test/unit/test_explorer.cpp)
+target_link_libraries(test_explorer fleet_mapping_exploration GTest::gtest_main)
 catkin_add_gtest(test_exploration test/unit/test_exploration.cpp)
 target_link_libraries(test_exploration fleet_mapping_exploration GTest::gtest_main)

@@ -38,8 +38,8 @@ Case runCase(const std::string& root, const std::string& world_name, int robots,
   o.frame_stride = 1;
   o.robots.clear();
   for (int i = 1; i <= robots; ++i) o.robots.push_back("robot" + std::to_string(i));
-  o.rrt = rrt;
-  o.sim.seed = static_cast<uint64_t>(seed), o.rrt_settings.seed = static_cast<uint64_t>(seed);
+  o.explorer.rrt = rrt;
+  o.sim.seed = static_cast<uint64_t>(seed), o.explorer.rrt_settings.seed = static_cast<uint64_t>(seed);
   const auto t0 = Clock::now();
   const fm::eval::ExplorationRunResult r = fm::eval::runExplorationInSim(world, o);
   const std::string tag = world_name + "_" + (rrt ? "rrt" : "wavefront") + "_" + std::to_string(robots) + "_seed" +

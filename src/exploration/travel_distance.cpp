@@ -45,7 +45,7 @@ std::vector<uint8_t> standableKnownCells(const OccupancyGridData& g, double robo
 }
 
 bool approachPoint(const OccupancyGridData& g, const std::vector<uint8_t>& standable, const Eigen::Vector2d& p,
-                   double max_distance, Eigen::Vector2d& out) {
+                   double max_distance, Eigen::Vector2d& out, double min_distance) {
   if (standable.size() != g.cells()) return false;
   const Eigen::Vector2i c = g.cellOf(p);
   const int n = static_cast<int>(std::ceil(max_distance / g.resolution));
@@ -56,8 +56,10 @@ bool approachPoint(const OccupancyGridData& g, const std::vector<uint8_t>& stand
       if (d2 <= n * n && g.inside(x, y) && standable[static_cast<size_t>(y) * g.width + x]) candidates.push_back({d2, {x, y}});
     }
   std::sort(candidates.begin(), candidates.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-  for (const auto& [d2, cell] : candidates)
-    if (lineOfSight(g, g.centreOf(cell), p)) return out = g.centreOf(cell), true;
+  const double m = min_distance / g.resolution;
+  for (int pass = 0; pass < 2; ++pass)  // beyond min_distance first, then any
+    for (const auto& [d2, cell] : candidates)
+      if ((pass == 1 || d2 >= m * m) && lineOfSight(g, g.centreOf(cell), p)) return out = g.centreOf(cell), true;
   return false;
 }
 

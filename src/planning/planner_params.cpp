@@ -15,6 +15,7 @@ PlannerSettings readPlannerSettings(const ParamSource& p) {
   p.read("clearance", s.clearance);
   p.read("clearance_cost", s.clearance_cost);
   p.read("unknown_cost", s.unknown_cost);
+  p.read("unknown_clearance", s.unknown_clearance);
   p.read("cost_scaling_factor", s.cost_scaling_factor);
   p.read("goal_directed", s.goal_directed);
   p.read("heuristic_weight", s.heuristic_weight);

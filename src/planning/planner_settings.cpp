@@ -12,6 +12,7 @@ void PlannerSettings::validate() const {
   require(robot_radius >= 0.0 && robot_radius < 5.0, "robot_radius", "must be in [0, 5) m");
   require(clearance >= 0.0, "clearance", "must be >= 0 m");
   require(clearance_cost >= 0 && clearance_cost <= 200, "clearance_cost", "must be in 0..200");
+  require(unknown_clearance >= 0.0, "unknown_clearance", "must be >= 0 m");
   require(unknown_cost >= 0 && maxCellCost() <= 200, "unknown_cost", "must be >= 0, and clearance_cost + unknown_cost <= 200");
   require(cost_scaling_factor >= 0.0 && cost_scaling_factor < 1e3, "cost_scaling_factor", "must be in [0, 1000) 1/m");
   require(ompl_time_limit > 0.0, "ompl_time_limit", "must be > 0 s");

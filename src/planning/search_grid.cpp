@@ -40,25 +40,32 @@ void SearchGrid::update(const fc::Costmap& c, const PlannerSettings& s, const fc
     uint8_t* out = &cost_[index(box.x0, y)];
     for (int i = 0; i < box.width(); ++i) out[i] = t[in[i]];
   }
-  // The footprint would stand partly in space nobody has seen: dearer, so paths keep to known ground.
+  // The footprint would stand partly in space nobody has seen: dearer, so paths keep to known ground; or, with
+  // unknown space not traversable, blocked (the whole footprint stays where the cameras have seen free space).
   static const fc::CostSet unknown = fc::costSet({fc::kNoInformation});
   const int r = static_cast<int>(std::ceil(s.robot_radius / g_.resolution));
-  if (s.unknown_cost <= 0 || !s.unknown_traversable || !fc::anyCost(c, box.grown(r), unknown)) return;
+  const bool rule = s.unknown_traversable ? s.unknown_cost > 0 : s.unknownClearance() > 0.0;
+  if (!rule || !fc::anyCost(c, box.grown(r), unknown)) return;
   const fc::DistanceField near = fc::distanceField(c, box, unknown, r + 1, r + 1);
-  const double radius = s.robot_radius / g_.resolution;
+  const double radius = (s.unknown_traversable ? s.robot_radius : s.unknownClearance()) / g_.resolution;
   const int32_t radius2 = static_cast<int32_t>(std::ceil(radius * radius));  // d < radius <=> d2 < radius2
   for (int y = box.y0; y < box.y1; ++y) {
     uint8_t* out = &cost_[index(box.x0, y)];
     for (int x = box.x0; x < box.x1; ++x)
       if (near.squared(x, y) < radius2 && !blocked(out[x - box.x0]))
-        out[x - box.x0] = static_cast<uint8_t>(out[x - box.x0] + s.unknown_cost);
+        out[x - box.x0] = s.unknown_traversable ? static_cast<uint8_t>(out[x - box.x0] + s.unknown_cost) : kBlocked;
   }
 }
 
 std::vector<std::pair<int, uint8_t>> SearchGrid::openEscape(const fc::Costmap& c, const PlannerSettings& s, int gx,
                                                             int gy, uint8_t surcharge) {
   std::vector<std::pair<int, uint8_t>> changed;
-  if (!contains(gx, gy) || !blocked(cost(gx, gy)) || c.cost(gx, gy) != fc::kInscribed) return changed;
+  // Blocked but not an obstacle: in the inscribed zone, or (unknown not traversable) near unseen space.
+  auto escapable = [&](int x, int y) {
+    const uint8_t v = c.cost(x, y);
+    return v == fc::kInscribed || (!s.unknown_traversable && v < fc::kInscribed);
+  };
+  if (!contains(gx, gy) || !blocked(cost(gx, gy)) || !escapable(gx, gy)) return changed;
   // Exact distances to obstacles around the start (escape is rare: computed here, not kept).
   const int reach = 3 * (static_cast<int>(std::ceil(s.robot_radius / g_.resolution)) + 2);
   const fc::CostSet obstacles =
@@ -78,7 +85,7 @@ std::vector<std::pair<int, uint8_t>> SearchGrid::openEscape(const fc::Costmap& c
     stack.pop_back();
     for (int k = 0; k < 8; ++k) {
       const int x = q.x() + dx[k], y = q.y() + dy[k];
-      if (!inner.contains(x, y) || !blocked(cost(x, y)) || c.cost(x, y) != fc::kInscribed) continue;
+      if (!inner.contains(x, y) || !blocked(cost(x, y)) || !escapable(x, y)) continue;
       if (dist.squared(x, y) <= dist.squared(q.x(), q.y())) continue;
       open(x, y);
       stack.emplace_back(x, y);

@@ -94,7 +94,10 @@ int WavefrontPlanner::corridorCells() const {
   return static_cast<int>(std::ceil(s_.corridor_half_width / grid_.geometry().resolution));
 }
 
-void WavefrontPlanner::updateGrid(const fc::CellBox& box) {
+void WavefrontPlanner::updateGrid(const fc::CellBox& changed) {
+  // The footprint rule for unknown space reaches robot_radius beyond a changed cell.
+  const int r = static_cast<int>(std::ceil(s_.robot_radius / source_->geometry().resolution)) + 1;
+  const fc::CellBox box = changed.grown(r).clipped(source_->width(), source_->height());
   grid_.update(*source_, s_, box);
   corridor_.update(grid_, box);
 }

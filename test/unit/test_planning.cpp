@@ -119,6 +119,31 @@ TEST(Wavefront, UnknownSpacePolicy) {
   EXPECT_EQ(fp::WavefrontPlanner(s).plan(g, {0.5, 0.5}, {2.5, 0.5}).status, fp::PlanStatus::NoPath);
 }
 
+// unknown_clearance: with unknown space not traversable, the footprint keeps out of it too (the exploration runs'
+// robots touched obstacles hidden in cells their footprint overlapped); 0 keeps only the path's own cells known.
+TEST(Wavefront, UnknownClearanceKeepsTheFootprintOutOfUnseenSpace) {
+  auto g = grid(80, 60);
+  wallX(g, 40, 0, 28, -1);  // unseen cells from the bottom edge up to 1.4 m; the way round passes above them
+  fp::PlannerSettings s = settings();
+  s.unknown_traversable = false;
+  auto nearest = [&](const fp::Plan& plan) {
+    double d = 1e9;
+    for (size_t i = 1; i < plan.path.size(); ++i)
+      for (double t = 0; t <= 1.0; t += 0.01) {
+        const Eigen::Vector2d p = plan.path[i - 1] + t * (plan.path[i] - plan.path[i - 1]);
+        d = std::min(d, (p - Eigen::Vector2d(2.025, std::min(p.y(), 1.375))).norm());
+      }
+    return d;
+  };
+  const fp::Plan hugging = fp::WavefrontPlanner(s).plan(g, {0.5, 0.5}, {3.5, 0.5});
+  ASSERT_TRUE(hugging.ok()) << hugging.message;
+  EXPECT_LT(nearest(hugging), s.robot_radius);
+  s.unknown_clearance = s.robot_radius;
+  const fp::Plan clear = fp::WavefrontPlanner(s).plan(g, {0.5, 0.5}, {3.5, 0.5});
+  ASSERT_TRUE(clear.ok()) << clear.message;
+  EXPECT_GE(nearest(clear), s.robot_radius);
+}
+
 TEST(Wavefront, FindsTheWayRoundFarFromTheDirectLine) {
   auto g = grid(200, 200);
   wallX(g, 100, 0, 180);  // the only way round is 4.5 m up

@@ -1,14 +1,12 @@
 #pragma once
 // A fleet exploring a simulated world without ROS (the same cores as the nodes): each robot's depth camera into one
-// map (poses known: the simulator's truth, so the run measures exploration, not localisation), frontiers from the
-// RRT detectors or the wavefront baseline, the assigner, the wavefront planner and the path follower. Used by
+// map (poses known: the simulator's truth, so the run measures exploration, not localisation), the explorer (as
+// exploration_node runs it), the wavefront planner and the path follower facing each frontier at the end. Used by
 // bench_exploration and the exploration gtests.
 #include <string>
 #include <vector>
 
-#include "fleet_mapping/exploration/frontier_assigner.h"
-#include "fleet_mapping/exploration/frontier_filter.h"
-#include "fleet_mapping/exploration/rrt_frontier_detector.h"
+#include "fleet_mapping/exploration/explorer.h"
 #include "fleet_mapping/sim/simulation.h"
 
 namespace fleet_mapping {
@@ -17,21 +15,20 @@ namespace eval {
 struct ExplorationRunOptions {
   std::vector<std::string> robots = {"robot1"};  // spawn points of the world file
   std::string urdf_xml;                          // unprefixed robot description
-  bool rrt = true;                               // false: the wavefront baseline
   double resolution = 0.04;                      // m: the map the fleet builds and plans on (at 5 cm the mapped
                                                  // walls leave the office's 1.2 m door 1.03 m: too narrow)
-  int unknown_cost = 60;                         // planner's extra step cost near unseen space (its default 10):
-                                                 // at 10 paths cut through the unknown into unseen table faces
+  bool unknown_traversable = false;              // false: robots drive only where the cameras have seen free space
+                                                 // (through the unknown they touched obstacles they had not seen)
+  double unknown_clearance = 0.0;                // m: the planner's (0: the path's cells must have been seen)
+  int unknown_cost = 60;                         // with unknown traversable: the planner's extra step cost there
   double safety_margin = 0.0;                    // m beyond the circumscribed radius (the planner node adds 0.05)
   double time_limit = 900.0;                     // s (simulated)
-  double cycle = 1.0;                            // s between frontier updates and assignments
-  int global_iterations = 300, local_iterations = 100;  // RRT steps per cycle
-  double no_progress_time = 30.0;                // s without getting 0.2 m nearer: the goal failed
+  double cycle = 1.0;                            // s between explorer cycles
+  double yield_distance = 1.5;                   // m: a robot waits while one listed before it is this near ahead
+  double replan_period = 2.0;                    // s: a kept goal is planned again this often (the planner node's)
   double target_coverage = 0.95;
   sim::SimSettings sim;
-  exploration::RrtSettings rrt_settings;
-  exploration::FilterSettings filter;
-  exploration::AssignerSettings assigner;
+  exploration::ExplorerSettings explorer;        // its filter's robot_radius is raised to the planner's
   int frame_stride = 3;                          // map every n-th camera frame
 };
 

@@ -45,6 +45,7 @@ class FrontierAssigner {
   std::vector<Assignment> assign(const std::vector<Frontier>& frontiers, const std::vector<RobotPlan>& robots, double now);
   void blacklist(const Eigen::Vector2d& goal, double now);  // it failed: no path, stuck, no progress
   bool blacklisted(const Eigen::Vector2d& p, double now) const;
+  void clearBlacklist() { banned_.clear(); }
 
  private:
   struct Banned {

@@ -31,9 +31,10 @@ std::vector<uint8_t> standableCells(const OccupancyGridData& g, double robot_rad
 // through what its camera has seen can stand.
 std::vector<uint8_t> standableKnownCells(const OccupancyGridData& g, double robot_radius);
 // The standable cell nearest p within max_distance, with a clear line of sight to p over non-occupied cells
-// (a robot there sees p); false when there is none.
+// (a robot there sees p), at least min_distance away if there is such a cell (a depth camera is blind up close);
+// false when there is none.
 bool approachPoint(const OccupancyGridData& g, const std::vector<uint8_t>& standable, const Eigen::Vector2d& p,
-                   double max_distance, Eigen::Vector2d& out);
+                   double max_distance, Eigen::Vector2d& out, double min_distance = 0.0);
 
 }  // namespace exploration
 }  // namespace fleet_mapping

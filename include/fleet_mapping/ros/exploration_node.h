@@ -1,0 +1,60 @@
+#pragma once
+// ROS face of the explorer: the exploration map (the merged /map, or one robot's map) and each robot's pose by TF
+// in; every cycle (~rate_hz) each robot's new goal out on <robot>/goal_pose, in that robot's own map frame (through
+// the merger's TF), facing its frontier. A goal ends when the robot's mission says "at the goal" (reached) or
+// "stuck", or its planner refuses it (no path, goal in an obstacle): failed goals are blacklisted and the robot
+// gets another frontier. A robot whose pose is older than ~robot_timeout (no TF, nodes killed) is skipped with a
+// warning and its goal goes to the others. ~status (ExplorationStatus) and ~markers (frontiers, goals, trees).
+#include <nav_msgs/OccupancyGrid.h>
+#include <ros/ros.h>
+#include <std_msgs/String.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_listener.h>
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "fleet_mapping/common/occupancy_grid.h"
+#include "fleet_mapping/exploration/explorer.h"
+
+namespace fleet_mapping {
+
+class ExplorationNode {
+ public:
+  ExplorationNode(ros::NodeHandle nh, ros::NodeHandle pnh);  // throws SettingsError on bad params
+
+ private:
+  struct Robot {
+    std::string name, base_frame, goal_frame;
+    ros::Publisher goal_pub;
+    ros::Subscriber planner_sub, mission_sub;
+    ros::Time goal_sent;
+    bool warned = false;
+  };
+  void onMap(const nav_msgs::OccupancyGrid::ConstPtr& msg);
+  void onPlanner(size_t robot, const std::string& status);
+  void onMission(size_t robot, const std::string& status);
+  void cycle();
+  std::vector<exploration::RobotInput> robotInputs();
+  void sendGoal(size_t robot, const exploration::RobotGoal& goal);
+  void publishStatus();
+  double robotRadius(double fallback, const std::string& robot) const;
+
+  ros::NodeHandle nh_, pnh_;
+  std::unique_ptr<exploration::Explorer> explorer_;
+  std::vector<Robot> robots_;
+  OccupancyGridData map_;
+  std::string map_frame_;
+  bool have_map_ = false;
+  double robot_timeout_ = 3.0, tf_timeout_ = 0.1;
+  tf2_ros::Buffer tf_buffer_;
+  tf2_ros::TransformListener tf_listener_;
+  ros::Subscriber map_sub_;
+  ros::Publisher status_pub_, marker_pub_;
+  ros::Timer timer_;
+  bool explored_reported_ = false;
+};
+
+}  // namespace fleet_mapping

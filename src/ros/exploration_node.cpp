@@ -1,0 +1,185 @@
+#include "fleet_mapping/ros/exploration_node.h"
+
+#include <geometry_msgs/PoseStamped.h>
+#include <tf2_geometry_msgs/tf2_geometry_msgs.h>
+#include <visualization_msgs/MarkerArray.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "fleet_mapping/ExplorationStatus.h"
+#include "fleet_mapping/common/settings_error.h"
+#include "fleet_mapping/exploration/explorer_params.h"
+#include "fleet_mapping/ros/conversions.h"
+#include "fleet_mapping/ros/exploration_markers.h"
+#include "fleet_mapping/ros/params.h"
+
+namespace fleet_mapping {
+namespace {
+
+// "<robot>/goal_pose" with the robot's name in place of <robot>.
+std::string named(std::string pattern, const std::string& robot) {
+  const std::string tag = "<robot>";
+  for (size_t at = pattern.find(tag); at != std::string::npos; at = pattern.find(tag)) pattern.replace(at, tag.size(), robot);
+  return pattern;
+}
+
+bool startsWith(const std::string& s, const char* prefix) { return s.rfind(prefix, 0) == 0; }
+
+geometry_msgs::Point point(const Eigen::Vector2d& p) {
+  geometry_msgs::Point q;
+  q.x = p.x(), q.y = p.y();
+  return q;
+}
+
+}  // namespace
+
+ExplorationNode::ExplorationNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh), tf_listener_(tf_buffer_) {
+  const ros_conv::RosParamSource params(pnh_);
+  exploration::ExplorerSettings s = exploration::readExplorerSettings(params);
+  std::vector<std::string> names;
+  params.read("robots", names);
+  require(!names.empty(), "~robots", "list the robots to explore with, e.g. [robot1, robot2]");
+  std::string base = "<robot>/base_link", goal_frame = "<robot>/map", goal_topic = "<robot>/goal_pose";
+  std::string planner = "<robot>/planner_status", mission = "<robot>/mission_status", map_topic = "map";
+  for (auto [key, v] : {std::pair{"base_frame", &base}, {"goal_frame", &goal_frame}, {"goal_topic", &goal_topic},
+                        {"planner_status_topic", &planner}, {"mission_status_topic", &mission}, {"map_topic", &map_topic}})
+    params.read(key, *v);
+  params.read("robot_timeout", robot_timeout_);
+  params.read("tf_timeout", tf_timeout_);
+  require(robot_timeout_ > 0.0 && tf_timeout_ >= 0.0, "~robot_timeout/~tf_timeout", "must be > 0 s, >= 0 s");
+  double rate = 1.0;
+  params.read("rate_hz", rate);
+  require(rate > 0.0, "~rate_hz", "must be > 0");
+  s.filter.robot_radius = robotRadius(s.filter.robot_radius, names.front());
+  if (s.footprint_radius == 0.0) s.footprint_radius = s.filter.robot_radius;  // where a robot stands is free
+  explorer_ = std::make_unique<exploration::Explorer>(s, names.size());
+  robots_.resize(names.size());
+  for (size_t i = 0; i < names.size(); ++i) {
+    Robot& r = robots_[i];
+    r.name = names[i], r.base_frame = named(base, r.name), r.goal_frame = named(goal_frame, r.name);
+    r.goal_pub = nh_.advertise<geometry_msgs::PoseStamped>(named(goal_topic, r.name), 1, true);
+    r.planner_sub = nh_.subscribe<std_msgs::String>(named(planner, r.name), 5, [this, i](const std_msgs::String::ConstPtr& m) { onPlanner(i, m->data); });
+    r.mission_sub = nh_.subscribe<std_msgs::String>(named(mission, r.name), 5, [this, i](const std_msgs::String::ConstPtr& m) { onMission(i, m->data); });
+  }
+  map_sub_ = nh_.subscribe(map_topic, 1, &ExplorationNode::onMap, this);
+  status_pub_ = pnh_.advertise<ExplorationStatus>("status", 1, true);
+  marker_pub_ = pnh_.advertise<visualization_msgs::MarkerArray>("markers", 1);
+  timer_ = nh_.createTimer(ros::Duration(1.0 / rate), [this](const ros::TimerEvent&) { cycle(); });
+  ROS_INFO("exploration: %zu robots on %s, %s frontiers, robot radius %.2f m", robots_.size(),
+           map_sub_.getTopic().c_str(), s.rrt ? "RRT" : "wavefront", s.filter.robot_radius);
+}
+
+// ~robot_radius when set (>= 0); else the first robot's URDF footprint (circumscribed) plus ~safety_margin, as
+// its planner takes it: frontiers the planner would refuse are not offered.
+double ExplorationNode::robotRadius(double fallback, const std::string& robot) const {
+  double radius = -1.0, margin = 0.05;
+  pnh_.param("robot_radius", radius, radius);
+  pnh_.param("safety_margin", margin, margin);
+  if (radius >= 0.0) return radius;
+  const auto model = ros_conv::robotModelOf(ros::NodeHandle(nh_, robot));
+  if (!model) ROS_WARN("exploration: no %s/robot_description; robot radius %.2f m", robot.c_str(), fallback);
+  return model ? model->footprintRadius() + margin : fallback;
+}
+
+void ExplorationNode::onMap(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
+  std::string why;
+  OccupancyGridData map;
+  if (!ros_conv::fromOccupancyGridMsg(*msg, map, why)) {
+    ROS_WARN_THROTTLE(5.0, "exploration: ignoring a bad map: %s (the last map stays)", why.c_str());
+    return;
+  }
+  map_ = std::move(map), map_frame_ = msg->header.frame_id, have_map_ = true;
+}
+
+// A failure for the current goal ends it (blacklisted); "no map yet" and "no robot pose" pass.
+void ExplorationNode::onPlanner(size_t robot, const std::string& status) {
+  if (!explorer_->goals()[robot].has_goal || startsWith(status, "ok") || startsWith(status, "no map yet") ||
+      startsWith(status, "no robot pose"))
+    return;
+  ROS_WARN("exploration: %s's planner refused its goal (%s); another frontier next", robots_[robot].name.c_str(),
+           status.c_str());
+  explorer_->goalDone(robot, true, ros::Time::now().toSec());
+}
+
+void ExplorationNode::onMission(size_t robot, const std::string& status) {
+  if (!explorer_->goals()[robot].has_goal || (ros::Time::now() - robots_[robot].goal_sent).toSec() < 0.5) return;
+  if (status == "at the goal") explorer_->goalDone(robot, false, ros::Time::now().toSec());
+  else if (startsWith(status, "stuck")) explorer_->goalDone(robot, true, ros::Time::now().toSec());
+}
+
+void ExplorationNode::cycle() {
+  if (!have_map_) {
+    ROS_WARN_THROTTLE(10.0, "exploration: no map on %s yet", map_sub_.getTopic().c_str());
+    return;
+  }
+  const std::vector<exploration::RobotGoal>& goals = explorer_->update(map_, robotInputs(), ros::Time::now().toSec());
+  for (size_t i = 0; i < goals.size(); ++i)
+    if (goals[i].changed) sendGoal(i, goals[i]);
+  if (explorer_->explored() && !explored_reported_) ROS_INFO("exploration: explored (no frontier left)");
+  explored_reported_ = explorer_->explored();
+  publishStatus();
+  if (marker_pub_.getNumSubscribers() > 0) marker_pub_.publish(ros_conv::explorationMarkers(*explorer_, map_frame_, ros::Time::now()));
+}
+
+// Each robot's position in the map's frame; without a fresh pose it is skipped (warned once per outage).
+std::vector<exploration::RobotInput> ExplorationNode::robotInputs() {
+  std::vector<exploration::RobotInput> in(robots_.size());
+  for (size_t i = 0; i < robots_.size(); ++i) {
+    Robot& r = robots_[i];
+    std::string why;
+    try {
+      const auto t = tf_buffer_.lookupTransform(map_frame_, r.base_frame, ros::Time(0), ros::Duration(tf_timeout_));
+      const double age = (ros::Time::now() - t.header.stamp).toSec();
+      in[i].position = {t.transform.translation.x, t.transform.translation.y};
+      in[i].available = age <= robot_timeout_;
+      if (!in[i].available) why = "its pose is " + std::to_string(age) + " s old";
+    } catch (const tf2::TransformException& e) {
+      in[i].available = false, why = e.what();
+    }
+    if (!in[i].available && !r.warned) ROS_WARN("exploration: skipping %s: %s", r.name.c_str(), why.c_str());
+    if (in[i].available && r.warned) ROS_INFO("exploration: %s is back", r.name.c_str());
+    r.warned = !in[i].available;
+  }
+  return in;
+}
+
+// The approach point facing the frontier, in the robot's own map frame.
+void ExplorationNode::sendGoal(size_t robot, const exploration::RobotGoal& goal) {
+  Robot& r = robots_[robot];
+  geometry_msgs::PoseStamped p;
+  p.header = ros_conv::header(map_frame_, ros::Time(0));
+  p.pose = ros_conv::toPose({goal.approach.x(), goal.approach.y(), goal.facing});
+  try {
+    geometry_msgs::PoseStamped out = tf_buffer_.transform(p, r.goal_frame, ros::Duration(tf_timeout_));
+    out.header.stamp = ros::Time::now();
+    r.goal_pub.publish(out);
+    r.goal_sent = ros::Time::now();
+    ROS_INFO("exploration: %s to (%.2f, %.2f) in %s to see the frontier at (%.2f, %.2f), gain %.1f m2, %.1f m away",
+             r.name.c_str(), goal.approach.x(), goal.approach.y(), map_frame_.c_str(), goal.frontier.x(),
+             goal.frontier.y(), goal.gain, goal.distance);
+  } catch (const tf2::TransformException& e) {
+    ROS_WARN("exploration: cannot send %s its goal (%s); it is given again", r.name.c_str(), e.what());
+    explorer_->release(robot);
+  }
+}
+
+void ExplorationNode::publishStatus() {
+  ExplorationStatus s;
+  s.header = ros_conv::header(map_frame_, ros::Time::now());
+  for (size_t i = 0; i < robots_.size(); ++i) {
+    const exploration::RobotGoal& g = explorer_->goals()[i];
+    RobotExploration r;
+    r.robot = robots_[i].name, r.state = g.state, r.has_goal = g.has_goal;
+    r.frontier = point(g.frontier), r.approach = point(g.approach), r.gain = g.gain, r.distance = g.distance;
+    s.robots.push_back(r);
+  }
+  const double cell = map_.resolution * map_.resolution;
+  for (int8_t v : map_.data) s.known_free_area += exploration::isFree(v) * cell, s.known_area += (v >= 0) * cell;
+  s.frontiers = explorer_->frontiers().size();
+  s.goals_given = explorer_->goalsGiven(), s.goals_failed = explorer_->goalsFailed();
+  s.explored = explorer_->explored();
+  status_pub_.publish(s);
+}
+
+}  // namespace fleet_mapping

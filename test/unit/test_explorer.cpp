@@ -1,0 +1,98 @@
+// The explorer's cycle (the core exploration_node runs): robots get different frontiers, a failed goal is replaced,
+// a robot without a pose gives its goal to another, and a closed map is "explored" (an all-unknown one is not).
+#include <gtest/gtest.h>
+
+#include "fleet_mapping/common/settings_error.h"
+#include "fleet_mapping/exploration/explorer.h"
+
+namespace fm = fleet_mapping;
+namespace fe = fleet_mapping::exploration;
+
+namespace {
+
+// 10 m x 10 m at 5 cm, walls round it; free for x < 4 m, a wall at x = 4 m with a door at y in [door_y, door_y +
+// door) (0 m: no door; 10 m: no wall), unknown beyond it.
+fm::OccupancyGridData room(double door_y, double door) {
+  fm::OccupancyGridData g;
+  g.width = g.height = 200, g.resolution = 0.05;
+  g.data.assign(g.cells(), -1);
+  for (int y = 0; y < 200; ++y)
+    for (int x = 0; x < 200; ++x) {
+      const Eigen::Vector2d c = g.centreOf({x, y});
+      const bool border = x < 2 || y < 2 || x >= 198 || y >= 198;
+      const bool wall = c.x() >= 4.0 && c.x() < 4.1 && !(c.y() >= door_y && c.y() < door_y + door);
+      int8_t& v = g.data[static_cast<size_t>(y) * 200 + x];
+      if (border || wall) v = 100;
+      else if (c.x() < 4.1) v = 0;
+    }
+  return g;
+}
+
+fe::ExplorerSettings wavefront() {
+  fe::ExplorerSettings s;
+  s.rrt = false;  // deterministic frontiers
+  s.start_time = 0.0;
+  return s;
+}
+
+}  // namespace
+
+TEST(Explorer, RobotsGetDifferentFrontiersAndAFailedGoalIsReplaced) {
+  const fm::OccupancyGridData g = room(0.0, 10.0);  // the whole line x = 4 m is frontier
+  fe::Explorer e(wavefront(), 2);
+  const auto& goals = e.update(g, {{{1.0, 2.0}, true}, {{1.0, 8.0}, true}}, 0.0);
+  ASSERT_TRUE(goals[0].has_goal && goals[1].has_goal);
+  EXPECT_TRUE(goals[0].changed && goals[1].changed);
+  EXPECT_GT((goals[0].frontier - goals[1].frontier).norm(), 2.0);
+  for (const fe::RobotGoal& goal : goals) {
+    EXPECT_LE(goal.approach.x(), 4.1 - 0.45);  // stands in the known room (to x = 4.1 m), clear of the unknown
+    EXPECT_LT(std::abs(goal.facing), 1.2);     // and looks towards x = 4 m
+    EXPECT_EQ(goal.state, "exploring");
+  }
+  const Eigen::Vector2d failed = goals[0].frontier;
+  e.goalDone(0, true, 1.0);  // its planner found no path
+  EXPECT_FALSE(e.goals()[0].has_goal);
+  e.update(g, {{{1.0, 2.0}, true}, {{1.0, 8.0}, true}}, 2.0);
+  ASSERT_TRUE(e.goals()[0].has_goal);
+  EXPECT_TRUE(e.goals()[0].changed);
+  EXPECT_GT((e.goals()[0].frontier - failed).norm(), fe::AssignerSettings{}.blacklist_radius);
+  EXPECT_EQ(e.goalsFailed(), 1u);
+}
+
+TEST(Explorer, ARobotWithoutAPoseGivesItsGoalToAnother) {
+  const fm::OccupancyGridData g = room(4.4, 1.2);  // one door: one frontier
+  fe::Explorer e(wavefront(), 2);
+  e.update(g, {{{3.0, 5.0}, true}, {{1.0, 1.0}, true}}, 0.0);
+  ASSERT_TRUE(e.goals()[0].has_goal);
+  EXPECT_FALSE(e.goals()[1].has_goal) << "two robots sent to one door";
+  EXPECT_EQ(e.goals()[1].state, "idle");
+  const Eigen::Vector2d door = e.goals()[0].frontier;
+  e.update(g, {{{3.0, 5.0}, false}, {{1.0, 1.0}, true}}, 1.0);  // robot 0's TF stopped
+  EXPECT_FALSE(e.goals()[0].has_goal);
+  EXPECT_EQ(e.goals()[0].state, "no pose");
+  ASSERT_TRUE(e.goals()[1].has_goal);
+  EXPECT_LT((e.goals()[1].frontier - door).norm(), 0.6);
+  EXPECT_FALSE(e.explored());
+}
+
+TEST(Explorer, AClosedMapIsExploredAnAllUnknownOneIsNot) {
+  fe::Explorer closed(wavefront(), 1);
+  const fm::OccupancyGridData g = room(0.0, 0.0);  // wall with no door: nothing unknown reachable
+  for (int i = 0; i < 3; ++i) closed.update(g, {{{1.0, 1.0}, true}}, i);
+  EXPECT_TRUE(closed.explored());
+  EXPECT_EQ(closed.goals()[0].state, "explored");
+  fm::OccupancyGridData unknown = g;
+  std::fill(unknown.data.begin(), unknown.data.end(), -1);
+  fe::Explorer waiting(wavefront(), 1);
+  for (int i = 0; i < 5; ++i) waiting.update(unknown, {{{1.0, 1.0}, true}}, i);
+  EXPECT_FALSE(waiting.explored());
+  EXPECT_FALSE(waiting.goals()[0].has_goal);
+}
+
+TEST(Explorer, BadSettingsAndInputsAreRefused) {
+  fe::ExplorerSettings s = wavefront();
+  s.no_progress_time = 0.0;
+  EXPECT_THROW(fe::Explorer(s, 1), fm::SettingsError);
+  fe::Explorer e(wavefront(), 2);
+  EXPECT_THROW(e.update(room(0.0, 10.0), {{{1.0, 1.0}, true}}, 0.0), fm::SettingsError);  // one input, two robots
+}
