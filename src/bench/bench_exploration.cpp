@@ -53,6 +53,7 @@ Case runCase(const std::string& root, const std::string& world_name, int robots,
   std::printf("%s_goals: %zu count\n", tag.c_str(), r.goals);
   std::printf("%s_failed_goals: %zu count\n", tag.c_str(), r.failed_goals);
   std::printf("%s_collisions: %u count\n", tag.c_str(), r.collisions);
+  std::printf("%s_robot_contacts: %u count\n", tag.c_str(), r.robot_contacts);
   std::printf("%s_wall_time: %.1f s\n", tag.c_str(), msSince(t0) / 1000.0);
   std::fflush(stdout);
   collisions += r.collisions;

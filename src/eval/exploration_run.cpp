@@ -24,6 +24,7 @@ struct Bot {
   size_t index;  // in the simulation
   std::unique_ptr<planning::PathFollower> follower;
   double next_replan = 0.0;
+  double turned = 0.0, yaw_before = 0.0;  // the look round at the start
   Pose2D last;
 };
 
@@ -37,7 +38,7 @@ class Run {
     ps.robot_radius = model_.footprintRadius() + o.safety_margin;  // circumscribed: it turns on the spot
     ps.unknown_traversable = o.unknown_traversable;
     ps.unknown_cost = o.unknown_cost;
-    ps.unknown_clearance = o.unknown_clearance;
+    ps.unknown_clearance = o.unknown_clearance < 0.0 ? ps.robot_radius : o.unknown_clearance;
     planner_ = std::make_unique<planning::WavefrontPlanner>(ps);
     o_.explorer.filter.robot_radius = std::max(o_.explorer.filter.robot_radius, ps.robot_radius);
     o_.explorer.map_resolution = 0.0;  // the mapper's already
@@ -51,7 +52,8 @@ class Run {
       planning::FollowerSettings fs;
       fs.track_width = model_.track_width;
       b.follower = std::make_unique<planning::PathFollower>(fs);
-      b.last = spawn->pose;
+      b.last = spawn->pose, b.yaw_before = spawn->pose.yaw;
+      if (o.look_around_speed <= 0.0) b.turned = 2.0 * M_PI;
       bots_.push_back(std::move(b));
     }
     const Pose2D first = world.findRobot(o.robots.front())->pose;
@@ -79,7 +81,8 @@ class Run {
     res_.map = explorer_->map(), res_.truth = truth_;
     res_.duration = sim_.time();
     res_.goals = explorer_->goalsGiven(), res_.failed_goals = explorer_->goalsFailed();
-    for (const Bot& b : bots_) res_.collisions += sim_.robot(b.index).collisions;
+    for (const Bot& b : bots_)
+      res_.collisions += sim_.robot(b.index).collisions, res_.robot_contacts += sim_.robot(b.index).robot_contacts;
     return res_;
   }
 
@@ -103,6 +106,11 @@ class Run {
       res_.distance += std::hypot(pose.x - b.last.x, pose.y - b.last.y);
       b.last = pose;
       if (!explorer_->goals()[i].has_goal) res_.idle_time += sim_.dt();
+      if (b.turned < 2.0 * M_PI) {  // first a look all round: the camera's cone leaves the robot's sides unseen
+        b.turned += std::abs(wrapAngle(pose.yaw - b.yaw_before)), b.yaw_before = pose.yaw;
+        sim_.commandTracks(b.index, -o_.look_around_speed, o_.look_around_speed);
+        continue;
+      }
       if (!b.follower->active()) {
         sim_.commandTracks(b.index, 0.0, 0.0);
         continue;
@@ -164,6 +172,7 @@ class Run {
   void steer(size_t i, const fx::RobotGoal& goal, const OccupancyGridData& grid) {
     Bot& b = bots_[i];
     if (!goal.has_goal) return b.follower->setPath({});
+    if (b.turned < 2.0 * M_PI) return;  // still looking round: planned after
     if (!goal.changed && sim_.time() < b.next_replan) return;
     b.next_replan = sim_.time() + o_.replan_period;
     const planning::Plan plan = planner_->plan(bots_.size() > 1 ? withOthers(grid, i) : grid, {b.last.x, b.last.y}, goal.approach);

@@ -50,6 +50,7 @@ void Simulation::step() {
     const Pose2D before = r.base.pose();
     r.base.step(dt, fresh ? r.cmd_left : 0.0, fresh ? r.cmd_right : 0.0);
     if (footprintCollides(world_, bodiesExcept(i), r.model.footprint, r.base.pose(), r.model.height)) {
+      r.robot_contacts += !footprintCollides(world_, {}, r.model.footprint, r.base.pose(), r.model.height);
       r.base.setPose(before);  // a bumper: the robot stays where it was, tracks stalled
       r.base.stop();
       ++r.collisions;

@@ -19,11 +19,14 @@ struct ExplorationRunOptions {
                                                  // walls leave the office's 1.2 m door 1.03 m: too narrow)
   bool unknown_traversable = false;              // false: robots drive only where the cameras have seen free space
                                                  // (through the unknown they touched obstacles they had not seen)
-  double unknown_clearance = 0.0;                // m: the planner's (0: the path's cells must have been seen)
+  double unknown_clearance = -1.0;               // m: the planner's (< 0: its robot radius, the whole footprint in
+                                                 // seen space; 0: only the path's cells; at 0 a robot grazed a low
+                                                 // coffee table its camera had not seen)
   int unknown_cost = 60;                         // with unknown traversable: the planner's extra step cost there
   double safety_margin = 0.0;                    // m beyond the circumscribed radius (the planner node adds 0.05)
   double time_limit = 900.0;                     // s (simulated)
   double cycle = 1.0;                            // s between explorer cycles
+  double look_around_speed = 0.15;               // m/s per track of the turn on the spot each robot starts with (0: none)
   double yield_distance = 1.5;                   // m: a robot waits while one listed before it is this near ahead
   double replan_period = 2.0;                    // s: a kept goal is planned again this often (the planner node's)
   double target_coverage = 0.95;
@@ -38,7 +41,7 @@ struct ExplorationRunResult {
   double final_coverage = 0.0;
   bool explored = false;                            // ended because no frontier was left
   double duration = 0.0, distance = 0.0, idle_time = 0.0;  // s, m (all robots), s (all robots without a goal)
-  unsigned collisions = 0;
+  unsigned collisions = 0, robot_contacts = 0;      // refused steps; of them, ones only another robot was in
   size_t goals = 0, failed_goals = 0;
   std::vector<double> global_iteration_ms;          // RRT global detector, per step (batches of a cycle)
   OccupancyGridData map, truth;                     // the fleet's map at the end (with where robots stood) and the

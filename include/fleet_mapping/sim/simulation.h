@@ -34,6 +34,7 @@ struct SimRobot {
   double cmd_left = 0.0, cmd_right = 0.0;
   double last_command_time = -1e9;
   unsigned collisions = 0;   // steps refused because the footprint would touch an obstacle
+  unsigned robot_contacts = 0;  // of those, ones where only another robot was in the way
   uint64_t frames = 0;
 };
 
