@@ -2,11 +2,13 @@
 // real time), RRT detectors and the wavefront baseline in the same run; coverage of the reachable free area over
 // time, time to 95 %, distance, idle time, collisions; and the RRT global detector's step on Willow Garage's map.
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <string>
 
 #include "bench_maps.h"
 #include "bench_util.h"
+#include "coverage_plot.h"
 #include "fleet_mapping/common/map_file.h"
 #include "fleet_mapping/common/param_source.h"
 #include "fleet_mapping/common/text_file.h"
@@ -28,7 +30,7 @@ struct Case {
 };
 
 Case runCase(const std::string& root, const std::string& world_name, int robots, bool rrt, int seed,
-            unsigned& collisions) {
+            unsigned& collisions, std::vector<fm_bench::CoverageCurve>& curves) {
   const fm::sim::World world = fm::sim::loadWorldFile(root + "/config/worlds/" + world_name + ".yaml");
   fm::eval::ExplorationRunOptions o;
   o.urdf_xml = fm::readTextFile(root + "/urdf/tracked_robot.urdf");
@@ -57,6 +59,7 @@ Case runCase(const std::string& root, const std::string& world_name, int robots,
   std::printf("%s_wall_time: %.1f s\n", tag.c_str(), msSince(t0) / 1000.0);
   std::fflush(stdout);
   collisions += r.collisions;
+  curves.push_back({robots, rrt, r.coverage});
   return {r.time_to_target, r.final_coverage};
 }
 
@@ -95,10 +98,11 @@ int main() {
   double coverage_min = 1.0;
   int unfinished = 0;
   std::vector<double> one, three;  // RRT time to 95 % over the seeds
+  std::vector<fm_bench::CoverageCurve> curves;
   for (const bool rrt : {true, false})
     for (int robots = 1; robots <= 3; ++robots)
       for (int seed = 1; seed <= 3; ++seed) {  // the simulator's noise and the RRT's samples
-        const Case c = runCase(root, "office", robots, rrt, seed, collisions);
+        const Case c = runCase(root, "office", robots, rrt, seed, collisions, curves);
         coverage_min = std::min(coverage_min, c.coverage);
         unfinished += c.time_to_95 < 0.0;
         if (rrt && robots == 1 && c.time_to_95 > 0) one.push_back(c.time_to_95);
@@ -110,5 +114,8 @@ int main() {
   std::printf("office_runs_below_95: %d count (of 18)\n", unfinished);
   std::printf("office_coverage_min: %.3f fraction\n", coverage_min);
   std::printf("collisions: %u count\n", collisions);
+  const std::string plot = root + "/results/exploration_coverage_office.png";
+  std::system(("mkdir -p '" + root + "/results'").c_str());
+  if (!fm_bench::writeCoveragePlot(curves, "office, 18 runs", plot)) std::printf("coverage plot: cannot write %s\n", plot.c_str());
   return 0;
 }

@@ -9,6 +9,7 @@
 #include "fleet_mapping/common/pose_lift.h"
 #include "fleet_mapping/common/settings_error.h"
 #include "fleet_mapping/eval/mapping_run.h"
+#include "fleet_mapping/exploration/travel_distance.h"
 #include "fleet_mapping/mapping/mapper.h"
 #include "fleet_mapping/planning/path_follower.h"
 #include "fleet_mapping/planning/wavefront_planner.h"
@@ -19,6 +20,27 @@ namespace eval {
 namespace {
 
 namespace fx = exploration;
+
+// The free area a robot can drive over: its footprint anywhere its centre can get to from start (clear of walls
+// by radius); other free cells (slivers of a real plan a laser saw into) become -1.
+OccupancyGridData drivableArea(OccupancyGridData truth, double radius, const Eigen::Vector2d& start) {
+  OccupancyGridData walls = truth;
+  for (int8_t& v : walls.data) v = v == 0 ? 0 : 100;
+  const std::vector<uint8_t> standable = fx::standableCells(walls, radius);
+  const fx::TravelDistance reach(walls, standable, start, 0.0);
+  const int n = static_cast<int>(std::ceil(radius / truth.resolution));
+  std::vector<uint8_t> drivable(truth.cells(), 0);
+  for (int y = 0; y < truth.height; ++y)
+    for (int x = 0; x < truth.width; ++x) {
+      if (!std::isfinite(reach.to(truth.centreOf({x, y})))) continue;
+      for (int v = std::max(0, y - n); v <= std::min(truth.height - 1, y + n); ++v)
+        for (int u = std::max(0, x - n); u <= std::min(truth.width - 1, x + n); ++u)
+          if ((u - x) * (u - x) + (v - y) * (v - y) <= n * n) drivable[static_cast<size_t>(v) * truth.width + u] = 1;
+    }
+  for (size_t i = 0; i < truth.cells(); ++i)
+    if (truth.data[i] == 0 && !drivable[i]) truth.data[i] = -1;
+  return truth;
+}
 
 struct Bot {
   size_t index;  // in the simulation
@@ -57,7 +79,8 @@ class Run {
       bots_.push_back(std::move(b));
     }
     const Pose2D first = world.findRobot(o.robots.front())->pose;
-    truth_ = groundTruthGrid(world, o.resolution, mapperSettings().floor_clearance, model_.height, first);
+    truth_ = drivableArea(groundTruthGrid(world, o.resolution, mapperSettings().floor_clearance, model_.height, first),
+                          model_.footprintRadius(), {first.x, first.y});
     reachable_ = std::count(truth_.data.begin(), truth_.data.end(), 0);
   }
 

@@ -195,10 +195,17 @@ void readMapImage(const Reader& r, const YAML::Node& root, const Defaults& d, Wo
   const YAML::Node n = root["map_image"];
   if (!n) return;
   const std::string f = "map_image";
-  r.keys(n, f, {"image", "resolution", "origin", "occupied_below", "height"});
+  r.keys(n, f, {"image", "resolution", "origin", "occupied_below", "height", "crop"});
   const std::string path = r.resolve(r.text(n, f, "image"));
-  const cv::Mat img = cv::imread(path, cv::IMREAD_GRAYSCALE);
+  cv::Mat img = cv::imread(path, cv::IMREAD_GRAYSCALE);
   if (img.empty()) r.fail(n["image"], f + ".image", "cannot read image '" + path + "'");
+  if (n["crop"]) {  // [column, row, width, height] in pixels from the image's top left: a part of a large plan
+    const Eigen::VectorXd c = r.numbers(n, f, "crop", 4);
+    const cv::Rect rect(static_cast<int>(c[0]), static_cast<int>(c[1]), static_cast<int>(c[2]), static_cast<int>(c[3]));
+    if (rect.width <= 0 || rect.height <= 0 || (rect & cv::Rect(0, 0, img.cols, img.rows)) != rect)
+      r.fail(n["crop"], f + ".crop", "must lie inside the " + std::to_string(img.cols) + " x " + std::to_string(img.rows) + " image");
+    img = img(rect).clone();
+  }
   const double res = r.positive(n, f, "resolution", 0.05);
   const double below = r.number(n, f, "occupied_below", 90.0);
   std::vector<uint8_t> occ(static_cast<size_t>(img.cols) * img.rows);

@@ -1,6 +1,10 @@
 // Every shipped config file loads and validates, without a roscore: the same readers the nodes use.
 #include <gtest/gtest.h>
 
+#include "fleet_mapping/exploration/explorer_params.h"
+
+#include <cstdio>
+
 #include "fleet_mapping/costmap/costmap_params.h"
 
 #include <filesystem>
@@ -63,6 +67,13 @@ TEST(ConfigFiles, EveryNodeConfigHasAReaderAndValidates) {
          EXPECT_TRUE(fleet_mapping::merging::readInitialPose(p, "robot2"));
        }},
       {"costmap.yaml", readCostmap},
+      {"exploration.yaml",
+       [](const YamlParamSource& p) {
+         EXPECT_TRUE(fleet_mapping::exploration::readExplorerSettings(p).rrt);
+         std::vector<std::string> robots;
+         EXPECT_TRUE(p.get("robots", robots));
+         EXPECT_EQ(robots.size(), 2u);
+       }},
       {"costmap_cameras.yaml",
        [](const YamlParamSource& p) {
          readCostmap(p);
@@ -94,9 +105,15 @@ TEST(ConfigFiles, EveryNodeConfigHasAReaderAndValidates) {
   EXPECT_GE(checked, 1u);
 }
 
+// A world built on a real plan in ../shared/data (willow_offices) is skipped, loudly, on a clone without it.
 TEST(ConfigFiles, EveryWorldLoads) {
   size_t checked = 0;
+  const bool shared = !fm_test::readFile(fm_test::sourcePath("../shared/data/SOURCES.md")).empty();
   for (const auto& entry : std::filesystem::directory_iterator(fm_test::sourcePath("config/worlds"))) {
+    if (!shared && fm_test::readFile(entry.path().string()).find("shared/data/") != std::string::npos) {
+      std::printf("SKIPPED: %s needs ../shared/data, which is not beside this clone\n", entry.path().c_str());
+      continue;
+    }
     EXPECT_NO_THROW(fs::loadWorldFile(entry.path().string())) << entry.path();
     ++checked;
   }

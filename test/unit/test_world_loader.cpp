@@ -98,3 +98,24 @@ TEST(WorldLoader, MapImageWallsFromRealWillowMap) {
   EXPECT_GT(occupied, 10000u);  // a building's walls, not an empty or all-black image
   EXPECT_LT(occupied, 1165u * 945u / 4);
 }
+
+// The larger exploration world is a crop of this plan: the crop's size, its walls where the full image has them,
+// and a crop outside the image refused.
+TEST(WorldLoader, MapImageCropOfTheRealWillowMap) {
+  const std::string map = fm_test::sourcePath("../shared/data/maps/willow/navigation_stage_willow-full-0.05.pgm");
+  if (fm_test::readFile(map).empty()) GTEST_SKIP() << "../shared/data not present: " << map;
+  const std::string head = "map_image: {image: " + map + ", resolution: 0.05, occupied_below: 206";
+  const fs::World full = fm_test::worldFromYaml(head + "}\n");
+  const fs::World part = fm_test::worldFromYaml(head + ", crop: [160, 30, 300, 200]}\n");
+  ASSERT_EQ(part.grid_walls.width(), 300);
+  ASSERT_EQ(part.grid_walls.height(), 200);
+  size_t differ = 0, walls = 0;
+  for (int y = 0; y < 200; ++y)
+    for (int x = 0; x < 300; ++x) {  // crop row r from the top is grid row 199 - r; the full grid's row 944 - (30 + r)
+      const bool a = part.grid_walls.occupiedCell(x, y), b = full.grid_walls.occupiedCell(160 + x, 945 - 30 - 200 + y);
+      differ += a != b, walls += a;
+    }
+  EXPECT_EQ(differ, 0u);
+  EXPECT_GT(walls, 1000u);
+  EXPECT_NE(errorOf("name: x\n" + head + ", crop: [1000, 0, 300, 200]}\n").find("must lie inside"), std::string::npos);
+}

@@ -45,7 +45,8 @@ struct ExplorationRunResult {
   size_t goals = 0, failed_goals = 0;
   std::vector<double> global_iteration_ms;          // RRT global detector, per step (batches of a cycle)
   OccupancyGridData map, truth;                     // the fleet's map at the end (with where robots stood) and the
-                                                    // ground truth (0: reachable free) the coverage counts against
+                                                    // ground truth (0: free that a robot can drive over: its footprint
+                                                    // wherever its centre can get to) the coverage counts against
 };
 
 ExplorationRunResult runExplorationInSim(const sim::World& world, const ExplorationRunOptions& options);
