@@ -1,6 +1,7 @@
-// bench_exploration: 1, 2 and 3 robots exploring the office world (the simulator and the cores, no ROS, faster than
-// real time), RRT detectors and the wavefront baseline in the same run; coverage of the reachable free area over
-// time, time to 95 %, distance, idle time, collisions; and the RRT global detector's step on Willow Garage's map.
+// bench_exploration: 1, 2 and 3 robots exploring the office world (seeds 1-3) and the larger Willow offices world
+// (seed 1; the simulator and the cores, no ROS, faster than real time), RRT detectors and the wavefront baseline in
+// the same run; coverage of the area a robot can drive over, over time (results/exploration_coverage_*.png), time
+// to 95 %, distance, idle time, collisions; and the RRT global detector's step on Willow Garage's map.
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -89,33 +90,48 @@ void benchWillowGlobalDetector() {
   std::printf("willow_global_detector_tree_nodes: %zu count\n", rrt.nodes());
 }
 
-}  // namespace
-
-int main() {
-  const std::string root = FM_SOURCE_DIR;
-  benchWillowGlobalDetector();
-  unsigned collisions = 0;
+// Every case of a world: 1-3 robots, RRT and the wavefront, these seeds; its figures and coverage plot.
+void benchWorld(const std::string& root, const std::string& world, const std::string& label, int seeds,
+                unsigned& collisions) {
   double coverage_min = 1.0;
   int unfinished = 0;
   std::vector<double> one, three;  // RRT time to 95 % over the seeds
   std::vector<fm_bench::CoverageCurve> curves;
   for (const bool rrt : {true, false})
     for (int robots = 1; robots <= 3; ++robots)
-      for (int seed = 1; seed <= 3; ++seed) {  // the simulator's noise and the RRT's samples
-        const Case c = runCase(root, "office", robots, rrt, seed, collisions, curves);
+      for (int seed = 1; seed <= seeds; ++seed) {  // the simulator's noise and the RRT's samples
+        const Case c = runCase(root, world, robots, rrt, seed, collisions, curves);
         coverage_min = std::min(coverage_min, c.coverage);
         unfinished += c.time_to_95 < 0.0;
         if (rrt && robots == 1 && c.time_to_95 > 0) one.push_back(c.time_to_95);
         if (rrt && robots == 3 && c.time_to_95 > 0) three.push_back(c.time_to_95);
       }
   if (!one.empty() && !three.empty())
-    std::printf("office_time_to_95_3_over_1_robot: %.2f ratio (medians over the seeds that reached 95 %%)\n",
+    std::printf("%s_time_to_95_3_over_1_robot: %.2f ratio (medians over the seeds that reached 95 %%)\n", label.c_str(),
                 median(three) / median(one));
-  std::printf("office_runs_below_95: %d count (of 18)\n", unfinished);
-  std::printf("office_coverage_min: %.3f fraction\n", coverage_min);
-  std::printf("collisions: %u count\n", collisions);
-  const std::string plot = root + "/results/exploration_coverage_office.png";
+  std::printf("%s_runs_below_95: %d count (of %d)\n", label.c_str(), unfinished, 6 * seeds);
+  std::printf("%s_coverage_min: %.3f fraction\n", label.c_str(), coverage_min);
+  const std::string plot = root + "/results/exploration_coverage_" + label + ".png";
   std::system(("mkdir -p '" + root + "/results'").c_str());
-  if (!fm_bench::writeCoveragePlot(curves, "office, 18 runs", plot)) std::printf("coverage plot: cannot write %s\n", plot.c_str());
+  if (!fm_bench::writeCoveragePlot(curves, world + ", " + std::to_string(6 * seeds) + " runs", plot))
+    std::printf("coverage plot: cannot write %s\n", plot.c_str());
+  std::fflush(stdout);
+}
+
+}  // namespace
+
+int main() {
+  const std::string root = FM_SOURCE_DIR;
+  benchWillowGlobalDetector();
+  unsigned collisions = 0;
+  benchWorld(root, "office", "office", 3, collisions);
+  // The larger world: 27 m x 27 m of Willow Garage's offices (config/worlds/willow_offices.yaml), one seed.
+  if (std::ifstream(root + "/../shared/data/maps/willow/navigation_stage_willow-full-0.05.pgm")) {
+    std::printf("large: config/worlds/willow_offices.yaml\n");
+    benchWorld(root, "willow_offices", "large", 1, collisions);
+  } else {
+    std::printf("large: skipped (no ../shared/data/maps/willow beside this clone)\n");
+  }
+  std::printf("collisions: %u count\n", collisions);
   return 0;
 }

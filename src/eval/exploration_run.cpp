@@ -62,6 +62,8 @@ class Run {
     ps.unknown_cost = o.unknown_cost;
     ps.unknown_clearance = o.unknown_clearance < 0.0 ? ps.robot_radius : o.unknown_clearance;
     planner_ = std::make_unique<planning::WavefrontPlanner>(ps);
+    ps.unknown_clearance = std::min(ps.unknown_clearance, o.fallback_unknown_clearance);
+    fallback_ = std::make_unique<planning::WavefrontPlanner>(ps);
     o_.explorer.filter.robot_radius = std::max(o_.explorer.filter.robot_radius, ps.robot_radius);
     o_.explorer.map_resolution = 0.0;  // the mapper's already
     o_.explorer.footprint_radius = model_.footprintRadius();
@@ -198,7 +200,9 @@ class Run {
     if (b.turned < 2.0 * M_PI) return;  // still looking round: planned after
     if (!goal.changed && sim_.time() < b.next_replan) return;
     b.next_replan = sim_.time() + o_.replan_period;
-    const planning::Plan plan = planner_->plan(bots_.size() > 1 ? withOthers(grid, i) : grid, {b.last.x, b.last.y}, goal.approach);
+    const OccupancyGridData& map = bots_.size() > 1 ? withOthers(grid, i) : grid;
+    planning::Plan plan = planner_->plan(map, {b.last.x, b.last.y}, goal.approach);
+    if (!plan.ok()) plan = fallback_->plan(map, {b.last.x, b.last.y}, goal.approach);  // a door not seen whole yet
     if (!plan.ok()) return explorer_->goalDone(i, true, sim_.time()), b.follower->setPath({});
     b.follower->setPath(plan.path, goal.facing);
   }
@@ -221,7 +225,7 @@ class Run {
   sim::Simulation sim_;
   mapping::Mapper mapper_;
   std::unique_ptr<fx::Explorer> explorer_;
-  std::unique_ptr<planning::WavefrontPlanner> planner_;
+  std::unique_ptr<planning::WavefrontPlanner> planner_, fallback_;
   std::vector<Bot> bots_;
   OccupancyGridData truth_;
   size_t reachable_ = 0;
