@@ -31,7 +31,7 @@ struct Case {
 };
 
 Case runCase(const std::string& root, const std::string& world_name, int robots, bool rrt, int seed,
-            unsigned& collisions, std::vector<fm_bench::CoverageCurve>& curves) {
+            double time_limit, unsigned& collisions, std::vector<fm_bench::CoverageCurve>& curves) {
   const fm::sim::World world = fm::sim::loadWorldFile(root + "/config/worlds/" + world_name + ".yaml");
   fm::eval::ExplorationRunOptions o;
   o.urdf_xml = fm::readTextFile(root + "/urdf/tracked_robot.urdf");
@@ -42,6 +42,7 @@ Case runCase(const std::string& root, const std::string& world_name, int robots,
   o.robots.clear();
   for (int i = 1; i <= robots; ++i) o.robots.push_back("robot" + std::to_string(i));
   o.explorer.rrt = rrt;
+  o.time_limit = time_limit;
   o.sim.seed = static_cast<uint64_t>(seed), o.explorer.rrt_settings.seed = static_cast<uint64_t>(seed);
   const auto t0 = Clock::now();
   const fm::eval::ExplorationRunResult r = fm::eval::runExplorationInSim(world, o);
@@ -92,7 +93,7 @@ void benchWillowGlobalDetector() {
 
 // Every case of a world: 1-3 robots, RRT and the wavefront, these seeds; its figures and coverage plot.
 void benchWorld(const std::string& root, const std::string& world, const std::string& label, int seeds,
-                unsigned& collisions) {
+                double time_limit, unsigned& collisions) {
   double coverage_min = 1.0;
   int unfinished = 0;
   std::vector<double> one, three;  // RRT time to 95 % over the seeds
@@ -100,7 +101,7 @@ void benchWorld(const std::string& root, const std::string& world, const std::st
   for (const bool rrt : {true, false})
     for (int robots = 1; robots <= 3; ++robots)
       for (int seed = 1; seed <= seeds; ++seed) {  // the simulator's noise and the RRT's samples
-        const Case c = runCase(root, world, robots, rrt, seed, collisions, curves);
+        const Case c = runCase(root, world, robots, rrt, seed, time_limit, collisions, curves);
         coverage_min = std::min(coverage_min, c.coverage);
         unfinished += c.time_to_95 < 0.0;
         if (rrt && robots == 1 && c.time_to_95 > 0) one.push_back(c.time_to_95);
@@ -124,11 +125,11 @@ int main() {
   const std::string root = FM_SOURCE_DIR;
   benchWillowGlobalDetector();
   unsigned collisions = 0;
-  benchWorld(root, "office", "office", 3, collisions);
+  benchWorld(root, "office", "office", 3, 900.0, collisions);
   // The larger world: 27 m x 27 m of Willow Garage's offices (config/worlds/willow_offices.yaml), one seed.
   if (std::ifstream(root + "/../shared/data/maps/willow/navigation_stage_willow-full-0.05.pgm")) {
     std::printf("large: config/worlds/willow_offices.yaml\n");
-    benchWorld(root, "willow_offices", "large", 1, collisions);
+    benchWorld(root, "willow_offices", "large", 1, 1800.0, collisions);  // one robot needs ~1100 s
   } else {
     std::printf("large: skipped (no ../shared/data/maps/willow beside this clone)\n");
   }
