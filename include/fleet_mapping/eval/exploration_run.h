@@ -22,7 +22,8 @@ struct ExplorationRunOptions {
   double unknown_clearance = -1.0;               // m: the planner's (< 0: its robot radius, the whole footprint in
                                                  // seen space; 0: only the path's cells; at 0 a robot grazed a low
                                                  // coffee table its camera had not seen)
-  double fallback_unknown_clearance = 0.3;       // m: when that finds no path, planned again with this
+  double fallback_unknown_clearance = 0.4;       // m: when that finds no path, planned again with this (0.3: a
+                                                 // robot turning there touched an unseen wall; 0.45: doors refused)
   int unknown_cost = 60;                         // with unknown traversable: the planner's extra step cost there
   double safety_margin = 0.0;                    // m beyond the circumscribed radius (the planner node adds 0.05)
   double time_limit = 900.0;                     // s (simulated)
