@@ -4,6 +4,9 @@
 #include <cmath>
 #include <memory>
 
+#include <opencv2/imgproc.hpp>
+
+#include "fleet_mapping/common/grid_disc.h"
 #include "fleet_mapping/common/pinhole.h"
 #include "fleet_mapping/common/point_view.h"
 #include "fleet_mapping/common/pose_lift.h"
@@ -26,19 +29,15 @@ namespace fx = exploration;
 OccupancyGridData drivableArea(OccupancyGridData truth, double radius, const Eigen::Vector2d& start) {
   OccupancyGridData walls = truth;
   for (int8_t& v : walls.data) v = v == 0 ? 0 : 100;
-  const std::vector<uint8_t> standable = fx::standableCells(walls, radius);
-  const fx::TravelDistance reach(walls, standable, start, 0.0);
-  const int n = static_cast<int>(std::ceil(radius / truth.resolution));
-  std::vector<uint8_t> drivable(truth.cells(), 0);
+  const fx::TravelDistance reach(walls, fx::standableCells(walls, radius), start, 0.0);
+  cv::Mat away(truth.height, truth.width, CV_8U);  // 0 where the centre can get to: the distances measure to those
   for (int y = 0; y < truth.height; ++y)
-    for (int x = 0; x < truth.width; ++x) {
-      if (!std::isfinite(reach.to(truth.centreOf({x, y})))) continue;
-      for (int v = std::max(0, y - n); v <= std::min(truth.height - 1, y + n); ++v)
-        for (int u = std::max(0, x - n); u <= std::min(truth.width - 1, x + n); ++u)
-          if ((u - x) * (u - x) + (v - y) * (v - y) <= n * n) drivable[static_cast<size_t>(v) * truth.width + u] = 1;
-    }
+    for (int x = 0; x < truth.width; ++x) away.at<uint8_t>(y, x) = std::isfinite(reach.to(truth.centreOf({x, y}))) ? 0 : 255;
+  cv::Mat cells;
+  cv::distanceTransform(away, cells, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+  const float n = static_cast<float>(std::ceil(radius / truth.resolution));  // the footprint in whole cells
   for (size_t i = 0; i < truth.cells(); ++i)
-    if (truth.data[i] == 0 && !drivable[i]) truth.data[i] = -1;
+    if (truth.data[i] == 0 && cells.at<float>(static_cast<int>(i)) > n) truth.data[i] = -1;
   return truth;
 }
 
@@ -83,7 +82,6 @@ class Run {
     const Pose2D first = world.findRobot(o.robots.front())->pose;
     truth_ = drivableArea(groundTruthGrid(world, o.resolution, mapperSettings().floor_clearance, model_.height, first),
                           model_.footprintRadius(), {first.x, first.y});
-    reachable_ = std::count(truth_.data.begin(), truth_.data.end(), 0);
   }
 
   ExplorationRunResult run() {
@@ -170,16 +168,10 @@ class Run {
 
   // The map a robot plans on: the others' footprints as obstacles (the fleet shares its poses).
   OccupancyGridData withOthers(OccupancyGridData g, size_t i) const {
-    const double r = model_.footprintRadius();
-    const int n = static_cast<int>(std::ceil(r / g.resolution));
-    for (size_t j = 0; j < bots_.size(); ++j) {
-      if (j == i) continue;
-      const Eigen::Vector2d at(bots_[j].last.x, bots_[j].last.y);
-      const Eigen::Vector2i c = g.cellOf(at);
-      for (int y = c.y() - n; y <= c.y() + n; ++y)
-        for (int x = c.x() - n; x <= c.x() + n; ++x)
-          if (g.inside(x, y) && (g.centreOf({x, y}) - at).norm() <= r) g.data[static_cast<size_t>(y) * g.width + x] = 100;
-    }
+    for (size_t j = 0; j < bots_.size(); ++j)
+      if (j != i)
+        forEachCellWithin(g, {bots_[j].last.x, bots_[j].last.y}, model_.footprintRadius(),
+                          [&g](int x, int y) { g.data[static_cast<size_t>(y) * g.width + x] = 100; });
     return g;
   }
 
@@ -200,7 +192,8 @@ class Run {
     if (b.turned < 2.0 * M_PI) return;  // still looking round: planned after
     if (!goal.changed && sim_.time() < b.next_replan) return;
     b.next_replan = sim_.time() + o_.replan_period;
-    const OccupancyGridData& map = bots_.size() > 1 ? withOthers(grid, i) : grid;
+    OccupancyGridData shared;  // only with other robots: a lone robot plans on grid itself, not a copy
+    const OccupancyGridData& map = bots_.size() > 1 ? (shared = withOthers(grid, i)) : grid;
     planning::Plan plan = planner_->plan(map, {b.last.x, b.last.y}, goal.approach);
     if (!plan.ok()) plan = fallback_->plan(map, {b.last.x, b.last.y}, goal.approach);  // a door not seen whole yet
     if (!plan.ok()) return explorer_->goalDone(i, true, sim_.time()), b.follower->setPath({});
@@ -208,14 +201,7 @@ class Run {
   }
 
   void measureCoverage(const OccupancyGridData& grid) {
-    size_t known = 0;
-    for (int y = 0; y < truth_.height; ++y)
-      for (int x = 0; x < truth_.width; ++x) {
-        if (truth_.at(x, y) != 0) continue;
-        const Eigen::Vector2i c = grid.cellOf(truth_.centreOf({x, y}));
-        known += grid.inside(c.x(), c.y()) && fx::isFree(grid.at(c.x(), c.y()));
-      }
-    res_.final_coverage = reachable_ ? static_cast<double>(known) / reachable_ : 0.0;
+    res_.final_coverage = coverageOf(truth_, grid);
     res_.coverage.emplace_back(sim_.time(), res_.final_coverage);
     if (res_.time_to_target < 0.0 && res_.final_coverage >= o_.target_coverage) res_.time_to_target = sim_.time();
   }
@@ -228,11 +214,22 @@ class Run {
   std::unique_ptr<planning::WavefrontPlanner> planner_, fallback_;
   std::vector<Bot> bots_;
   OccupancyGridData truth_;
-  size_t reachable_ = 0;
   ExplorationRunResult res_;
 };
 
 }  // namespace
+
+double coverageOf(const OccupancyGridData& truth, const OccupancyGridData& map) {
+  size_t free = 0, known = 0;
+  for (int y = 0; y < truth.height; ++y)
+    for (int x = 0; x < truth.width; ++x) {
+      if (truth.at(x, y) != 0) continue;
+      ++free;
+      const Eigen::Vector2i c = map.cellOf(truth.centreOf({x, y}));
+      known += map.inside(c.x(), c.y()) && fx::isFree(map.at(c.x(), c.y()));
+    }
+  return free ? static_cast<double>(known) / free : 0.0;
+}
 
 ExplorationRunResult runExplorationInSim(const sim::World& world, const ExplorationRunOptions& options) {
   return Run(world, options).run();

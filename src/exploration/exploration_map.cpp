@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "fleet_mapping/common/grid_disc.h"
 #include "fleet_mapping/exploration/frontier.h"
 
 namespace fleet_mapping {
@@ -67,14 +68,11 @@ void ExplorationMap::growToHold(const std::vector<Eigen::Vector2d>& points, doub
 
 // Unknown cells under any robot's footprint, wherever it has stood, are free.
 void ExplorationMap::markTrail() {
-  const int n = static_cast<int>(std::ceil(radius_ / map_.resolution));
-  for (const Eigen::Vector2d& at : trail_) {
-    const Eigen::Vector2i c = map_.cellOf(at);
-    for (int y = c.y() - n; y <= c.y() + n; ++y)
-      for (int x = c.x() - n; x <= c.x() + n; ++x)
-        if (map_.inside(x, y) && isUnknown(map_.at(x, y)) && (map_.centreOf({x, y}) - at).norm() <= radius_)
-          map_.data[static_cast<size_t>(y) * map_.width + x] = 0;
-  }
+  for (const Eigen::Vector2d& at : trail_)
+    forEachCellWithin(map_, at, radius_, [this](int x, int y) {
+      int8_t& v = map_.data[static_cast<size_t>(y) * map_.width + x];
+      if (isUnknown(v)) v = 0;
+    });
 }
 
 }  // namespace exploration

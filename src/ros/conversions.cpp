@@ -180,6 +180,12 @@ sensor_msgs::Image toBgrImageMsg(const cv::Mat& bgr, const std_msgs::Header& h) 
   return img;
 }
 
+geometry_msgs::Point toPoint(const Eigen::Vector2d& p, double z) {
+  geometry_msgs::Point q;
+  q.x = p.x(), q.y = p.y(), q.z = z;
+  return q;
+}
+
 geometry_msgs::Pose toPose(const Pose2D& p) {
   geometry_msgs::Pose out;
   out.position.x = p.x;

@@ -3,15 +3,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include "fleet_mapping/ros/conversions.h"
+
 namespace fleet_mapping {
 namespace ros_conv {
 namespace {
 
-geometry_msgs::Point at(const Eigen::Vector2d& p, double z = 0.05) {
-  geometry_msgs::Point q;
-  q.x = p.x(), q.y = p.y(), q.z = z;
-  return q;
-}
+geometry_msgs::Point at(const Eigen::Vector2d& p, double z = 0.05) { return toPoint(p, z); }
 
 visualization_msgs::Marker marker(const std::string& ns, int id, int type, const std::string& frame,
                                   const ros::Time& stamp, float r, float g, float b) {

@@ -26,12 +26,6 @@ std::string named(std::string pattern, const std::string& robot) {
 
 bool startsWith(const std::string& s, const char* prefix) { return s.rfind(prefix, 0) == 0; }
 
-geometry_msgs::Point point(const Eigen::Vector2d& p) {
-  geometry_msgs::Point q;
-  q.x = p.x(), q.y = p.y();
-  return q;
-}
-
 }  // namespace
 
 ExplorationNode::ExplorationNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh), tf_listener_(tf_buffer_) {
@@ -171,7 +165,7 @@ void ExplorationNode::publishStatus() {
     const exploration::RobotGoal& g = explorer_->goals()[i];
     RobotExploration r;
     r.robot = robots_[i].name, r.state = g.state, r.has_goal = g.has_goal;
-    r.frontier = point(g.frontier), r.approach = point(g.approach), r.gain = g.gain, r.distance = g.distance;
+    r.frontier = ros_conv::toPoint(g.frontier), r.approach = ros_conv::toPoint(g.approach), r.gain = g.gain, r.distance = g.distance;
     s.robots.push_back(r);
   }
   const double cell = map_.resolution * map_.resolution;

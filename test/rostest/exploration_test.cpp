@@ -6,29 +6,13 @@
 #include <cstdio>
 
 #include "fleet_mapping/ExplorationStatus.h"
+#include "fleet_mapping/eval/exploration_run.h"
 #include "fleet_mapping/eval/mapping_run.h"
 #include "fleet_mapping/ros/conversions.h"
 #include "fleet_mapping/sim/world_loader.h"
 #include "rostest_helpers.h"
 
 namespace fm = fleet_mapping;
-
-namespace {
-
-// Fraction of truth's reachable free cells (0) that map knows free.
-double coverage(const fm::OccupancyGridData& truth, const fm::OccupancyGridData& map) {
-  size_t reachable = 0, known = 0;
-  for (int y = 0; y < truth.height; ++y)
-    for (int x = 0; x < truth.width; ++x) {
-      if (truth.at(x, y) != 0) continue;
-      ++reachable;
-      const Eigen::Vector2i c = map.cellOf(truth.centreOf({x, y}));
-      known += map.inside(c.x(), c.y()) && map.at(c.x(), c.y()) >= 0 && map.at(c.x(), c.y()) < 50;
-    }
-  return reachable ? static_cast<double>(known) / reachable : 0.0;
-}
-
-}  // namespace
 
 TEST(Exploration, TwoRobotsExploreTheOfficeByThemselves) {
   ros::NodeHandle nh, pnh("~");
@@ -47,7 +31,7 @@ TEST(Exploration, TwoRobotsExploreTheOfficeByThemselves) {
   ros::WallTime next_report = ros::WallTime::now();
   fm_rostest::spinUntil(
       [&] {
-        covered = map.width > 0 ? coverage(truth, map) : 0.0;
+        covered = map.width > 0 ? fm::eval::coverageOf(truth, map) : 0.0;
         if (ros::WallTime::now() >= next_report) {
           next_report += ros::WallDuration(20.0);
           std::printf("exploration_test: sim %.0f s, coverage %.3f, goals %u (failed %u)\n", ros::Time::now().toSec(),

@@ -52,6 +52,8 @@ struct ExplorationRunResult {
 };
 
 ExplorationRunResult runExplorationInSim(const sim::World& world, const ExplorationRunOptions& options);
+// Fraction of truth's free cells (0) that map (any geometry) knows free: the runs' coverage, and exploration.test's.
+double coverageOf(const OccupancyGridData& truth, const OccupancyGridData& map);
 
 }  // namespace eval
 }  // namespace fleet_mapping

@@ -55,6 +55,7 @@ sensor_msgs::Image toBgrImageMsg(const cv::Mat& bgr, const std_msgs::Header& hea
 std_msgs::Header header(const std::string& frame, const ros::Time& stamp);
 
 geometry_msgs::Pose toPose(const Pose2D& p);
+geometry_msgs::Point toPoint(const Eigen::Vector2d& p, double z = 0.0);
 Pose2D toPose2D(const geometry_msgs::Pose& p);
 Pose2D toPose2D(const geometry_msgs::Transform& t);  // a TF lookup's planar part
 geometry_msgs::TransformStamped toTransform(const Pose2D& p, const std::string& parent, const std::string& child,
