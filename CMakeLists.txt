@@ -210,6 +210,7 @@ add_library(fleet_mapping_exploration
   src/exploration/travel_distance.cpp
   src/exploration/frontier_assigner.cpp
   src/exploration/explorer.cpp
+  src/exploration/fleet_explorer.cpp
   src/exploration/explorer_params.cpp
   src/exploration/exploration_map.cpp)
 target_link_libraries(fleet_mapping_exploration PUBLIC fleet_mapping_common)

@@ -6,6 +6,7 @@ goal_frame: "<robot>/map"             # goals go out in the robot's own map fram
 goal_topic: "<robot>/goal_pose"
 planner_status_topic: "<robot>/planner_status"   # a refusal (no path, goal in an obstacle) fails the goal
 mission_status_topic: "<robot>/mission_status"   # "at the goal" ends it, "stuck" fails it
+robot_map_topic: "<robot>/map"        # a robot not placed in the merged map yet explores this, its own map ("": waits)
 rate_hz: 1.0                          # cycles per second
 robot_timeout: 3.0                    # s: an older pose (no TF, nodes killed) skips the robot, its goal goes to others
 tf_timeout: 0.1                       # s

@@ -70,9 +70,11 @@ const std::vector<RobotGoal>& Explorer::update(const OccupancyGridData& map, con
     if (robots[i].available) apply(i, a[i], now);
     any = any || goals_[i].has_goal;
   }
-  // An all-unknown map (a mapper just started) has no frontier either: not explored.
+  // An all-unknown map (a mapper just started) has no frontier either, and with no robot to go nothing is
+  // reached: neither is explored.
   const bool known = std::any_of(g.data.begin(), g.data.end(), [](int8_t v) { return isFree(v); });
-  empty_cycles_ = any || !known || now - first_cycle_ < s_.start_time ? 0 : empty_cycles_ + 1;
+  const bool anyone = std::any_of(robots.begin(), robots.end(), [](const RobotInput& r) { return r.available; });
+  empty_cycles_ = any || !known || !anyone || now - first_cycle_ < s_.start_time ? 0 : empty_cycles_ + 1;
   if (explored())
     for (RobotGoal& goal : goals_) goal.state = "explored";
   return goals_;
@@ -129,11 +131,15 @@ void Explorer::keepApproachable(const OccupancyGridData& g) {
 void Explorer::addCurrentGoals(const OccupancyGridData& g) {
   for (const RobotGoal& goal : goals_) {
     if (!goal.has_goal) continue;
-    const auto near = [&](const Frontier& f) { return (f.point - goal.frontier).norm() < s_.assigner.goal_match; };
-    if (std::any_of(frontiers_.begin(), frontiers_.end(), near)) continue;
+    if (isFrontier(goal.frontier)) continue;
     const std::vector<Frontier> still = filterFrontiers(g, {goal.frontier}, s_.filter);
     frontiers_.insert(frontiers_.end(), still.begin(), still.end());
   }
+}
+
+bool Explorer::isFrontier(const Eigen::Vector2d& p) const {
+  const auto near = [&](const Frontier& f) { return (f.point - p).norm() < s_.assigner.goal_match; };
+  return std::any_of(frontiers_.begin(), frontiers_.end(), near);
 }
 
 Eigen::Vector2d Explorer::approachOf(const Eigen::Vector2d& frontier) const {
@@ -142,10 +148,12 @@ Eigen::Vector2d Explorer::approachOf(const Eigen::Vector2d& frontier) const {
   return frontier;
 }
 
-// A robot with nothing reachable keeps the goal it drives to; otherwise the assignment becomes its goal.
+// A robot with nothing reachable keeps the goal it drives to while its frontier is one; otherwise the assignment
+// becomes its goal.
 void Explorer::apply(size_t robot, const Assignment& a, double now) {
   RobotGoal& goal = goals_[robot];
   if (!a.has_goal) {
+    if (goal.has_goal && !isFrontier(goal.frontier)) goal = RobotGoal{};  // seen by now
     if (!goal.has_goal) goal.state = "idle";
     return;
   }

@@ -36,8 +36,10 @@ ExplorationNode::ExplorationNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(
   require(!names.empty(), "~robots", "list the robots to explore with, e.g. [robot1, robot2]");
   std::string base = "<robot>/base_link", goal_frame = "<robot>/map", goal_topic = "<robot>/goal_pose";
   std::string planner = "<robot>/planner_status", mission = "<robot>/mission_status", map_topic = "map";
+  std::string own_map = "<robot>/map";
   for (auto [key, v] : {std::pair{"base_frame", &base}, {"goal_frame", &goal_frame}, {"goal_topic", &goal_topic},
-                        {"planner_status_topic", &planner}, {"mission_status_topic", &mission}, {"map_topic", &map_topic}})
+                        {"planner_status_topic", &planner}, {"mission_status_topic", &mission}, {"map_topic", &map_topic},
+                        {"robot_map_topic", &own_map}})
     params.read(key, *v);
   params.read("robot_timeout", robot_timeout_);
   params.read("tf_timeout", tf_timeout_);
@@ -47,11 +49,12 @@ ExplorationNode::ExplorationNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(
   require(rate > 0.0, "~rate_hz", "must be > 0");
   s.filter.robot_radius = robotRadius(s.filter.robot_radius, names.front());
   if (s.footprint_radius == 0.0) s.footprint_radius = s.filter.robot_radius;  // where a robot stands is free
-  explorer_ = std::make_unique<exploration::Explorer>(s, names.size());
+  explorer_ = std::make_unique<exploration::FleetExplorer>(s, names.size());
   robots_.resize(names.size());
   for (size_t i = 0; i < names.size(); ++i) {
     Robot& r = robots_[i];
     r.name = names[i], r.base_frame = named(base, r.name), r.goal_frame = named(goal_frame, r.name);
+    r.own_map_topic = named(own_map, r.name);
     r.goal_pub = nh_.advertise<geometry_msgs::PoseStamped>(named(goal_topic, r.name), 1, true);
     r.planner_sub = nh_.subscribe<std_msgs::String>(named(planner, r.name), 5, [this, i](const std_msgs::String::ConstPtr& m) { onPlanner(i, m->data); });
     r.mission_sub = nh_.subscribe<std_msgs::String>(named(mission, r.name), 5, [this, i](const std_msgs::String::ConstPtr& m) { onMission(i, m->data); });
@@ -86,6 +89,19 @@ void ExplorationNode::onMap(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
   map_ = std::move(map), map_frame_ = msg->header.frame_id, have_map_ = true;
 }
 
+// The map of a robot not placed yet, in its own map frame (goal_frame).
+void ExplorationNode::onOwnMap(size_t robot, const nav_msgs::OccupancyGrid::ConstPtr& msg) {
+  Robot& r = robots_[robot];
+  std::string why;
+  OccupancyGridData map;
+  if (msg->header.frame_id != r.goal_frame) why = "its frame is '" + msg->header.frame_id + "', not " + r.goal_frame;
+  if (why.empty() && ros_conv::fromOccupancyGridMsg(*msg, map, why)) {
+    r.own_map = std::move(map), r.have_own_map = true;
+    return;
+  }
+  ROS_WARN_THROTTLE(5.0, "exploration: ignoring %s's map on %s: %s", r.name.c_str(), r.own_map_topic.c_str(), why.c_str());
+}
+
 // A failure for the current goal ends it (blacklisted); "no map yet" and "no robot pose" pass.
 void ExplorationNode::onPlanner(size_t robot, const std::string& status) {
   if (!explorer_->goals()[robot].has_goal || startsWith(status, "ok") || startsWith(status, "no map yet") ||
@@ -103,46 +119,82 @@ void ExplorationNode::onMission(size_t robot, const std::string& status) {
 }
 
 void ExplorationNode::cycle() {
-  if (!have_map_) {
-    ROS_WARN_THROTTLE(10.0, "exploration: no map on %s yet", map_sub_.getTopic().c_str());
-    return;
-  }
-  const std::vector<exploration::RobotGoal>& goals = explorer_->update(map_, robotInputs(), ros::Time::now().toSec());
+  if (!have_map_) ROS_WARN_THROTTLE(10.0, "exploration: no map on %s yet", map_sub_.getTopic().c_str());
+  const std::vector<exploration::RobotGoal>& goals =
+      explorer_->update(have_map_ ? &map_ : nullptr, robotInputs(), ros::Time::now().toSec());
   for (size_t i = 0; i < goals.size(); ++i)
     if (goals[i].changed) sendGoal(i, goals[i]);
   if (explorer_->explored() && !explored_reported_) ROS_INFO("exploration: explored (no frontier left)");
   explored_reported_ = explorer_->explored();
   publishStatus();
-  if (marker_pub_.getNumSubscribers() > 0) marker_pub_.publish(ros_conv::explorationMarkers(*explorer_, map_frame_, ros::Time::now()));
+  if (have_map_ && marker_pub_.getNumSubscribers() > 0)
+    marker_pub_.publish(ros_conv::explorationMarkers(explorer_->fleet(), map_frame_, ros::Time::now()));
 }
 
-// Each robot's position in the map's frame; without a fresh pose it is skipped (warned once per outage).
-std::vector<exploration::RobotInput> ExplorationNode::robotInputs() {
-  std::vector<exploration::RobotInput> in(robots_.size());
+// Each robot's pose in the exploration map (placed) or, while the merger has not placed it, in its own map
+// (alone, with its own map); with neither fresh it is skipped. Warned when that changes.
+std::vector<exploration::FleetRobotInput> ExplorationNode::robotInputs() {
+  std::vector<exploration::FleetRobotInput> in(robots_.size());
   for (size_t i = 0; i < robots_.size(); ++i) {
     Robot& r = robots_[i];
-    std::string why;
-    try {
-      const auto t = tf_buffer_.lookupTransform(map_frame_, r.base_frame, ros::Time(0), ros::Duration(tf_timeout_));
-      const double age = (ros::Time::now() - t.header.stamp).toSec();
-      in[i].position = {t.transform.translation.x, t.transform.translation.y};
-      in[i].available = age <= robot_timeout_;
-      if (!in[i].available) why = "its pose is " + std::to_string(age) + " s old";
-    } catch (const tf2::TransformException& e) {
-      in[i].available = false, why = e.what();
+    std::string why = "no map on " + map_sub_.getTopic() + " yet";
+    if (have_map_) in[i].merged = poseIn(map_frame_, r, why);
+    if (!in[i].merged.available) {
+      std::string own_why;
+      in[i].own = poseIn(r.goal_frame, r, own_why);
+      if (!in[i].own.available) why += "; " + own_why;
     }
-    if (!in[i].available && !r.warned) ROS_WARN("exploration: skipping %s: %s", r.name.c_str(), why.c_str());
-    if (in[i].available && r.warned) ROS_INFO("exploration: %s is back", r.name.c_str());
-    r.warned = !in[i].available;
+    followOwnMap(i, !in[i].merged.available && in[i].own.available);
+    if (r.have_own_map && in[i].own.available) in[i].own_map = &r.own_map;
+    if (in[i].merged.available) report(r, "placed", "");
+    else if (in[i].own.available) report(r, "alone", why);
+    else report(r, "no pose", why);
   }
   return in;
+}
+
+exploration::RobotInput ExplorationNode::poseIn(const std::string& frame, const Robot& r, std::string& why) {
+  exploration::RobotInput in;
+  try {
+    const auto t = tf_buffer_.lookupTransform(frame, r.base_frame, ros::Time(0), ros::Duration(tf_timeout_));
+    const double age = (ros::Time::now() - t.header.stamp).toSec();
+    in.position = {t.transform.translation.x, t.transform.translation.y};
+    in.available = age <= robot_timeout_;
+    if (!in.available) why = "its pose in " + frame + " is " + std::to_string(age) + " s old";
+  } catch (const tf2::TransformException& e) {
+    in.available = false, why = e.what();
+  }
+  return in;
+}
+
+// A robot not placed needs its own map; once placed its map (and its subscription) are dropped.
+void ExplorationNode::followOwnMap(size_t robot, bool needed) {
+  Robot& r = robots_[robot];
+  if (needed == static_cast<bool>(r.own_map_sub) || r.own_map_topic.empty()) return;
+  if (needed) {
+    r.own_map_sub = nh_.subscribe<nav_msgs::OccupancyGrid>(r.own_map_topic, 1, [this, robot](const nav_msgs::OccupancyGrid::ConstPtr& m) { onOwnMap(robot, m); });
+    return;
+  }
+  r.own_map_sub.shutdown();
+  r.own_map = OccupancyGridData{}, r.have_own_map = false;
+}
+
+void ExplorationNode::report(Robot& r, const std::string& where, const std::string& why) {
+  if (where == r.where) return;
+  if (where == "placed") ROS_INFO("exploration: %s is in %s: it explores with the others", r.name.c_str(), map_frame_.c_str());
+  else if (where == "alone")
+    ROS_WARN("exploration: %s is not placed in the map yet (%s): it explores its own map on %s", r.name.c_str(),
+             why.c_str(), r.own_map_topic.c_str());
+  else ROS_WARN("exploration: skipping %s: %s", r.name.c_str(), why.c_str());
+  r.where = where;
 }
 
 // The approach point facing the frontier, in the robot's own map frame.
 void ExplorationNode::sendGoal(size_t robot, const exploration::RobotGoal& goal) {
   Robot& r = robots_[robot];
+  const std::string frame = explorer_->onOwnMap(robot) ? r.goal_frame : map_frame_;
   geometry_msgs::PoseStamped p;
-  p.header = ros_conv::header(map_frame_, ros::Time(0));
+  p.header = ros_conv::header(frame, ros::Time(0));
   p.pose = ros_conv::toPose({goal.approach.x(), goal.approach.y(), goal.facing});
   try {
     geometry_msgs::PoseStamped out = tf_buffer_.transform(p, r.goal_frame, ros::Duration(tf_timeout_));
@@ -150,7 +202,7 @@ void ExplorationNode::sendGoal(size_t robot, const exploration::RobotGoal& goal)
     r.goal_pub.publish(out);
     r.goal_sent = ros::Time::now();
     ROS_INFO("exploration: %s to (%.2f, %.2f) in %s to see the frontier at (%.2f, %.2f), gain %.1f m2, %.1f m away",
-             r.name.c_str(), goal.approach.x(), goal.approach.y(), map_frame_.c_str(), goal.frontier.x(),
+             r.name.c_str(), goal.approach.x(), goal.approach.y(), frame.c_str(), goal.frontier.x(),
              goal.frontier.y(), goal.gain, goal.distance);
   } catch (const tf2::TransformException& e) {
     ROS_WARN("exploration: cannot send %s its goal (%s); it is given again", r.name.c_str(), e.what());
@@ -170,7 +222,7 @@ void ExplorationNode::publishStatus() {
   }
   const double cell = map_.resolution * map_.resolution;
   for (int8_t v : map_.data) s.known_free_area += exploration::isFree(v) * cell, s.known_area += (v >= 0) * cell;
-  s.frontiers = explorer_->frontiers().size();
+  s.frontiers = explorer_->fleet().frontiers().size();
   s.goals_given = explorer_->goalsGiven(), s.goals_failed = explorer_->goalsFailed();
   s.explored = explorer_->explored();
   status_pub_.publish(s);

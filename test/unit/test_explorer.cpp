@@ -4,6 +4,7 @@
 
 #include "fleet_mapping/common/settings_error.h"
 #include "fleet_mapping/exploration/explorer.h"
+#include "fleet_mapping/exploration/fleet_explorer.h"
 
 namespace fm = fleet_mapping;
 namespace fe = fleet_mapping::exploration;
@@ -87,6 +88,48 @@ TEST(Explorer, AClosedMapIsExploredAnAllUnknownOneIsNot) {
   for (int i = 0; i < 5; ++i) waiting.update(unknown, {{{1.0, 1.0}, true}}, i);
   EXPECT_FALSE(waiting.explored());
   EXPECT_FALSE(waiting.goals()[0].has_goal);
+  fe::Explorer nobody(wavefront(), 1);  // every robot without a pose: nothing was reached
+  for (int i = 0; i < 5; ++i) nobody.update(g, {{{1.0, 1.0}, false}}, i);
+  EXPECT_FALSE(nobody.explored());
+}
+
+TEST(FleetExplorer, ARobotNotPlacedExploresItsOwnMapUntilPlaced) {
+  const fm::OccupancyGridData merged = room(0.0, 10.0), own = room(4.4, 1.2);  // own: one door at y 4.4..5.6
+  fe::FleetExplorer e(wavefront(), 2);
+  std::vector<fe::FleetRobotInput> in(2);
+  in[0].merged = {{1.0, 2.0}, true};
+  in[1].merged = {{0.0, 0.0}, false}, in[1].own = {{1.0, 1.0}, true}, in[1].own_map = &own;
+  e.update(nullptr, in, 0.0);  // no merged map yet: robot 1 explores alone all the same
+  ASSERT_TRUE(e.goals()[1].has_goal);
+  EXPECT_FALSE(e.goals()[0].has_goal);
+  e.update(&merged, in, 1.0);
+  ASSERT_TRUE(e.goals()[0].has_goal && e.goals()[1].has_goal);
+  EXPECT_FALSE(e.onOwnMap(0));
+  EXPECT_TRUE(e.onOwnMap(1));
+  EXPECT_EQ(e.goals()[1].state, "alone: exploring");
+  EXPECT_LT((e.goals()[1].frontier - Eigen::Vector2d(4.0, 5.0)).norm(), 0.8) << "its own map's door";
+  in[1].merged = {{1.0, 8.0}, true};  // the merger placed it
+  e.update(&merged, in, 2.0);
+  EXPECT_FALSE(e.onOwnMap(1));
+  ASSERT_TRUE(e.goals()[1].has_goal);
+  EXPECT_TRUE(e.goals()[1].changed);
+  EXPECT_GT(e.goals()[1].frontier.y(), 5.0) << "the merged map's frontier near it, not robot 0's";
+  EXPECT_EQ(e.goals()[1].state, "exploring");
+  EXPECT_FALSE(e.explored());
+}
+
+TEST(FleetExplorer, ExploredOnlyWhenTheRobotsAloneAreDoneToo) {
+  const fm::OccupancyGridData closed = room(0.0, 0.0), open = room(4.4, 1.2);
+  fe::FleetExplorer e(wavefront(), 2);
+  std::vector<fe::FleetRobotInput> in(2);
+  in[0].merged = {{1.0, 1.0}, true};
+  in[1].merged.available = false, in[1].own = {{1.0, 1.0}, true}, in[1].own_map = &open;
+  for (int i = 0; i < 5; ++i) e.update(&closed, in, i);
+  EXPECT_TRUE(e.fleet().explored());
+  EXPECT_FALSE(e.explored()) << "robot 1's own map still has a door";
+  in[1].own_map = &closed;
+  for (int i = 5; i < 10; ++i) e.update(&closed, in, i);
+  EXPECT_TRUE(e.explored());
 }
 
 TEST(Explorer, BadSettingsAndInputsAreRefused) {

@@ -83,6 +83,7 @@ class Explorer {
   void apply(size_t robot, const Assignment& a, double now);
   void checkProgress(size_t robot, const RobotInput& r, double now);
   Eigen::Vector2d approachOf(const Eigen::Vector2d& frontier) const;
+  bool isFrontier(const Eigen::Vector2d& p) const;  // one of this cycle's frontiers is within goal_match
 
   ExplorerSettings s_;
   ExplorationMap work_;
