@@ -112,11 +112,11 @@ void uartWrite(const uint8_t* data, uint16_t n) {
 
 firmware::Inputs readInputs() {
   firmware::Inputs in;
-  in.now_ms = millis();
   in.current_amps[firmware::kLeft] = amps(readAdc(0));
   in.current_amps[firmware::kRight] = amps(readAdc(1));
-  ATOMIC_BLOCK(ATOMIC_RESTORESTATE) {
+  ATOMIC_BLOCK(ATOMIC_RESTORESTATE) {  // the clock with the pulses, never before them: no edge can come after now
     for (uint8_t ch = 0; ch < firmware::kRcChannels; ++ch) in.rc_us[ch] = g_rc_width[ch], in.rc_at_ms[ch] = g_rc_at[ch];
+    in.now_ms = g_millis;
   }
   in.button_down = !(PING & _BV(PG5));
   return in;

@@ -7,6 +7,11 @@ namespace {
 
 float clamp(float v, float lo, float hi) { return v < lo ? lo : (v > hi ? hi : v); }
 
+// ms since at; 0 for a time after now (an R/C edge between reading the clock and its timestamps).
+uint32_t age(uint32_t now, uint32_t at) { return static_cast<int32_t>(now - at) > 0 ? now - at : 0; }
+
+float magnitude(float v) { return v < 0.0f ? -v : v; }
+
 // An R/C pulse as -1..1 about the centre, zero inside the deadband.
 float stick(uint16_t us, const Settings& s) {
   const int32_t off = static_cast<int32_t>(us) - s.rc_centre_us;
@@ -32,7 +37,7 @@ void RobotLogic::onMode(uint8_t mode) {
 bool RobotLogic::setParameter(const char* name, float value) {
   if (!(value == value)) return false;
   if (strcmp(name, "speed_timeout_ms") == 0) return s_.speed_timeout_ms = static_cast<uint16_t>(clamp(value, 50, 250)), true;
-  if (strcmp(name, "over_current_amps") == 0) return s_.over_current_amps = clamp(value, 0.5f, 20.0f), true;
+  if (strcmp(name, "over_current_amps") == 0) return s_.over_current_amps = clamp(value, 0.5f, kSensorRangeAmps), true;
   if (strcmp(name, "rc_timeout_ms") == 0) return s_.rc_timeout_ms = static_cast<uint16_t>(clamp(value, 20, 1000)), true;
   return false;
 }
@@ -58,15 +63,24 @@ bool RobotLogic::rcValid(const Inputs& in) const {
   const uint8_t channels[2] = {s_.rc_throttle, s_.rc_steering};
   for (uint8_t ch : channels) {
     if (in.rc_us[ch] < s_.rc_min_us || in.rc_us[ch] > s_.rc_max_us) return false;
-    if (in.now_ms - in.rc_at_ms[ch] > s_.rc_timeout_ms) return false;
+    if (age(in.now_ms, in.rc_at_ms[ch]) > s_.rc_timeout_ms) return false;
   }
   return true;
 }
 
-// Either motor above the limit for over_current_ms trips both for over_current_hold_ms.
+// First-order low pass over current_filter_ms (the first sample taken as it is).
+void RobotLogic::filterCurrents(const Inputs& in) {
+  const uint32_t dt = amps_seen_ ? age(in.now_ms, amps_at_ms_) : 0;
+  if (amps_seen_ && dt == 0) return;  // many ticks a millisecond: once per ms
+  const float k = amps_seen_ ? static_cast<float>(dt) / (static_cast<float>(s_.current_filter_ms) + dt) : 1.0f;
+  for (uint8_t side = 0; side < 2; ++side) amps_[side] += k * (in.current_amps[side] - amps_[side]);
+  amps_at_ms_ = in.now_ms, amps_seen_ = true;
+}
+
+// Either motor's filtered current above the limit for over_current_ms trips both for over_current_hold_ms.
 bool RobotLogic::overCurrent(const Inputs& in) {
-  const bool high = in.current_amps[kLeft] > s_.over_current_amps || in.current_amps[kRight] > s_.over_current_amps ||
-                    in.current_amps[kLeft] < -s_.over_current_amps || in.current_amps[kRight] < -s_.over_current_amps;
+  filterCurrents(in);
+  const bool high = magnitude(amps_[kLeft]) > s_.over_current_amps || magnitude(amps_[kRight]) > s_.over_current_amps;
   if (!high) over_ = false;
   else if (!over_) over_ = true, over_since_ms_ = in.now_ms;
   if (over_ && in.now_ms - over_since_ms_ >= s_.over_current_ms) tripped_ = true, over_until_ms_ = in.now_ms + s_.over_current_hold_ms;
@@ -91,7 +105,7 @@ void RobotLogic::autoDuty(const Inputs&, int16_t duty[2]) const {
 void RobotLogic::drive(const Inputs& in, Outputs& out) {
   const bool rc_drives = mode_ == kModeManual ||
                          (mode_ == kModeAuto && rcValid(in) && in.rc_us[s_.rc_override] >= s_.rc_override_us &&
-                          in.now_ms - in.rc_at_ms[s_.rc_override] <= s_.rc_timeout_ms);
+                          age(in.now_ms, in.rc_at_ms[s_.rc_override]) <= s_.rc_timeout_ms);
   rc_driving_ = rc_drives;
   if (overCurrent(in)) return (void)(out.status = "failsafe: over-current");
   if (mode_ == kModeStopped) return (void)(out.status = "stopped");
@@ -100,7 +114,7 @@ void RobotLogic::drive(const Inputs& in, Outputs& out) {
     return rcDuty(in, out.duty);
   }
   const uint32_t older = speed_at_[kLeft] < speed_at_[kRight] ? speed_at_[kLeft] : speed_at_[kRight];
-  if (!speed_seen_ || in.now_ms - older > s_.speed_timeout_ms) return (void)(out.status = "failsafe: no speed command");
+  if (!speed_seen_ || age(in.now_ms, older) > s_.speed_timeout_ms) return (void)(out.status = "failsafe: no speed command");
   autoDuty(in, out.duty);
 }
 
@@ -117,6 +131,7 @@ Outputs RobotLogic::tick(const Inputs& in) {
   Outputs out;
   drive(in, out);
   out.mode = mode_, out.headless = headless_;
+  out.amps[kLeft] = amps_[kLeft], out.amps[kRight] = amps_[kRight];
   showLeds(out);
   return out;
 }

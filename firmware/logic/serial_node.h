@@ -31,7 +31,8 @@ enum TopicId : uint16_t {  // subscribers (host -> robot), then publishers (robo
 };
 
 constexpr uint16_t kRxBytes = 160, kTxBytes = 160;
-constexpr uint32_t kTimeRequestMs = 5000, kLinkLostMs = 12000;
+// The time asked for every 2.5 s, as stock rosserial clients do: rosserial_server drops a device silent for 5 s.
+constexpr uint32_t kTimeRequestMs = 2500, kLinkLostMs = 12000;
 
 class SerialNode {
  public:

@@ -134,6 +134,42 @@ TEST(FirmwareLogic, OverCurrentStopsBothMotorsForTheHoldTime) {
   EXPECT_EQ(step(4051, 1.0f).duty[fw::kLeft], 255);   // 1 s after the trip
 }
 
+TEST(FirmwareLogic, OverCurrentIsJudgedOnFilteredCurrentsNotSingleSamples) {
+  fw::RobotLogic noisy, spike;
+  auto step = [](fw::RobotLogic& l, uint32_t t, float amps) {
+    speeds(l, 0.5f, 0.5f, t);
+    fw::Inputs in = at(t);
+    in.current_amps[fw::kLeft] = amps;
+    return l.tick(in);
+  };
+  uint32_t tripped_at = 0;  // 8 A and 2 A samples in turn, 1 ms apart: 5 A on average, above the 4 A limit
+  for (uint32_t t = 3000; t < 3300 && !tripped_at; ++t)
+    if (step(noisy, t, t % 2 ? 8.0f : 2.0f).duty[fw::kLeft] == 0) tripped_at = t;
+  EXPECT_GT(tripped_at, 3050u) << "tripped before over_current_ms";
+  EXPECT_LT(tripped_at, 3150u) << "a noisy 5 A never tripped";
+  step(spike, 2999, 1.0f);
+  for (uint32_t t = 3000; t < 3300; ++t)  // one 12 A sample every 20 ms, 1 A between
+    EXPECT_EQ(step(spike, t, t % 20 == 0 ? 12.0f : 1.0f).duty[fw::kLeft], 255) << "a single sample tripped at " << t;
+}
+
+TEST(FirmwareLogic, ParametersAreClampedToTheSensorsRange) {
+  fw::RobotLogic l;
+  EXPECT_TRUE(l.setParameter("over_current_amps", 20.0f));
+  EXPECT_FLOAT_EQ(l.settings().over_current_amps, fw::kSensorRangeAmps);  // the ACS712-05B reads +-5 A
+  EXPECT_TRUE(l.setParameter("speed_timeout_ms", 10.0f));
+  EXPECT_EQ(l.settings().speed_timeout_ms, 50u);
+  EXPECT_FALSE(l.setParameter("no_such_parameter", 1.0f));
+}
+
+TEST(FirmwareLogic, AnRcEdgeStampedAfterTheClockWasReadStillCounts) {
+  fw::RobotLogic l;
+  l.onMode(fw::kModeManual);
+  fw::Inputs in = at(3000, 1750, 1500);
+  in.rc_at_ms[0] = in.rc_at_ms[1] = 3001;  // the edge came between reading now and the timestamps
+  const fw::Outputs o = l.tick(in);
+  EXPECT_GT(o.duty[fw::kLeft], 0) << o.status;
+}
+
 TEST(FirmwareLogic, LedsShowTheStateUntilTheLinkSetsThem) {
   fw::RobotLogic l;
   speeds(l, 0.1f, 0.1f, 3000);
