@@ -113,22 +113,14 @@ void Explorer::detect(const OccupancyGridData& g, const std::vector<RobotInput>&
 }
 
 // Only frontiers a robot can be sent to see: a known free cell clear of obstacles and unknown by its radius, in
-// sight of the frontier and within approach_range. A goal's approach point that still serves is kept (a new one
-// each cycle resent goals every second or two as the map grew).
+// sight of the frontier and within approach_range.
 void Explorer::keepApproachable(const OccupancyGridData& g) {
   const std::vector<uint8_t> known = standableKnownCells(g, s_.filter.robot_radius + 0.5 * g.resolution);
-  const auto kept_approach = [&](const Frontier& f, Eigen::Vector2d& at) {
-    for (const RobotGoal& goal : goals_)
-      if (goal.has_goal && (goal.frontier - f.point).norm() < s_.assigner.goal_match &&
-          seesFrom(g, known, goal.approach, f.point, s_.approach_min_range, s_.approach_range))
-        return at = goal.approach, true;
-    return false;
-  };
   std::vector<Frontier> kept;
   approach_.clear();
   for (const Frontier& f : frontiers_) {
     Eigen::Vector2d at;
-    if (!kept_approach(f, at) && !approachPoint(g, known, f.point, s_.approach_range, at, s_.approach_min_range)) continue;
+    if (!approachPoint(g, known, f.point, s_.approach_range, at, s_.approach_min_range)) continue;
     kept.push_back(f), approach_.push_back(at);
   }
   frontiers_ = std::move(kept);

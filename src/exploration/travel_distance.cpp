@@ -63,14 +63,6 @@ bool approachPoint(const OccupancyGridData& g, const std::vector<uint8_t>& stand
   return false;
 }
 
-bool seesFrom(const OccupancyGridData& g, const std::vector<uint8_t>& standable, const Eigen::Vector2d& at,
-              const Eigen::Vector2d& p, double min_distance, double max_distance) {
-  const Eigen::Vector2i c = g.cellOf(at);
-  const double d = (p - at).norm();
-  return standable.size() == g.cells() && g.inside(c.x(), c.y()) && standable[static_cast<size_t>(c.y()) * g.width + c.x()] &&
-         d >= min_distance && d <= max_distance && lineOfSight(g, at, p);
-}
-
 TravelDistance::TravelDistance(const OccupancyGridData& g, const std::vector<uint8_t>& standable,
                                const Eigen::Vector2d& from, double escape_radius)
     : geometry_(g), metres_(g.cells(), std::numeric_limits<float>::infinity()) {

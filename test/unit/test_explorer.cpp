@@ -60,21 +60,6 @@ TEST(Explorer, RobotsGetDifferentFrontiersAndAFailedGoalIsReplaced) {
   EXPECT_EQ(e.goalsFailed(), 1u);
 }
 
-TEST(Explorer, AKeptGoalKeepsItsApproachPointWhileItStillSeesTheFrontier) {
-  fm::OccupancyGridData g = room(4.4, 1.2);  // one door at y 4.4..5.6
-  fe::Explorer e(wavefront(), 1);
-  e.update(g, {{{1.0, 5.0}, true}}, 0.0);
-  ASSERT_TRUE(e.goals()[0].has_goal);
-  const Eigen::Vector2d approach = e.goals()[0].approach, frontier = e.goals()[0].frontier;
-  for (int y = 88; y < 112; ++y)  // the camera saw 0.3 m through the door: the frontier moves out
-    for (int x = 82; x < 88; ++x) g.data[static_cast<size_t>(y) * 200 + x] = 0;
-  e.update(g, {{{1.5, 5.0}, true}}, 1.0);
-  ASSERT_TRUE(e.goals()[0].has_goal);
-  EXPECT_GT((e.goals()[0].frontier - frontier).norm(), 0.1) << "the frontier should have moved";
-  EXPECT_FALSE(e.goals()[0].changed) << "resent though its approach point still serves";
-  EXPECT_LT((e.goals()[0].approach - approach).norm(), 1e-9);
-}
-
 TEST(Explorer, ARobotWithoutAPoseGivesItsGoalToAnother) {
   const fm::OccupancyGridData g = room(4.4, 1.2);  // one door: one frontier
   fe::Explorer e(wavefront(), 2);

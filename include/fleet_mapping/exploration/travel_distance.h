@@ -35,9 +35,6 @@ std::vector<uint8_t> standableKnownCells(const OccupancyGridData& g, double robo
 // false when there is none.
 bool approachPoint(const OccupancyGridData& g, const std::vector<uint8_t>& standable, const Eigen::Vector2d& p,
                    double max_distance, Eigen::Vector2d& out, double min_distance = 0.0);
-// at is standable, min_distance..max_distance from p, and sees it (a kept approach point still serves).
-bool seesFrom(const OccupancyGridData& g, const std::vector<uint8_t>& standable, const Eigen::Vector2d& at,
-              const Eigen::Vector2d& p, double min_distance, double max_distance);
 
 }  // namespace exploration
 }  // namespace fleet_mapping
