@@ -55,16 +55,17 @@ void SerialNode::sendU8(uint16_t topic, uint8_t v) {
   send(topic, w);
 }
 
-// Publishers on id 0, subscribers on id 1, each with the buffer its messages must fit.
+// Publishers on id 0, subscribers on id 1, each with the largest payload it takes (rosserial's buffer_size: the
+// message, not the frame; our buffers hold whole frames).
 void SerialNode::sendTopics() {
   for (const TopicDef& t : kPublishers) {
     rsw_writer w = rsw_writer_on(payload_, kTxBytes);
-    rsw_put_topic_info(&w, t.id, t.name, t.type, t.md5, kTxBytes);
+    rsw_put_topic_info(&w, t.id, t.name, t.type, t.md5, kTxBytes - RSW_OVERHEAD);
     send(RSW_ID_PUBLISHER, w);
   }
   for (const TopicDef& t : kSubscribers) {
     rsw_writer w = rsw_writer_on(payload_, kTxBytes);
-    rsw_put_topic_info(&w, t.id, t.name, t.type, t.md5, kRxBytes);
+    rsw_put_topic_info(&w, t.id, t.name, t.type, t.md5, kRxBytes - RSW_OVERHEAD);
     send(RSW_ID_SUBSCRIBER, w);
   }
 }

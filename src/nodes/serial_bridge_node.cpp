@@ -1,8 +1,8 @@
 // The laptop's end of the serial link to the robot's microcontroller: a rosserial host (protocol rev 2) for
 // this firmware or any stock rosserial client. Opens ~port at ~baud, asks for the device's topics, publishes
 // and subscribes them (any message type, as topic_tools::ShapeShifter), and keeps going through corrupt bytes,
-// oversize messages and the device vanishing (it reopens the port every ~retry s). Link state and counters go
-// to /diagnostics.
+// oversize messages and the device vanishing (it reopens the port every ~retry s) or resetting (a device that
+// stops asking for the time for ~sync_timeout s is negotiated again). Link state and counters go to /diagnostics.
 #include <diagnostic_updater/diagnostic_updater.h>
 #include <ros/ros.h>
 #include <std_msgs/Bool.h>
@@ -44,11 +44,12 @@ class SerialBridge {
   explicit SerialBridge(ros::NodeHandle nh, ros::NodeHandle pnh)
       : nh_(nh), pnh_(pnh), port_name_(pnh.param<std::string>("port", "/dev/ttyACM0")),
         port_(port_name_, static_cast<unsigned>(pnh.param("baud", 115200)), pnh.param("retry", 0.5), hostCallbacks(),
-              portEvents()) {
+              portEvents(), pnh.param("sync_timeout", 5.0)) {
     updater_.setHardwareID(port_name_);
     updater_.add("serial link", this, &SerialBridge::diagnose);
     timer_ = nh_.createWallTimer(ros::WallDuration(0.1), [this](const ros::WallTimerEvent&) {
       port_.tick();
+      buryRetired();
       updater_.update();
     });
     port_.start();
@@ -65,8 +66,8 @@ class SerialBridge {
     cb.on_topic = [this](const sb::DeviceTopic& t, bool publishes) { publishes ? advertise(t) : subscribe(t); };
     cb.on_message = [this](const sb::DeviceTopic& t, const uint8_t* p, size_t n) { republish(t, p, n); };
     cb.param = [this](const std::string& name, std::vector<int32_t>& ints, std::vector<float>& floats) {
-      XmlRpc::XmlRpcValue v;  // the bridge's private parameter of that name, else the namespace's
-      if (!pnh_.getParam(name, v) && !nh_.getParam(name, v)) return;
+      XmlRpc::XmlRpcValue v;
+      if (!lookUp(name, v)) return;
       auto add = [&](XmlRpc::XmlRpcValue& x) {
         if (x.getType() == XmlRpc::XmlRpcValue::TypeInt) ints.push_back(static_cast<int>(x));
         else if (x.getType() == XmlRpc::XmlRpcValue::TypeBoolean) ints.push_back(static_cast<bool>(x) ? 1 : 0);
@@ -77,6 +78,10 @@ class SerialBridge {
       else
         add(v);
       ROS_INFO("serial_bridge: the device asked for %s (%zu ints, %zu floats)", name.c_str(), ints.size(), floats.size());
+    };
+    cb.on_lost = [this](const std::string& why) {
+      ROS_WARN("serial_bridge: lost the device's session (%s); asking for its topics again", why.c_str());
+      retire();
     };
     cb.on_log = [](uint8_t level, const std::string& text) {
       if (level >= 3) ROS_ERROR("device: %s", text.c_str());
@@ -93,7 +98,7 @@ class SerialBridge {
       ROS_INFO("serial_bridge: %s open, asking for topics", port_name_.c_str());
     };
     ev.closed = [this](const std::string& why) {
-      pubs_.clear(), subs_.clear();
+      retire();
       ROS_WARN("serial_bridge: %s closed (%s); retrying", port_name_.c_str(), why.c_str());
     };
     ev.bytes = [this] {
@@ -102,6 +107,44 @@ class SerialBridge {
       ROS_INFO("serial_bridge: first frame %.1f ms after opening", (ros::WallTime::now() - opened_at_).toSec() * 1e3);
     };
     return ev;
+  }
+
+  // A parameter the device asks for: "~name" is the bridge's private one (as rosserial_python resolves it), else
+  // the bridge's private one of that name, else the namespace's. A name ROS refuses is answered with nothing.
+  bool lookUp(const std::string& name, XmlRpc::XmlRpcValue& v) {
+    try {
+      if (!name.empty() && name[0] == '~') return pnh_.getParam(name.substr(1), v);
+      return pnh_.getParam(name, v) || nh_.getParam(name, v);
+    } catch (const ros::InvalidNameException& e) {
+      ROS_ERROR("serial_bridge: the device asked for parameter '%s': %s", name.c_str(), e.what());
+      return false;
+    }
+  }
+
+  // The topics are gone (lock held): their publishers go now, their subscriptions on the timer, outside the lock
+  // (a subscription's destructor waits for its running callbacks, which wait for the lock).
+  void retire() {
+    for (auto& s : subs_) retired_.push_back(std::move(s.second));
+    subs_.clear(), pubs_.clear();
+  }
+
+  void buryRetired() {
+    std::vector<ros::Subscriber> dead;
+    {
+      std::lock_guard<std::mutex> lock(port_.mutex());
+      dead.swap(retired_);
+    }
+  }
+
+  // Every refusal counted; logged at once, then at most every 5 s per topic with how many since.
+  void refused(const std::string& topic, const std::string& why) {
+    Refusals& r = refusals_[topic];
+    ++r.since;
+    const ros::WallTime now = ros::WallTime::now();
+    if (r.since > 1 && (now - r.logged).toSec() < 5.0) return;
+    ROS_ERROR("serial_bridge: not sent: %s (%llu refused on this topic since the last report)", why.c_str(),
+              static_cast<unsigned long long>(r.since));
+    r.since = 0, r.logged = now;
   }
 
   // A device publisher: a ROS publisher of its type (called with the port's lock held).
@@ -137,7 +180,7 @@ class SerialBridge {
       m->write(out);
       std::string why;
       std::lock_guard<std::mutex> lock(port_.mutex());
-      if (!port_.host().send(name, bytes.data(), bytes.size(), why)) ROS_ERROR_THROTTLE(5.0, "serial_bridge: not sent: %s", why.c_str());
+      if (!port_.host().send(name, bytes.data(), bytes.size(), why)) refused(name, why);
     });
     ROS_INFO("serial_bridge: subscribing %s [%s]", t.name.c_str(), t.type.c_str());
   }
@@ -147,6 +190,7 @@ class SerialBridge {
     const sb::HostCounters& c = port_.host().counters();
     if (!port_.link().isOpen()) s.summary(diagnostic_msgs::DiagnosticStatus::ERROR, "port closed, retrying");
     else if (!port_.host().negotiated()) s.summary(diagnostic_msgs::DiagnosticStatus::WARN, "open, no topics from the device yet");
+    else if (!port_.host().synced(sb::RosserialPort::now())) s.summary(diagnostic_msgs::DiagnosticStatus::WARN, "no time request lately");
     else s.summary(diagnostic_msgs::DiagnosticStatus::OK, "connected");
     s.add("frames", c.line.frames);
     s.add("checksum errors", c.line.checksum_errors + c.line.length_errors);
@@ -158,6 +202,8 @@ class SerialBridge {
     s.add("messages out", c.messages_out);
     s.add("time requests", c.time_requests);
     s.add("parameter requests", c.param_requests);
+    s.add("renegotiations", c.renegotiations);
+    s.add("refused out", c.refused_out);
   }
 
   ros::NodeHandle nh_, pnh_;
@@ -166,6 +212,12 @@ class SerialBridge {
   bool first_frame_logged_ = false;
   std::map<uint16_t, ros::Publisher> pubs_;
   std::map<std::string, ros::Subscriber> subs_;
+  std::vector<ros::Subscriber> retired_;  // dropped topics' subscriptions, destroyed outside the port's lock
+  struct Refusals {
+    uint64_t since = 0;
+    ros::WallTime logged;
+  };
+  std::map<std::string, Refusals> refusals_;  // by topic; touched with the port's lock held
   sb::RosserialPort port_;  // after what its callbacks use
   diagnostic_updater::Updater updater_;
   ros::WallTimer timer_;

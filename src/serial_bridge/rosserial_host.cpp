@@ -3,7 +3,8 @@
 namespace fleet_mapping {
 namespace serial_bridge {
 
-RosserialHost::RosserialHost(Callbacks cb) : cb_(std::move(cb)), rx_(kBufferBytes), tx_(kBufferBytes + RSW_OVERHEAD) {
+RosserialHost::RosserialHost(Callbacks cb, double sync_timeout_s)
+    : cb_(std::move(cb)), rx_(kBufferBytes), tx_(kBufferBytes + RSW_OVERHEAD), sync_timeout_s_(sync_timeout_s) {
   rsw_parser_init(&parser_, rx_.data(), kBufferBytes, &RosserialHost::frameThunk, this);
 }
 
@@ -28,7 +29,17 @@ void RosserialHost::requestTopics(double now_s) {
 }
 
 void RosserialHost::tick(double now_s) {
-  if (connected_ && !negotiated() && now_s - last_request_s_ >= 1.0) requestTopics(now_s);
+  if (!connected_) return;
+  if (negotiated() && now_s - last_sync_s_ > sync_timeout_s_)
+    return lose("no time request for " + std::to_string(now_s - last_sync_s_).substr(0, 4) + " s", now_s);
+  if (!negotiated() && now_s - last_request_s_ >= 1.0) requestTopics(now_s);
+}
+
+void RosserialHost::lose(const std::string& why, double now_s) {
+  publishers_.clear(), subscribers_.clear();
+  ++count_.renegotiations;
+  if (cb_.on_lost) cb_.on_lost(why);
+  requestTopics(now_s);
 }
 
 void RosserialHost::feed(const uint8_t* data, size_t n, double now_s) {
@@ -52,6 +63,7 @@ void RosserialHost::onTopicInfo(const uint8_t* payload, uint16_t len, bool devic
   t.buffer_size = rsw_get_i32(&r);
   if (!r.ok) return;  // older clients leave buffer_size out; we need it to refuse oversize messages
   t.name = name, t.type = type, t.md5 = md5;
+  if (!negotiated()) last_sync_s_ = now_s_;  // a new session: its time requests are due from now
   if (device_publishes) publishers_[t.id] = t;
   else subscribers_[t.name] = t;
   if (cb_.on_topic) cb_.on_topic(t, device_publishes);
@@ -76,6 +88,7 @@ void RosserialHost::onFrame(uint16_t topic, const uint8_t* payload, uint16_t len
   last_frame_s_ = now_s_;
   if (topic == RSW_ID_PUBLISHER || topic == RSW_ID_SUBSCRIBER) return onTopicInfo(payload, len, topic == RSW_ID_PUBLISHER);
   if (topic == RSW_ID_TIME) {
+    last_sync_s_ = now_s_;
     uint8_t out[8];
     rsw_writer w = rsw_writer_on(out, sizeof out);
     uint32_t sec = 0, nsec = 0;
@@ -94,7 +107,11 @@ void RosserialHost::onFrame(uint16_t topic, const uint8_t* payload, uint16_t len
     return;
   }
   const auto it = publishers_.find(topic);
-  if (it == publishers_.end()) return (void)++count_.unknown_topic;
+  if (it == publishers_.end()) {  // a device that reset publishes before it is asked: ask (once a second)
+    ++count_.unknown_topic;
+    if (now_s_ - last_request_s_ >= 1.0) negotiated() ? lose("a message on unknown topic id " + std::to_string(topic), now_s_) : requestTopics(now_s_);
+    return;
+  }
   ++count_.messages_in;
   if (cb_.on_message) cb_.on_message(it->second, payload, len);
 }
@@ -102,7 +119,7 @@ void RosserialHost::onFrame(uint16_t topic, const uint8_t* payload, uint16_t len
 bool RosserialHost::send(const std::string& topic, const uint8_t* payload, size_t n, std::string& why) {
   const auto it = subscribers_.find(topic);
   if (it == subscribers_.end()) return ++count_.refused_out, why = "the device does not subscribe to " + topic, false;
-  if (n + RSW_OVERHEAD > static_cast<size_t>(it->second.buffer_size) || n + RSW_OVERHEAD > tx_.size())
+  if (n > static_cast<size_t>(it->second.buffer_size) || n + RSW_OVERHEAD > tx_.size())
     return ++count_.refused_out, why = topic + ": " + std::to_string(n) + " bytes do not fit the device's " +
                                        std::to_string(it->second.buffer_size) + "-byte buffer", false;
   sendFrame(it->second.id, payload, n);

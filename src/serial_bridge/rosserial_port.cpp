@@ -14,8 +14,10 @@ RosserialHost::Callbacks RosserialPort::withWrite(RosserialHost::Callbacks cb, S
   return cb;
 }
 
-RosserialPort::RosserialPort(const std::string& device, unsigned baud, double retry_s, RosserialHost::Callbacks host, Events events)
-    : events_(std::move(events)), host_(withWrite(std::move(host), link_ptr_)), link_(device, baud, retry_s, linkCallbacks()) {
+RosserialPort::RosserialPort(const std::string& device, unsigned baud, double retry_s, RosserialHost::Callbacks host, Events events,
+                             double sync_timeout_s)
+    : events_(std::move(events)), host_(withWrite(std::move(host), link_ptr_), sync_timeout_s),
+      link_(device, baud, retry_s, linkCallbacks()) {
   link_ptr_ = &link_;
 }
 

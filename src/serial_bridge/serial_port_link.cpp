@@ -4,6 +4,7 @@
 
 #include <array>
 #include <chrono>
+#include <future>
 #include <thread>
 #include <vector>
 
@@ -24,7 +25,7 @@ struct SerialPortLink::Impl {
   asio::steady_timer retry{io}, quiet{io};
   std::array<uint8_t, 512> buf{};
   std::thread thread;
-  bool ever_opened = false;
+  bool ever_opened = false, stopping = false;
   asio::executor_work_guard<asio::io_context::executor_type> work{io.get_executor()};
 
   void tryOpen() {
@@ -48,7 +49,16 @@ struct SerialPortLink::Impl {
     read();
   }
 
+  // Last on the port's thread, after every write queued before it (the host's goodbye): nothing pending is left.
+  void shutdown() {
+    stopping = true;
+    boost::system::error_code ec;
+    retry.cancel(), quiet.cancel();
+    port.close(ec);
+  }
+
   void scheduleRetry() {
+    if (stopping) return;
     retry.expires_after(std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(retry_s)));
     retry.async_wait([this](const boost::system::error_code& e) {
       if (!e) tryOpen();
@@ -82,10 +92,17 @@ struct SerialPortLink::Impl {
 SerialPortLink::SerialPortLink(std::string device, unsigned baud, double retry_s, Callbacks cb)
     : impl_(new Impl(this, std::move(device), baud, retry_s, std::move(cb))) {}
 
+// The queued writes go out first (a TX stop said on the way out reaches the device); a port that does not drain
+// within a second is abandoned.
 SerialPortLink::~SerialPortLink() {
   impl_->work.reset();
-  impl_->io.stop();
-  if (impl_->thread.joinable()) impl_->thread.join();
+  if (impl_->thread.joinable()) {
+    auto done = std::make_shared<std::promise<void>>();
+    std::future<void> finished = done->get_future();
+    asio::post(impl_->io, [this, done] { impl_->shutdown(), done->set_value(); });
+    if (finished.wait_for(std::chrono::seconds(1)) != std::future_status::ready) impl_->io.stop();
+    impl_->thread.join();
+  }
 }
 
 void SerialPortLink::start() {

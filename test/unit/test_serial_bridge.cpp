@@ -1,11 +1,19 @@
 // The bridge's rosserial session (RosserialHost) against the firmware's end (SerialNode, compiled for the
 // laptop), wired back to back in memory: negotiation, time sync, messages both ways, oversize refusal.
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <poll.h>
+#include <unistd.h>
 
+#include <chrono>
+#include <cstdlib>
+#include <memory>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "fleet_mapping/serial_bridge/rosserial_host.h"
+#include "fleet_mapping/serial_bridge/rosserial_port.h"
 #include "robot_logic.h"
 #include "serial_node.h"
 
@@ -25,10 +33,11 @@ struct BackToBack : fw::Link {
     cb.now = [](uint32_t& sec, uint32_t& nsec) { sec = 1797300000u, nsec = 5u; };
     cb.param = [](const std::string& name, std::vector<int32_t>& ints, std::vector<float>& floats) {
       if (name == "speed_timeout_ms") ints.push_back(150);
-      if (name == "over_current_amps") floats.push_back(99.0f);  // clamped to 20 by the firmware
+      if (name == "over_current_amps") floats.push_back(99.0f);  // clamped to the sensors' 5 A by the firmware
     };
     cb.on_topic = [this](const sb::DeviceTopic& t, bool publishes) { (publishes ? published : subscribed).push_back(t.name); };
     cb.on_message = [this](const sb::DeviceTopic& t, const uint8_t* p, size_t n) { messages.push_back({t.name, std::vector<uint8_t>(p, p + n)}); };
+    cb.on_lost = [this](const std::string& why) { lost.push_back(why); };
     return cb;
   }
   void write(const uint8_t* data, uint16_t n) override {  // the firmware's bytes into the host
@@ -39,7 +48,7 @@ struct BackToBack : fw::Link {
   fw::RobotLogic logic;
   fw::SerialNode node;
   sb::RosserialHost host;
-  std::vector<std::string> published, subscribed;
+  std::vector<std::string> published, subscribed, lost;
   std::vector<std::pair<std::string, std::vector<uint8_t>>> messages;
 };
 
@@ -84,6 +93,45 @@ TEST(SerialBridge, OversizeAndUnknownMessagesAreRefusedWithAReason) {
   EXPECT_FALSE(b.host.send("robot/ping", big.data(), 1, why));
 }
 
+// rosserial's buffer rule: a payload as large as the TopicInfo's buffer_size goes through, one byte more is
+// refused (the frame's 8 bytes do not count); the firmware announces what its frame buffer leaves for a payload.
+TEST(SerialBridge, APayloadThatExactlyFillsTheDeclaredBufferIsSentOneMoreIsRefused) {
+  BackToBack b;
+  b.host.connected(3.0);
+  const int32_t size = b.host.subscribers().at("robot/ping").buffer_size;
+  EXPECT_EQ(size, fw::kRxBytes - RSW_OVERHEAD);
+  std::vector<uint8_t> fill(static_cast<size_t>(size), 1);
+  std::string why;
+  EXPECT_TRUE(b.host.send("robot/ping", fill.data(), fill.size(), why)) << why;
+  EXPECT_EQ(b.node.counters().oversize, 0u) << "the firmware could not hold what it declared";
+  EXPECT_EQ(b.node.counters().frames, 1u + 1u + 1u);  // topic request, time reply, this one
+  fill.push_back(1);
+  EXPECT_FALSE(b.host.send("robot/ping", fill.data(), fill.size(), why));
+  EXPECT_EQ(b.host.counters().refused_out, 1u);
+}
+
+// A device that stops asking for the time is negotiated again after the sync timeout; one that sends on a topic
+// id it never announced (it reset) at once.
+TEST(SerialBridge, ASilentOrResetDeviceIsNegotiatedAgain) {
+  BackToBack b;  // the host's sync timeout: 5 s
+  const std::vector<std::string>& lost = b.lost;
+  b.host.connected(3.0);
+  ASSERT_TRUE(b.host.negotiated());
+  b.host.tick(7.9);
+  EXPECT_TRUE(b.host.synced(7.9)) << "lost before the 5 s sync timeout";
+  const size_t published = b.published.size();
+  b.host.tick(8.1);  // 5.1 s without a time request: asked again, and the firmware answers at once
+  ASSERT_EQ(lost.size(), 1u);
+  EXPECT_NE(lost[0].find("no time request"), std::string::npos) << lost[0];
+  EXPECT_EQ(b.published.size(), 2 * published) << "its topics were not asked for again";
+  EXPECT_EQ(b.host.counters().renegotiations, 1u);
+  const uint8_t frame[] = {0xFF, 0xFE, 0x01, 0x00, 0xFE, 0xC8, 0x00, 0x07, 0x30};  // topic id 200, never announced
+  b.host.feed(frame, sizeof frame, 9.5);
+  b.host.quiet();
+  EXPECT_EQ(lost.size(), 2u);
+  EXPECT_TRUE(b.host.negotiated());
+}
+
 // The firmware asks for its fail-safe settings once the link is up; the host's values (clamped) take effect,
 // an unknown one keeps its default.
 TEST(SerialBridge, TheFirmwareTakesItsFailSafeSettingsFromHostParameters) {
@@ -96,6 +144,44 @@ TEST(SerialBridge, TheFirmwareTakesItsFailSafeSettingsFromHostParameters) {
   }
   EXPECT_EQ(b.host.counters().param_requests, 3u);
   EXPECT_EQ(b.logic.settings().speed_timeout_ms, 150u);
-  EXPECT_FLOAT_EQ(b.logic.settings().over_current_amps, 20.0f);
+  EXPECT_FLOAT_EQ(b.logic.settings().over_current_amps, fw::kSensorRangeAmps);
   EXPECT_EQ(b.logic.settings().rc_timeout_ms, fw::Settings().rc_timeout_ms);  // the host has none: default
+}
+
+namespace {
+
+// Bytes the far end of a pty receives within timeout_s.
+std::vector<uint8_t> readFor(int fd, double timeout_s) {
+  std::vector<uint8_t> got;
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  while (std::chrono::steady_clock::now() < end) {
+    pollfd p{fd, POLLIN, 0};
+    if (poll(&p, 1, 20) <= 0) continue;
+    uint8_t buf[256];
+    const ssize_t n = read(fd, buf, sizeof buf);
+    if (n > 0) got.insert(got.end(), buf, buf + n);
+  }
+  return got;
+}
+
+}  // namespace
+
+// On a real port (a pty): the host asks for topics when it opens the port and says goodbye (TX stop) as it
+// closes; the goodbye reaches the device before the port is shut.
+TEST(SerialBridge, OnAPortTheHostAsksForTopicsAndSaysGoodbyeOnTheWayOut) {
+  const int master = posix_openpt(O_RDWR | O_NOCTTY);
+  ASSERT_GE(master, 0);
+  ASSERT_EQ(grantpt(master), 0);
+  ASSERT_EQ(unlockpt(master), 0);
+  const std::string slave = ptsname(master);
+  auto port = std::make_unique<sb::RosserialPort>(slave, 115200, 0.1, sb::RosserialHost::Callbacks{});
+  port->start();
+  const std::vector<uint8_t> request = {0xFF, 0xFE, 0x00, 0x00, 0xFF, 0x00, 0x00, 0xFF}, stop = {0xFF, 0xFE, 0x00, 0x00, 0xFF, 0x0B, 0x00, 0xF4};
+  const std::vector<uint8_t> opened = readFor(master, 0.5);
+  ASSERT_GE(opened.size(), request.size());
+  EXPECT_TRUE(std::equal(request.begin(), request.end(), opened.begin())) << "no topic request on opening";
+  port.reset();  // the host goes away
+  const std::vector<uint8_t> bye = readFor(master, 0.3);
+  EXPECT_NE(std::search(bye.begin(), bye.end(), stop.begin(), stop.end()), bye.end()) << "no TX stop: " << bye.size() << " bytes";
+  close(master);
 }

@@ -1,8 +1,11 @@
 #pragma once
 // The host's end of a rosserial session, without ROS or a port: asks the device for its topics (at once on
 // connect, again every second until they come), answers its time requests, hands its messages on, and
-// checks what goes to it against the buffer it declared (an oversize message is refused with an error,
-// not sent). Bytes in by feed(), bytes out through the write callback. Any rosserial device, ours or stock.
+// checks what goes to it against the buffer it declared (a payload larger than the buffer_size of the topic's
+// TopicInfo is refused, as rosserial_python does; the frame's 8 bytes do not count). A device that stops asking
+// for the time for sync_timeout (rosserial_server's 5 s; stock clients ask every 2.5 s), or sends on a topic id
+// it never announced (it reset), is negotiated again: its topics are forgotten (on_lost) and asked for anew.
+// Bytes in by feed(), bytes out through the write callback. Any rosserial device, ours or stock.
 #include <cstdint>
 #include <functional>
 #include <map>
@@ -23,6 +26,7 @@ struct DeviceTopic {
 struct HostCounters {
   rsw_counters line{};          // frames, checksum errors, resyncs, oversize, ...
   uint64_t time_requests = 0, param_requests = 0, messages_in = 0, messages_out = 0, refused_out = 0, unknown_topic = 0;
+  uint64_t renegotiations = 0;  // sessions lost (silence, an unknown topic id) and asked for topics again
 };
 
 class RosserialHost {
@@ -33,21 +37,23 @@ class RosserialHost {
     std::function<void(const DeviceTopic&, bool device_publishes)> on_topic;    // negotiated
     std::function<void(const DeviceTopic&, const uint8_t*, size_t)> on_message; // from a device publisher
     std::function<void(uint8_t level, const std::string&)> on_log;
+    std::function<void(const std::string& why)> on_lost;  // the topics are forgotten; a new negotiation follows
     // A parameter the device asks for (rosserial_msgs/RequestParam): fill ints/floats; nothing when unknown.
     std::function<void(const std::string& name, std::vector<int32_t>& ints, std::vector<float>& floats)> param;
   };
 
-  explicit RosserialHost(Callbacks cb);
+  explicit RosserialHost(Callbacks cb, double sync_timeout_s = 5.0);
   void connected(double now_s);     // the port opened: ask for topics
   void disconnected();              // the port is gone: forget the topics
   void feed(const uint8_t* data, size_t n, double now_s);
   void quiet();                     // no bytes for a while: a held frame is delivered
-  void tick(double now_s);          // re-asks for topics while none came
+  void tick(double now_s);          // re-asks for topics while none came; a silent device is negotiated again
   // A message for a device subscriber; false with why when there is none of that name or it does not fit.
   bool send(const std::string& topic, const uint8_t* payload, size_t n, std::string& why);
   void stop();                      // tells the device the host goes away (TX stop)
 
   bool negotiated() const { return !publishers_.empty() || !subscribers_.empty(); }
+  bool synced(double now_s) const { return negotiated() && now_s - last_sync_s_ <= sync_timeout_s_; }
   double lastFrameTime() const { return last_frame_s_; }
   const HostCounters& counters();
   const std::map<uint16_t, DeviceTopic>& publishers() const { return publishers_; }
@@ -62,6 +68,7 @@ class RosserialHost {
   void onParamRequest(const uint8_t* payload, uint16_t len);
   void sendFrame(uint16_t topic, const uint8_t* payload, size_t n);
   void requestTopics(double now_s);
+  void lose(const std::string& why, double now_s);
 
   Callbacks cb_;
   std::vector<uint8_t> rx_, tx_;
@@ -69,7 +76,8 @@ class RosserialHost {
   HostCounters count_;
   std::map<uint16_t, DeviceTopic> publishers_;
   std::map<std::string, DeviceTopic> subscribers_;
-  double now_s_ = 0.0, last_request_s_ = -1e9, last_frame_s_ = -1e9;
+  double sync_timeout_s_;
+  double now_s_ = 0.0, last_request_s_ = -1e9, last_frame_s_ = -1e9, last_sync_s_ = -1e9;
   bool connected_ = false;
 };
 

@@ -20,7 +20,8 @@ class RosserialPort {
     std::function<void()> bytes;
   };
   // host.write is set here (to the port); the rest of host is the caller's.
-  RosserialPort(const std::string& device, unsigned baud, double retry_s, RosserialHost::Callbacks host, Events events = {});
+  RosserialPort(const std::string& device, unsigned baud, double retry_s, RosserialHost::Callbacks host, Events events = {},
+                double sync_timeout_s = 5.0);
   ~RosserialPort();  // tells the device the host goes away
   void start() { link_.start(); }
   void tick();       // re-asks for topics while none came
