@@ -148,12 +148,11 @@ Eigen::Vector2d Explorer::approachOf(const Eigen::Vector2d& frontier) const {
   return frontier;
 }
 
-// A robot with nothing reachable keeps the goal it drives to while its frontier is one; otherwise the assignment
-// becomes its goal.
+// A robot with nothing reachable keeps the goal it drives to (even one whose frontier was seen meanwhile: it ends
+// there; dropping such goals at once made one office run stop at 0.937); otherwise the assignment becomes its goal.
 void Explorer::apply(size_t robot, const Assignment& a, double now) {
   RobotGoal& goal = goals_[robot];
   if (!a.has_goal) {
-    if (goal.has_goal && !isFrontier(goal.frontier)) goal = RobotGoal{};  // seen by now
     if (!goal.has_goal) goal.state = "idle";
     return;
   }

@@ -127,7 +127,8 @@ TEST(FleetExplorer, ExploredOnlyWhenTheRobotsAloneAreDoneToo) {
   for (int i = 0; i < 5; ++i) e.update(&closed, in, i);
   EXPECT_TRUE(e.fleet().explored());
   EXPECT_FALSE(e.explored()) << "robot 1's own map still has a door";
-  in[1].own_map = &closed;
+  in[1].own_map = &closed;  // the door was closed: robot 1 reaches its goal, and its own map has no frontier left
+  e.goalDone(1, false, 5.0);
   for (int i = 5; i < 10; ++i) e.update(&closed, in, i);
   EXPECT_TRUE(e.explored());
 }
