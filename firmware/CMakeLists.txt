@@ -8,11 +8,12 @@ set(MCU atmega2560 CACHE STRING "AVR part")
 set(F_CPU 16000000 CACHE STRING "clock, Hz")
 set(BAUD 115200 CACHE STRING "serial link, baud")
 
-# One image per line speed: tracked_robot.elf at BAUD, tracked_robot_57600.elf for the slower link.
+# One image per line speed: tracked_robot.elf at BAUD, tracked_robot_57600.elf for the slower link; and
+# tracked_robot_test_hooks.elf (FIRMWARE_TEST_HOOKS: robot/debug/hang) for the watchdog's simavr test only.
 function(firmware_image name baud)
   add_executable(${name}.elf avr/main.cpp avr/board.cpp logic/robot_logic.cpp logic/serial_node.cpp)
   target_include_directories(${name}.elf PRIVATE logic protocol avr)
-  target_compile_definitions(${name}.elf PRIVATE F_CPU=${F_CPU}UL BAUD=${baud}UL)
+  target_compile_definitions(${name}.elf PRIVATE F_CPU=${F_CPU}UL BAUD=${baud}UL ${ARGN})
   target_compile_options(${name}.elf PRIVATE -mmcu=${MCU} -Os -std=gnu++14 -fno-exceptions -fno-rtti
     -fno-threadsafe-statics -ffunction-sections -fdata-sections -Wall -Wextra)
   target_link_options(${name}.elf PRIVATE -mmcu=${MCU} -Wl,--gc-sections)
@@ -24,3 +25,4 @@ endfunction()
 
 firmware_image(tracked_robot ${BAUD})
 firmware_image(tracked_robot_57600 57600)
+firmware_image(tracked_robot_test_hooks ${BAUD} FIRMWARE_TEST_HOOKS)

@@ -2,7 +2,16 @@
 
 namespace firmware {
 
-const TopicDef SerialNode::kSubscribers[8] = {
+const char* resetCauseName(uint8_t mcusr) {  // bits: PORF 0, EXTRF 1, BORF 2, WDRF 3, JTRF 4
+  if (mcusr & 0x08) return "watchdog";
+  if (mcusr & 0x04) return "brown-out";
+  if (mcusr & 0x02) return "external";
+  if (mcusr & 0x01) return "power-on";
+  if (mcusr & 0x10) return "jtag";
+  return "unknown";
+}
+
+const TopicDef SerialNode::kSubscribers[kSubscriberCount] = {
     {kLeftSpeed, "robot/motor/left/speed", "std_msgs/Float32", RSW_MD5_FLOAT32},
     {kRightSpeed, "robot/motor/right/speed", "std_msgs/Float32", RSW_MD5_FLOAT32},
     {kMotorCap, "robot/motor/cap", "std_msgs/Float32", RSW_MD5_FLOAT32},
@@ -10,15 +19,20 @@ const TopicDef SerialNode::kSubscribers[8] = {
     {kLedRed, "robot/led/red", "std_msgs/UInt8", RSW_MD5_UINT8},
     {kLedGreen, "robot/led/green", "std_msgs/UInt8", RSW_MD5_UINT8},
     {kLedBlue, "robot/led/blue", "std_msgs/UInt8", RSW_MD5_UINT8},
-    {kPing, "robot/ping", "std_msgs/UInt8", RSW_MD5_UINT8}};
+    {kPing, "robot/ping", "std_msgs/UInt8", RSW_MD5_UINT8},
+#ifdef FIRMWARE_TEST_HOOKS
+    {kHang, "robot/debug/hang", "std_msgs/UInt8", RSW_MD5_UINT8},
+#endif
+};
 
-const TopicDef SerialNode::kPublishers[6] = {
+const TopicDef SerialNode::kPublishers[kPublisherCount] = {
     {kCurrentLeft, "robot/current/left", "std_msgs/Float32", RSW_MD5_FLOAT32},
     {kCurrentRight, "robot/current/right", "std_msgs/Float32", RSW_MD5_FLOAT32},
     {kRcTopic, "robot/rc", "std_msgs/UInt16MultiArray", RSW_MD5_UINT16_MULTI_ARRAY},
     {kModeState, "robot/mode/state", "std_msgs/UInt8", RSW_MD5_UINT8},
     {kStatus, "robot/status", "std_msgs/String", RSW_MD5_STRING},
-    {kPong, "robot/pong", "std_msgs/UInt8", RSW_MD5_UINT8}};
+    {kPong, "robot/pong", "std_msgs/UInt8", RSW_MD5_UINT8},
+    {kResetCause, "robot/reset_cause", "std_msgs/String", RSW_MD5_STRING}};
 
 const char* const SerialNode::kParameters[3] = {"speed_timeout_ms", "over_current_amps", "rc_timeout_ms"};
 
@@ -118,6 +132,9 @@ void SerialNode::onFrame(uint16_t topic, const uint8_t* payload, uint16_t len) {
     else logic_.onSpeed(topic == kLeftSpeed ? kLeft : kRight, v, now_ms_);
     return;
   }
+#ifdef FIRMWARE_TEST_HOOKS
+  if (topic == kHang) return (void)(hang_requested_ = true);
+#endif
   if (topic >= kModeCommand && topic <= kPing) {
     const uint8_t v = rsw_get_u8(&r);
     if (!rsw_read_whole(&r)) return;
@@ -146,6 +163,12 @@ void SerialNode::publish(const Inputs& in, const Outputs& out, uint32_t now_ms) 
   if (now_ms - last_mode_ms_ >= 500) {  // 2 Hz
     sendU8(kModeState, static_cast<uint8_t>(out.mode | (out.headless ? 0x80 : 0)));
     last_mode_ms_ = now_ms;
+  }
+  if (now_ms - last_reset_ms_ >= 1000) {  // 1 Hz
+    rsw_writer w = rsw_writer_on(payload_, kTxBytes);
+    rsw_put_string(&w, reset_cause_);
+    send(kResetCause, w);
+    last_reset_ms_ = now_ms;
   }
   if (out.status != last_status_ || now_ms - last_status_ms_ >= 1000) {  // on change, else 1 Hz
     rsw_writer w = rsw_writer_on(payload_, kTxBytes);

@@ -1,9 +1,11 @@
 // The real firmware (build/firmware/tracked_robot.elf) in simavr through the rig, no ROS: it answers the
 // topic request, drives its PWM from speed frames, stops within 250 ms of simulated time when they stop,
-// and hands driving to the R/C when the override switch is on.
+// and hands driving to the R/C when the override switch is on; the test-hooks image, its main loop hung, is reset
+// by the watchdog, stops its motors and reports "watchdog" as its reset cause.
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -43,7 +45,7 @@ TEST(FirmwareInSimavr, AnswersTheTopicRequestAndAsksForTheTime) {
   fm_test::FrameCollector f;
   f.feed(rig.takeFromAvr());
   rsw_parser_flush(&f.parser);
-  EXPECT_EQ(f.count(RSW_ID_PUBLISHER), 6u);
+  EXPECT_EQ(f.count(RSW_ID_PUBLISHER), 7u);
   EXPECT_EQ(f.count(RSW_ID_SUBSCRIBER), 8u);
   EXPECT_GE(f.count(RSW_ID_TIME), 1u);
   EXPECT_EQ(f.parser.count.checksum_errors, 0u);
@@ -86,4 +88,43 @@ TEST(FirmwareInSimavr, TheRcOverrideDrivesFromTheReceiverPulses) {
   rig.setRcPulse(0, 0), rig.setRcPulse(1, 0);  // the receiver goes quiet
   waitUntil(rig, 2.7);
   EXPECT_EQ(rig.outputs().duty[0], 0.0);
+}
+
+namespace {
+
+// The strings a collector got on topic.
+std::vector<std::string> stringsOn(const fm_test::FrameCollector& f, uint16_t topic) {
+  std::vector<std::string> out;
+  for (const fm_test::Received& r : f.got)
+    if (r.topic == topic && r.payload.size() >= 4) out.emplace_back(r.payload.begin() + 4, r.payload.end());
+  return out;
+}
+
+}  // namespace
+
+TEST(FirmwareInSimavr, AHungMainLoopIsResetByTheWatchdogWhichItReports) {
+  fs::AvrRigSettings s = fast();
+  s.elf = FM_FIRMWARE_TEST_ELF;
+  fs::AvrRig rig(s);
+  rig.start();
+  waitUntil(rig, 2.2);
+  send(rig, RSW_ID_PUBLISHER, {}), send(rig, RSW_ID_TIME, std::vector<uint8_t>(8, 0));
+  for (double t = 2.3; t < 2.8; t += 0.05) waitUntil(rig, t), send(rig, 100, f32(0.25f)), send(rig, 101, f32(0.25f));
+  fm_test::FrameCollector before(512);
+  before.feed(rig.takeFromAvr());
+  rsw_parser_flush(&before.parser);
+  ASSERT_FALSE(stringsOn(before, 126).empty()) << "no reset cause published";
+  EXPECT_NE(stringsOn(before, 126).back(), "watchdog");
+  EXPECT_GT(rig.outputs().duty[0], 0.0);
+  send(rig, 108, {1});  // robot/debug/hang
+  waitUntil(rig, 3.2);  // the watchdog's 250 ms, then a boot
+  EXPECT_EQ(rig.outputs().duty[0], 0.0) << "the motors kept running after the hang";
+  send(rig, RSW_ID_PUBLISHER, {}), send(rig, RSW_ID_TIME, std::vector<uint8_t>(8, 0));
+  waitUntil(rig, 4.5);
+  fm_test::FrameCollector after(512);
+  after.feed(rig.takeFromAvr());
+  rsw_parser_flush(&after.parser);
+  const std::vector<std::string> causes = stringsOn(after, 126);
+  ASSERT_FALSE(causes.empty()) << "the firmware did not come back after the hang";
+  EXPECT_EQ(causes.back(), "watchdog");
 }

@@ -206,7 +206,7 @@ TEST(FirmwareSerial, ATopicRequestIsAnsweredWithEveryTopicAndATimeRequest) {
   Host host;
   fw::SerialNode node(logic, host);
   send(node, RSW_ID_PUBLISHER, {}, 100);
-  EXPECT_EQ(host.count(RSW_ID_PUBLISHER), 6u);
+  EXPECT_EQ(host.count(RSW_ID_PUBLISHER), 7u);
   EXPECT_EQ(host.count(RSW_ID_SUBSCRIBER), 8u);
   EXPECT_EQ(host.count(RSW_ID_TIME), 1u);
   // the first subscriber's TopicInfo, field by field
@@ -216,7 +216,7 @@ TEST(FirmwareSerial, ATopicRequestIsAnsweredWithEveryTopicAndATimeRequest) {
       char name[64], type[64], md5[40];
       EXPECT_EQ(rsw_get_u16(&r), fw::kLeftSpeed);
       rsw_get_string(&r, name, 64), rsw_get_string(&r, type, 64), rsw_get_string(&r, md5, 40);
-      EXPECT_EQ(rsw_get_i32(&r), fw::kRxBytes);
+      EXPECT_EQ(rsw_get_i32(&r), fw::kRxBytes - RSW_OVERHEAD);  // buffer_size: the largest payload, not frame
       EXPECT_TRUE(rsw_read_whole(&r));
       EXPECT_STREQ(name, "robot/motor/left/speed");
       EXPECT_STREQ(type, "std_msgs/Float32");

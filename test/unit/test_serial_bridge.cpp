@@ -58,7 +58,7 @@ TEST(SerialBridge, NegotiatesSyncsTimeAndCarriesMessagesBothWays) {
   BackToBack b;
   b.host.connected(3.0);
   EXPECT_TRUE(b.host.negotiated());
-  EXPECT_EQ(b.published.size(), 6u);
+  EXPECT_EQ(b.published.size(), 7u);
   EXPECT_EQ(b.subscribed.size(), 8u);
   EXPECT_EQ(b.host.counters().time_requests, 1u);  // answered: the device is synced
   EXPECT_TRUE(b.node.linkUp(3000));
