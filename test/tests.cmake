@@ -108,7 +108,7 @@ if(TARGET fleet_mapping_firmware_sim AND FM_FIRMWARE_ELF)
   target_include_directories(test_firmware_in_simavr PRIVATE firmware/protocol test)
   target_compile_definitions(test_firmware_in_simavr PRIVATE FM_FIRMWARE_ELF="${FM_FIRMWARE_ELF}"
     FM_FIRMWARE_TEST_ELF="${CMAKE_BINARY_DIR}/firmware/tracked_robot_test_hooks.elf")
-  target_link_libraries(test_firmware_in_simavr fleet_mapping_firmware_sim GTest::gtest_main)
+  target_link_libraries(test_firmware_in_simavr fleet_mapping_firmware_sim fleet_mapping_serial_bridge GTest::gtest_main)
   add_dependencies(test_firmware_in_simavr firmware)
 endif()
 

@@ -1,7 +1,9 @@
 // The serial link with the real firmware in simavr (no arguments): for each line speed, the time from
 // opening the pty to the device's first answer (a TopicInfo) and to the whole topic negotiation, and the round trip of a 1-byte
 // message (robot/ping -> robot/pong, through the bridge's core: RosserialPort) over 300
-// pings, median / p95 / max; the wire time of the two 9-byte frames is printed as the floor in the same run.
+// pings, median / p95 / max; the wire time of the two 9-byte frames is printed as the floor in the same run. And
+// the first answer when the device sits 1.5 s in its bootloader after the port opens (an Arduino Mega's reset):
+// the host's first topic request is lost and asked again.
 #include <unistd.h>
 
 #include <algorithm>
@@ -26,13 +28,15 @@ namespace {
 
 double msBetween(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double, std::milli>(b - a).count(); }
 
-void benchBaud(const std::string& elf, unsigned baud) {
+// bootloader_s > 0: the port opens as the device resets; only the first answer is measured.
+void benchBaud(const std::string& elf, unsigned baud, double bootloader_s = 0.0) {
   fsim::AvrRigSettings s;
   s.elf = elf;
   s.pty_link = "/tmp/bench_serial_" + std::to_string(::getpid()) + "_" + std::to_string(baud);
+  s.bootloader_s = bootloader_s;
   fsim::AvrRig rig(s);
   rig.start();
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // the firmware boots
+  if (bootloader_s == 0.0) std::this_thread::sleep_for(std::chrono::milliseconds(300));  // the firmware boots
 
   std::condition_variable cv;
   Clock::time_point opened, first_reply, negotiated;
@@ -55,6 +59,9 @@ void benchBaud(const std::string& elf, unsigned baud) {
     std::unique_lock<std::mutex> lock(port.mutex());
     cv.wait_for(lock, std::chrono::seconds(5), [&] { return port.host().subscribers().count("robot/ping") && port.host().publishers().size() >= 6; });
   }
+  if (bootloader_s > 0.0)
+    return (void)std::printf("first_message_ms_%u_with_bootloader: %.2f ms (%.1f s in the bootloader)\n", baud,
+                             got_first ? msBetween(opened, first_reply) : -1.0, bootloader_s);
   std::this_thread::sleep_for(std::chrono::milliseconds(200));  // the time reply makes the firmware publish
   std::vector<double> rtt;
   int lost = 0;
@@ -85,5 +92,6 @@ int main() {
   const std::string dir = FM_FIRMWARE_DIR;
   benchBaud(dir + "/tracked_robot_57600.elf", 57600);
   benchBaud(dir + "/tracked_robot.elf", 115200);
+  benchBaud(dir + "/tracked_robot.elf", 115200, 1.5);
   return 0;
 }

@@ -34,6 +34,7 @@ void AvrRigSettings::validate() const {
   require(!elf.empty(), "elf", "the firmware ELF is needed");
   require(frequency > 0, "frequency", "must be > 0 Hz");
   require(real_time_factor >= 0.0, "real_time_factor", "must be >= 0 (0: as fast as it goes)");
+  require(bootloader_s >= 0.0, "bootloader_s", "must be >= 0 s");
 }
 
 struct AvrRig::Impl {
@@ -44,6 +45,8 @@ struct AvrRig::Impl {
   std::atomic<bool> running{false};
   mutable std::mutex m;
   std::deque<uint8_t> to_avr, from_avr;  // the in-memory line
+  double held_s = 0.0, hold_until_s = 0.0;  // simulated seconds spent in the bootloader; when it ends
+  bool reset_wanted = false;
   bool xon = true;
   int master = -1;
   std::string pty_name;
@@ -104,6 +107,7 @@ struct AvrRig::Impl {
       for (ssize_t i = 0; i < n; ++i) to_avr.push_back(buf[i]);
     }
     avr_irq_t* in = avr_io_getirq(avr, AVR_IOCTL_UART_GETIRQ('0'), UART_IRQ_INPUT);
+    if (avr->cycle / static_cast<double>(s.frequency) + held_s < hold_until_s) to_avr.clear();  // the bootloader ignores it
     while (xon && !to_avr.empty()) {
       uint8_t b = to_avr.front();
       to_avr.pop_front();
@@ -161,6 +165,14 @@ struct AvrRig::Impl {
     else if (stopped_since.load() < 0.0) stopped_since.store(sim);
   }
 
+  double simNow() const { return static_cast<double>(avr->cycle) / s.frequency + held_s; }
+  bool takeReset() {
+    std::lock_guard<std::mutex> lock(m);
+    const bool r = reset_wanted;
+    reset_wanted = false;
+    return r;
+  }
+
   // Runs the AVR in 1 ms slices, sleeping to keep to real_time_factor.
   void run() {
     const auto wall0 = std::chrono::steady_clock::now();
@@ -168,12 +180,17 @@ struct AvrRig::Impl {
     while (running.load()) {
       feedUart();
       applyInputs();
-      const avr_cycle_count_t end = avr->cycle + slice;
-      while (avr->cycle < end) {
-        const int state = avr_run(avr);
-        if (state == cpu_Done || state == cpu_Crashed) return (void)std::fprintf(stderr, "avr_rig: the AVR stopped (%d)\n", state);
+      if (takeReset()) avr_reset(avr), hold_until_s = simNow() + s.bootloader_s;
+      if (simNow() < hold_until_s) {
+        held_s += 0.001;  // in the bootloader: time passes, the firmware does not run
+      } else {
+        const avr_cycle_count_t end = avr->cycle + slice;
+        while (avr->cycle < end) {
+          const int state = avr_run(avr);
+          if (state == cpu_Done || state == cpu_Crashed) return (void)std::fprintf(stderr, "avr_rig: the AVR stopped (%d)\n", state);
+        }
       }
-      const double sim = static_cast<double>(avr->cycle) / s.frequency;
+      const double sim = simNow();
       self->sim_seconds_.store(sim);
       noteStop(sim);
       if (s.real_time_factor > 0.0)
@@ -216,6 +233,7 @@ AvrRig::~AvrRig() {
 }
 
 void AvrRig::start() {
+  impl_->hold_until_s = impl_->s.bootloader_s;
   impl_->running.store(true);
   impl_->thread = std::thread([this] { impl_->run(); });
 }
@@ -230,6 +248,11 @@ std::vector<uint8_t> AvrRig::takeFromAvr() {
   std::vector<uint8_t> out(impl_->from_avr.begin(), impl_->from_avr.end());
   impl_->from_avr.clear();
   return out;
+}
+
+void AvrRig::resetDevice() {
+  std::lock_guard<std::mutex> lock(impl_->m);
+  impl_->reset_wanted = true;
 }
 
 void AvrRig::dropPty() {

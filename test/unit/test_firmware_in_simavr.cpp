@@ -1,7 +1,8 @@
 // The real firmware (build/firmware/tracked_robot.elf) in simavr through the rig, no ROS: it answers the
 // topic request, drives its PWM from speed frames, stops within 250 ms of simulated time when they stop,
 // and hands driving to the R/C when the override switch is on; the test-hooks image, its main loop hung, is reset
-// by the watchdog, stops its motors and reports "watchdog" as its reset cause.
+// by the watchdog, stops its motors and reports "watchdog" as its reset cause; after a reset with the port open
+// (through the bridge's core on the pty, real time) its data is back within 2 s.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -9,7 +10,12 @@
 #include <thread>
 #include <vector>
 
+#include <unistd.h>
+
+#include <atomic>
+
 #include "fleet_mapping/firmware_sim/avr_rig.h"
+#include "fleet_mapping/serial_bridge/rosserial_port.h"
 #include "helpers/wire_helpers.h"
 
 namespace fs = fleet_mapping::firmware_sim;
@@ -127,4 +133,34 @@ TEST(FirmwareInSimavr, AHungMainLoopIsResetByTheWatchdogWhichItReports) {
   const std::vector<std::string> causes = stringsOn(after, 126);
   ASSERT_FALSE(causes.empty()) << "the firmware did not come back after the hang";
   EXPECT_EQ(causes.back(), "watchdog");
+}
+
+TEST(FirmwareInSimavr, AfterADeviceResetWithThePortOpenItsDataIsBackWithin2s) {
+  namespace sb = fleet_mapping::serial_bridge;
+  fs::AvrRigSettings s = fast();
+  s.real_time_factor = 1.0, s.bootloader_s = 1.0;  // the Mega's bootloader waits after a reset
+  s.pty_link = "/tmp/fm_reset_test_" + std::to_string(::getpid());
+  fs::AvrRig rig(s);
+  rig.start();
+  std::atomic<double> last{-1.0};
+  sb::RosserialHost::Callbacks cb;
+  cb.now = [](uint32_t& sec, uint32_t& nsec) { sec = 1, nsec = 0; };
+  cb.on_message = [&last](const sb::DeviceTopic& t, const uint8_t*, size_t) {
+    if (t.name == "robot/current/left") last = sb::RosserialPort::now();
+  };
+  sb::RosserialPort port(s.pty_link, 115200, 0.1, cb);
+  port.start();
+  auto waitFor = [&](double after, double seconds) {  // ticking as serial_bridge_node does (10 Hz)
+    for (const double end = sb::RosserialPort::now() + seconds; sb::RosserialPort::now() < end && last.load() <= after;)
+      port.tick(), std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    return last.load() > after;
+  };
+  ASSERT_TRUE(waitFor(0.0, 5.0)) << "no data before the reset";
+  const double reset_at = sb::RosserialPort::now();
+  rig.resetDevice();
+  waitFor(1e18, 0.8);
+  EXPECT_LT(last.load(), reset_at + 0.2) << "data kept coming: the device did not reset";
+  ASSERT_TRUE(waitFor(reset_at + 0.9, 4.0)) << "no data within 4 s of the reset";
+  std::printf("data back %.0f ms after the reset (1 s of it in the bootloader)\n", (last.load() - reset_at) * 1000.0);
+  EXPECT_LE(last.load() - reset_at, 2.0);
 }

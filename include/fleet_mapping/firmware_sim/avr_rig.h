@@ -19,6 +19,8 @@ struct AvrRigSettings {
   double real_time_factor = 1.0;    // simulated seconds per wall second; 0: as fast as it goes
   std::string pty_link;             // a symlink to the UART's pty for the bridge; empty: in-memory line
   double amps_per_volt = 1.0 / 0.185, zero_current_volts = 2.5;  // ACS712-05B, as the firmware reads it
+  double bootloader_s = 0.0;        // at start and after resetDevice(): held this long (simulated), bytes to it lost
+                                    // (an Arduino Mega resets when its port opens and waits 1-2 s in its bootloader)
   void validate() const;            // throws SettingsError naming the field
 };
 
@@ -46,6 +48,7 @@ class AvrRig {
   void corruptEvery(unsigned n) { corrupt_every_ = n; }
   void dropPty();
   void restorePty();
+  void resetDevice();  // a reset (the port stays open): the bootloader's wait, then the firmware from the start
   std::string ptyName() const;  // the pty's own name (the link points at it)
 
   // The world the firmware senses.
