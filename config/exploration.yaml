@@ -25,6 +25,8 @@ approach_moved: 0.3                   # m: a kept goal whose approach point move
 start_time: 5.0                       # s before "explored" can be said
 finish_cycles: 3                      # cycles with nowhere to go: explored
 retry_rounds: 2                       # only blacklisted frontiers left: forget the blacklist this often
+unknown_clearance: -1.0               # m: approach points only where robots get through cells this far from unseen
+                                      # ones (set it to the planners' unknown clearance when they keep out of unknown)
 rrt:
   eta: 0.5                            # m: the longest tree step
   free_space_seeds: 20                # extra roots on known free cells (no clicks)

@@ -3,7 +3,9 @@
 // message (robot/ping -> robot/pong, through the bridge's core: RosserialPort) over 300
 // pings, median / p95 / max; the wire time of the two 9-byte frames is printed as the floor in the same run. And
 // the first answer when the device sits 1.5 s in its bootloader after the port opens (an Arduino Mega's reset):
-// the host's first topic request is lost and asked again.
+// the host's first topic request is lost and asked again. Last, 60 s served by a host with rosserial_server's sync
+// rule (a device silent on time requests for 5 s is dropped and negotiated again) and with rosserial_python's (15 s),
+// a ping every 100 ms: sessions lost and pings lost.
 #include <unistd.h>
 
 #include <algorithm>
@@ -86,6 +88,40 @@ void benchBaud(const std::string& elf, unsigned baud, double bootloader_s = 0.0)
   std::printf("wire_floor_ms_%u: %.2f ms\n", baud, 2 * 9 * 10 * 1000.0 / baud);  // two 9-byte frames, 10 bits a byte
 }
 
+// 60 s of pings every 100 ms through a host that drops a device after sync_timeout_s without a time request.
+void benchSyncRule(const std::string& elf, double sync_timeout_s, const char* tag) {
+  fsim::AvrRigSettings s;
+  s.elf = elf;
+  s.pty_link = "/tmp/bench_serial_" + std::to_string(::getpid()) + "_" + tag;
+  fsim::AvrRig rig(s);
+  rig.start();
+  int pong = -1;
+  std::condition_variable cv;
+  sb::RosserialHost::Callbacks hc;
+  hc.now = [](uint32_t& sec, uint32_t& nsec) { sec = 1, nsec = 0; };
+  hc.on_message = [&](const sb::DeviceTopic& t, const uint8_t* p, size_t n) {
+    if (t.name == "robot/pong" && n == 1) pong = p[0], cv.notify_all();
+  };
+  sb::RosserialPort port(s.pty_link, 115200, 0.2, hc, {}, sync_timeout_s);
+  port.start();
+  std::this_thread::sleep_for(std::chrono::milliseconds(1000));  // negotiated and synced
+  int lost = 0;
+  const Clock::time_point end = Clock::now() + std::chrono::seconds(60);
+  for (int k = 0; Clock::now() < end; ++k) {
+    port.tick();
+    const uint8_t v = static_cast<uint8_t>(k);
+    std::unique_lock<std::mutex> lock(port.mutex());
+    std::string why;
+    pong = -1;
+    if (!port.host().send("robot/ping", &v, 1, why) || !cv.wait_for(lock, std::chrono::milliseconds(100), [&] { return pong == v; })) ++lost;
+    lock.unlock();
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  std::lock_guard<std::mutex> lock(port.mutex());
+  std::printf("%s_rule_resyncs_60s: %llu count\n", tag, static_cast<unsigned long long>(port.host().counters().renegotiations));
+  std::printf("%s_rule_lost_60s: %d count\n", tag, lost);
+}
+
 }  // namespace
 
 int main() {
@@ -93,5 +129,7 @@ int main() {
   benchBaud(dir + "/tracked_robot_57600.elf", 57600);
   benchBaud(dir + "/tracked_robot.elf", 115200);
   benchBaud(dir + "/tracked_robot.elf", 115200, 1.5);
+  benchSyncRule(dir + "/tracked_robot.elf", 5.0, "server");
+  benchSyncRule(dir + "/tracked_robot.elf", 15.0, "python");
   return 0;
 }

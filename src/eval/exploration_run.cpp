@@ -63,6 +63,7 @@ class Run {
     planner_ = std::make_unique<planning::WavefrontPlanner>(ps);
     ps.unknown_clearance = std::min(ps.unknown_clearance, o.fallback_unknown_clearance);
     fallback_ = std::make_unique<planning::WavefrontPlanner>(ps);
+    if (!o.unknown_traversable) o_.explorer.unknown_clearance = ps.unknown_clearance;  // approach points it can get to
     o_.explorer.filter.robot_radius = std::max(o_.explorer.filter.robot_radius, ps.robot_radius);
     o_.explorer.map_resolution = 0.0;  // the mapper's already
     o_.explorer.footprint_radius = model_.footprintRadius();

@@ -19,6 +19,7 @@ void ExplorerSettings::validate() const {
   require(approach_moved > 0.0, "approach_moved", "must be > 0 m");
   require(start_time >= 0.0 && finish_cycles >= 1, "start_time/finish_cycles", "must be >= 0 s, >= 1");
   require(retry_rounds >= 0, "retry_rounds", "must be >= 0");
+  require(std::isfinite(unknown_clearance), "unknown_clearance", "must be a number of metres (< 0: not used)");
   rrt_settings.validate();
   filter.validate();
   assigner.validate();
@@ -44,7 +45,7 @@ const std::vector<RobotGoal>& Explorer::update(const OccupancyGridData& map, con
   detect(g, robots);
   frontiers_ = filterFrontiers(g, points_, s_.filter);
   addCurrentGoals(g);
-  keepApproachable(g);
+  keepApproachable(g, robots);
   const std::vector<uint8_t> standable = standableCells(g, s_.filter.robot_radius);
   std::vector<std::unique_ptr<TravelDistance>> travel(robots.size());
   std::vector<RobotPlan> plans(robots.size());
@@ -113,9 +114,14 @@ void Explorer::detect(const OccupancyGridData& g, const std::vector<RobotInput>&
 }
 
 // Only frontiers a robot can be sent to see: a known free cell clear of obstacles and unknown by its radius, in
-// sight of the frontier and within approach_range.
-void Explorer::keepApproachable(const OccupancyGridData& g) {
-  const std::vector<uint8_t> known = standableKnownCells(g, s_.filter.robot_radius + 0.5 * g.resolution);
+// sight of the frontier and within approach_range (and, with unknown_clearance, one a robot gets to through seen
+// space: a room seen through a door whose frame is not seen yet is approached from the door's side first).
+void Explorer::keepApproachable(const OccupancyGridData& g, const std::vector<RobotInput>& robots) {
+  std::vector<uint8_t> known = standableKnownCells(g, s_.filter.robot_radius + 0.5 * g.resolution);
+  if (s_.unknown_clearance >= 0.0) {
+    const std::vector<uint8_t> reach = reachableThroughSeenSpace(g, robots);
+    for (size_t i = 0; i < known.size(); ++i) known[i] = known[i] && reach[i];
+  }
   std::vector<Frontier> kept;
   approach_.clear();
   for (const Frontier& f : frontiers_) {
@@ -124,6 +130,22 @@ void Explorer::keepApproachable(const OccupancyGridData& g) {
     kept.push_back(f), approach_.push_back(at);
   }
   frontiers_ = std::move(kept);
+}
+
+// Cells some robot can drive to keeping unknown_clearance from unseen cells and its radius from obstacles.
+std::vector<uint8_t> Explorer::reachableThroughSeenSpace(const OccupancyGridData& g, const std::vector<RobotInput>& robots) const {
+  std::vector<uint8_t> open = standableCells(g, s_.filter.robot_radius);
+  const std::vector<uint8_t> seen = clearOfUnknown(g, s_.unknown_clearance);
+  for (size_t i = 0; i < open.size(); ++i) open[i] = open[i] && seen[i];
+  std::vector<uint8_t> reach(g.cells(), 0);
+  for (const RobotInput& r : robots) {
+    if (!r.available) continue;
+    const TravelDistance from(g, open, r.position);
+    for (int y = 0; y < g.height; ++y)
+      for (int x = 0; x < g.width; ++x)
+        reach[static_cast<size_t>(y) * g.width + x] |= std::isfinite(from.to(g.centreOf({x, y})));
+  }
+  return reach;
 }
 
 // A goal still on the edge of the unknown stays a candidate though the detectors missed it this cycle (RRT points

@@ -25,6 +25,7 @@ ExplorerSettings readExplorerSettings(const ParamSource& p) {
   p.read("start_time", s.start_time);
   p.read("finish_cycles", s.finish_cycles);
   p.read("retry_rounds", s.retry_rounds);
+  p.read("unknown_clearance", s.unknown_clearance);
   p.read("rrt/eta", s.rrt_settings.eta);
   p.read("rrt/free_space_seeds", s.rrt_settings.free_space_seeds);
   p.read("rrt/seed", s.rrt_settings.seed);

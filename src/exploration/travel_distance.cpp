@@ -44,6 +44,10 @@ std::vector<uint8_t> standableKnownCells(const OccupancyGridData& g, double robo
   return clearOf(g, robot_radius, [](int8_t v) { return !isFree(v); });
 }
 
+std::vector<uint8_t> clearOfUnknown(const OccupancyGridData& g, double radius) {
+  return clearOf(g, radius, [](int8_t v) { return v < 0; });
+}
+
 bool approachPoint(const OccupancyGridData& g, const std::vector<uint8_t>& standable, const Eigen::Vector2d& p,
                    double max_distance, Eigen::Vector2d& out, double min_distance) {
   if (standable.size() != g.cells()) return false;

@@ -60,6 +60,29 @@ TEST(Explorer, RobotsGetDifferentFrontiersAndAFailedGoalIsReplaced) {
   EXPECT_EQ(e.goalsFailed(), 1u);
 }
 
+// A room seen through a 0.9 m door whose frame is still unseen: with unknown_clearance the robot is sent to a point
+// on its own side (it could not get through yet), without it into the room.
+TEST(Explorer, WithUnknownClearanceApproachPointsAreWhereTheRobotGetsThroughSeenSpace) {
+  fm::OccupancyGridData g = room(4.55, 0.9);
+  for (int y = 0; y < 200; ++y)
+    for (int x = 80; x < 140; ++x) {
+      const Eigen::Vector2d c = g.centreOf({x, y});
+      int8_t& v = g.data[static_cast<size_t>(y) * 200 + x];
+      if (c.x() >= 4.1 && c.y() > 3.0 && c.y() < 7.0) v = 0;                    // seen through the door
+      else if (c.x() < 4.1 && std::abs(c.y() - 5.0) < 1.2 && v == 100) v = -1;  // its frame not seen yet
+    }
+  fe::ExplorerSettings s = wavefront();
+  fe::Explorer anywhere(s, 1);
+  anywhere.update(g, {{{1.0, 5.0}, true}}, 0.0);
+  ASSERT_TRUE(anywhere.goals()[0].has_goal);
+  EXPECT_GT(anywhere.goals()[0].approach.x(), 4.1) << "the room's far edge is approached from inside it";
+  s.unknown_clearance = 0.5;
+  fe::Explorer seen(s, 1);
+  seen.update(g, {{{1.0, 5.0}, true}}, 0.0);
+  ASSERT_TRUE(seen.goals()[0].has_goal);
+  EXPECT_LT(seen.goals()[0].approach.x(), 4.0) << "sent through a door it cannot pass yet";
+}
+
 TEST(Explorer, ARobotWithoutAPoseGivesItsGoalToAnother) {
   const fm::OccupancyGridData g = room(4.4, 1.2);  // one door: one frontier
   fe::Explorer e(wavefront(), 2);

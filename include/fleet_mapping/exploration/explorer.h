@@ -34,6 +34,8 @@ struct ExplorerSettings {
   double start_time = 5.0;                // s after the first cycle before "explored" can be said
   int finish_cycles = 3;
   int retry_rounds = 2;                   // when only blacklisted frontiers are left, they are tried again this often
+  double unknown_clearance = -1.0;        // m: approach points only where a robot gets through cells this far from
+                                          // unknown ones (as a planner that keeps out of unseen space); < 0: anywhere
   RrtSettings rrt_settings;
   FilterSettings filter;
   AssignerSettings assigner;
@@ -79,7 +81,8 @@ class Explorer {
   };
   void detect(const OccupancyGridData& g, const std::vector<RobotInput>& robots);
   void addCurrentGoals(const OccupancyGridData& g);
-  void keepApproachable(const OccupancyGridData& g);
+  void keepApproachable(const OccupancyGridData& g, const std::vector<RobotInput>& robots);
+  std::vector<uint8_t> reachableThroughSeenSpace(const OccupancyGridData& g, const std::vector<RobotInput>& robots) const;
   void apply(size_t robot, const Assignment& a, double now);
   void checkProgress(size_t robot, const RobotInput& r, double now);
   Eigen::Vector2d approachOf(const Eigen::Vector2d& frontier) const;

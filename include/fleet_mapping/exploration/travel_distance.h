@@ -30,6 +30,8 @@ std::vector<uint8_t> standableCells(const OccupancyGridData& g, double robot_rad
 // Known free cells farther than robot_radius from anything occupied or unknown: where a robot that drives only
 // through what its camera has seen can stand.
 std::vector<uint8_t> standableKnownCells(const OccupancyGridData& g, double robot_radius);
+// Cells not unknown and farther than radius from every unknown one.
+std::vector<uint8_t> clearOfUnknown(const OccupancyGridData& g, double radius);
 // The standable cell nearest p within max_distance, with a clear line of sight to p over non-occupied cells
 // (a robot there sees p), at least min_distance away if there is such a cell (a depth camera is blind up close);
 // false when there is none.
