@@ -179,9 +179,9 @@ add_dependencies(fleet_mapping_ros ${catkin_EXPORTED_TARGETS} ${PROJECT_NAME}_ge
 
 # The rosserial host for the robot's microcontroller: ROS-free core (protocol session, asio serial port).
 add_library(fleet_mapping_serial_bridge src/serial_bridge/rosserial_host.cpp src/serial_bridge/serial_port_link.cpp
-  src/serial_bridge/rosserial_port.cpp)
+  src/serial_bridge/rosserial_port.cpp src/serial_bridge/firmware_health.cpp)
 target_include_directories(fleet_mapping_serial_bridge PUBLIC include firmware/protocol)
-target_link_libraries(fleet_mapping_serial_bridge PUBLIC pthread)
+target_link_libraries(fleet_mapping_serial_bridge PUBLIC fleet_mapping_common pthread)
 add_executable(topic_bytes_node src/nodes/topic_bytes_node.cpp)
 target_include_directories(topic_bytes_node PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(topic_bytes_node ${catkin_LIBRARIES})
@@ -189,6 +189,9 @@ target_link_libraries(topic_bytes_node ${catkin_LIBRARIES})
 add_executable(serial_bridge_node src/nodes/serial_bridge_node.cpp)
 target_include_directories(serial_bridge_node PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(serial_bridge_node fleet_mapping_serial_bridge ${catkin_LIBRARIES})
+add_executable(firmware_monitor_node src/nodes/firmware_monitor_node.cpp)
+target_include_directories(firmware_monitor_node PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(firmware_monitor_node fleet_mapping_serial_bridge ${catkin_LIBRARIES})
 
 # Infrastructure cameras: camera model, Objectron's box keypoints, box triangulation.
 add_library(fleet_mapping_infrastructure

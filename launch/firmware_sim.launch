@@ -18,5 +18,7 @@
       <param name="baud" value="$(arg baud)"/>
       <param name="speed_timeout_ms" value="$(arg speed_timeout_ms)"/>
     </node>
+    <!-- the firmware's currents, mode, fail-safe status and last reset on /diagnostics -->
+    <node pkg="fleet_mapping" type="firmware_monitor_node" name="firmware_monitor"/>
   </group>
 </launch>

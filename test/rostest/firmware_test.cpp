@@ -24,11 +24,16 @@ struct Watch {
       if (watch_stop && stop_s < 0 && m->data[7] >= 0.0) stop_s = m->data[7], stop_last_host_s = last_host_s;
     });
     diag = nh.subscribe<diagnostic_msgs::DiagnosticArray>("/diagnostics", 10, [this](const auto& m) {
-      for (const auto& s : m->status)
+      for (const auto& s : m->status) {
         if (s.name.find("serial link") != std::string::npos) {
           link = s.message;
           for (const auto& kv : s.values) values[kv.key] = std::atoll(kv.value.c_str());
         }
+        if (s.name.find("firmware_monitor") != std::string::npos) {
+          firmware = s.message;
+          for (const auto& kv : s.values) firmware_values[kv.key] = kv.value;
+        }
+      }
     });
     truth = nh.subscribe<geometry_msgs::PoseStamped>("robot1/ground_truth/pose", 10, [this](const auto& m) { x = m->pose.position.x; });
     left = nh.advertise<std_msgs::Float32>("robot1/robot/motor/left/speed", 10);
@@ -56,8 +61,9 @@ struct Watch {
   bool watch_stop = false;  // then stop_s: the AVR time both motors came to rest
   double stop_s = -1, stop_last_host_s = 0;
   size_t samples = 0;
-  std::string link;
+  std::string link, firmware;
   std::map<std::string, long long> values;
+  std::map<std::string, std::string> firmware_values;
 };
 
 }  // namespace
@@ -73,6 +79,8 @@ TEST(Firmware, ItDrivesThroughTheBridgeAndSurvivesLineFaults) {
   EXPECT_NEAR(w.duty_l, 0.498, 0.01);
   EXPECT_GT(steady, 0.6);
   EXPECT_GT(w.x - x0, 0.2) << "the simulated robot did not move";
+  EXPECT_EQ(w.firmware.rfind("driving", 0), 0u) << "firmware diagnostics: '" << w.firmware << "'";
+  EXPECT_FALSE(w.firmware_values["last reset"].empty()) << "no reset cause on /diagnostics";
 
   // corrupt bytes both ways for 2 s: the motors keep going, the bridge counts the errors and stays up
   const long long errors_before = w.values["checksum errors"];
