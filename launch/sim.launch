@@ -9,6 +9,8 @@
   <arg name="publish_world_tf" default="false"/>
   <arg name="world_tf_from_truth" default="false"/>  <!-- world -> odom follows the truth: a perfect localiser -->
   <arg name="motor_topic" default="robot/motor"/>  <!-- hardware/motor: the firmware in simavr drives the tracks -->
+  <!-- cmd_vel drives the tracks too, unless the firmware does (then only its PWM moves them) -->
+  <arg name="cmd_vel" default="$(eval arg('motor_topic') != 'hardware/motor')"/>
   <param name="/use_sim_time" value="true"/>
   <node pkg="fleet_mapping" type="sim_node" name="sim" output="screen" required="true">
     <rosparam command="load" file="$(arg config)"/>
@@ -19,5 +21,6 @@
     <param name="publish_world_tf" value="$(arg publish_world_tf)"/>
     <param name="world_tf_from_truth" value="$(arg world_tf_from_truth)"/>
     <param name="motor_topic" value="$(arg motor_topic)"/>
+    <param name="cmd_vel" value="$(arg cmd_vel)"/>
   </node>
 </launch>

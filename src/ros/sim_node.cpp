@@ -27,6 +27,7 @@ SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {
   params.read("clock_start", clock_start_);
   params.read("publish_depth_image", publish_depth_image_);
   params.read("motor_topic", motor_topic_);
+  params.read("cmd_vel", cmd_vel_);
   params.read("world_frame", world_frame_);
   params.read("publish_world_tf", publish_world_tf_);
   params.read("world_tf_from_truth", world_tf_from_truth_);
@@ -66,7 +67,8 @@ void SimNode::addRobot(const std::string& name) {
                                                     [this, i](const auto& m) { onTrack(i, true, m); }));
   io.subs.push_back(rn.subscribe<std_msgs::Float32>(motor_topic_ + "/right/speed", 10,
                                                     [this, i](const auto& m) { onTrack(i, false, m); }));
-  io.subs.push_back(rn.subscribe<geometry_msgs::Twist>("cmd_vel", 10, [this, i](const auto& m) { onTwist(i, m); }));
+  if (cmd_vel_) io.subs.push_back(rn.subscribe<geometry_msgs::Twist>("cmd_vel", 10, [this, i](const auto& m) { onTwist(i, m); }));
+  else ROS_INFO("sim: %s's tracks follow %s only (cmd_vel not subscribed)", name.c_str(), (motor_topic_ + "/*/speed").c_str());
   io_.push_back(std::move(io));
 }
 
