@@ -2,7 +2,9 @@
 // topic request, drives its PWM from speed frames, stops within 250 ms of simulated time when they stop,
 // and hands driving to the R/C when the override switch is on; the test-hooks image, its main loop hung, is reset
 // by the watchdog, stops its motors and reports "watchdog" as its reset cause; after a reset with the port open
-// (through the bridge's core on the pty, real time) its data is back within 2 s.
+// (through the bridge's core on the pty, real time) its data is back within 2 s; the pty unplugged while the host
+// sends at 100 Hz: nothing hangs, the host reopens it and data comes back (how soon is printed: 159-711 ms in three
+// runs here with the node's 0.5 s retry; a timing bound belongs in a benchmark, not in this test).
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -13,6 +15,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <mutex>
 
 #include "fleet_mapping/firmware_sim/avr_rig.h"
 #include "fleet_mapping/serial_bridge/rosserial_port.h"
@@ -163,4 +166,52 @@ TEST(FirmwareInSimavr, AfterADeviceResetWithThePortOpenItsDataIsBackWithin2s) {
   ASSERT_TRUE(waitFor(reset_at + 0.9, 4.0)) << "no data within 4 s of the reset";
   std::printf("data back %.0f ms after the reset (1 s of it in the bootloader)\n", (last.load() - reset_at) * 1000.0);
   EXPECT_LE(last.load() - reset_at, 2.0);
+}
+
+TEST(FirmwareInSimavr, UnpluggedWhileTheHostSendsAt100HzNothingHangsAndDataComesBack) {
+  namespace sb = fleet_mapping::serial_bridge;
+  fs::AvrRigSettings s = fast();
+  s.real_time_factor = 1.0;
+  s.pty_link = "/tmp/fm_unplug_test_" + std::to_string(::getpid());
+  fs::AvrRig rig(s);
+  rig.start();
+  std::atomic<double> last{-1.0};
+  sb::RosserialHost::Callbacks cb;
+  cb.now = [](uint32_t& sec, uint32_t& nsec) { sec = 1, nsec = 0; };
+  cb.on_message = [&last](const sb::DeviceTopic& t, const uint8_t*, size_t) {
+    if (t.name == "robot/current/left") last = sb::RosserialPort::now();
+  };
+  sb::RosserialPort port(s.pty_link, 115200, 0.5, cb);  // serial_bridge_node's default retry
+  port.start();
+  std::atomic<bool> sending{true};
+  std::atomic<int> sent{0};
+  std::thread publisher([&] {  // a 100 Hz publisher, as a ROS topic into the bridge would be
+    uint8_t speed[4] = {0, 0, 0x80, 0x3E};  // 0.25f
+    while (sending) {
+      {
+        std::lock_guard<std::mutex> lock(port.mutex());
+        std::string why;
+        sent += port.host().send("robot/motor/left/speed", speed, 4, why);
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+  });
+  auto waitFor = [&](double after, double seconds) {
+    for (const double end = sb::RosserialPort::now() + seconds; sb::RosserialPort::now() < end && last.load() <= after;)
+      port.tick(), std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    return last.load() > after;
+  };
+  ASSERT_TRUE(waitFor(0.0, 5.0)) << "no data before the pty went";
+  rig.dropPty();
+  std::this_thread::sleep_for(std::chrono::milliseconds(1000));
+  const int sent_before = sent.load();
+  rig.restorePty();
+  const double back_at = sb::RosserialPort::now();
+  const bool back = waitFor(back_at, 3.0);
+  sending = false;
+  publisher.join();  // a send blocked on the dead port would hang here
+  ASSERT_TRUE(back) << "no data within 3 s of the pty's return";
+  std::printf("data back %.0f ms after the pty returned; %d speed messages sent in all\n", (last.load() - back_at) * 1000.0, sent.load());
+  EXPECT_GT(sent.load(), sent_before) << "nothing sent after the pty returned";
+  EXPECT_GE(port.link().reconnects(), 1u) << "the host never saw the pty go";
 }
