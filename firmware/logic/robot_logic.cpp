@@ -131,7 +131,6 @@ Outputs RobotLogic::tick(const Inputs& in) {
   Outputs out;
   drive(in, out);
   out.mode = mode_, out.headless = headless_;
-  out.amps[kLeft] = amps_[kLeft], out.amps[kRight] = amps_[kRight];
   showLeds(out);
   return out;
 }

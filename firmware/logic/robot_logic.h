@@ -45,7 +45,6 @@ struct Outputs {
   Mode mode = kModeAuto;
   bool headless = false;
   const char* status = "ok";       // why the motors are stopped, when they are
-  float amps[2] = {0.0f, 0.0f};    // the low-passed currents the over-current rule judges
 };
 
 class RobotLogic {

@@ -32,7 +32,7 @@ OccupancyGridData drivableArea(OccupancyGridData truth, double radius, const Eig
   const fx::TravelDistance reach(walls, fx::standableCells(walls, radius), start, 0.0);
   cv::Mat away(truth.height, truth.width, CV_8U);  // 0 where the centre can get to: the distances measure to those
   for (int y = 0; y < truth.height; ++y)
-    for (int x = 0; x < truth.width; ++x) away.at<uint8_t>(y, x) = std::isfinite(reach.to(truth.centreOf({x, y}))) ? 0 : 255;
+    for (int x = 0; x < truth.width; ++x) away.at<uint8_t>(y, x) = reach.reaches(x, y) ? 0 : 255;
   cv::Mat cells;
   cv::distanceTransform(away, cells, cv::DIST_L2, cv::DIST_MASK_PRECISE);
   const float n = static_cast<float>(std::ceil(radius / truth.resolution));  // the footprint in whole cells

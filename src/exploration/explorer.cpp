@@ -143,7 +143,7 @@ std::vector<uint8_t> Explorer::reachableThroughSeenSpace(const OccupancyGridData
     const TravelDistance from(g, open, r.position);
     for (int y = 0; y < g.height; ++y)
       for (int x = 0; x < g.width; ++x)
-        reach[static_cast<size_t>(y) * g.width + x] |= std::isfinite(from.to(g.centreOf({x, y})));
+        reach[static_cast<size_t>(y) * g.width + x] |= from.reaches(x, y);
   }
   return reach;
 }

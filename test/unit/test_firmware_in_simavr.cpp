@@ -138,80 +138,79 @@ TEST(FirmwareInSimavr, AHungMainLoopIsResetByTheWatchdogWhichItReports) {
   EXPECT_EQ(causes.back(), "watchdog");
 }
 
-TEST(FirmwareInSimavr, AfterADeviceResetWithThePortOpenItsDataIsBackWithin2s) {
-  namespace sb = fleet_mapping::serial_bridge;
-  fs::AvrRigSettings s = fast();
-  s.real_time_factor = 1.0, s.bootloader_s = 1.0;  // the Mega's bootloader waits after a reset
-  s.pty_link = "/tmp/fm_reset_test_" + std::to_string(::getpid());
-  fs::AvrRig rig(s);
-  rig.start();
-  std::atomic<double> last{-1.0};
-  sb::RosserialHost::Callbacks cb;
-  cb.now = [](uint32_t& sec, uint32_t& nsec) { sec = 1, nsec = 0; };
-  cb.on_message = [&last](const sb::DeviceTopic& t, const uint8_t*, size_t) {
-    if (t.name == "robot/current/left") last = sb::RosserialPort::now();
-  };
-  sb::RosserialPort port(s.pty_link, 115200, 0.1, cb);
-  port.start();
-  auto waitFor = [&](double after, double seconds) {  // ticking as serial_bridge_node does (10 Hz)
+namespace sb = fleet_mapping::serial_bridge;
+
+// The firmware in simavr on a pty in real time, the bridge's core on that pty; last: when robot/current/left came.
+struct OnAPty {
+  OnAPty(const std::string& tag, double retry_s, double bootloader_s)
+      : rig(settings(tag, bootloader_s)), port(rig_link, 115200, retry_s, callbacks()) {
+    rig.start();
+    port.start();
+  }
+  fs::AvrRigSettings settings(const std::string& tag, double bootloader_s) {
+    fs::AvrRigSettings s = fast();
+    s.real_time_factor = 1.0, s.bootloader_s = bootloader_s;
+    s.pty_link = rig_link = "/tmp/fm_" + tag + "_test_" + std::to_string(::getpid());
+    return s;
+  }
+  sb::RosserialHost::Callbacks callbacks() {
+    sb::RosserialHost::Callbacks cb;
+    cb.now = [](uint32_t& sec, uint32_t& nsec) { sec = 1, nsec = 0; };
+    cb.on_message = [this](const sb::DeviceTopic& t, const uint8_t*, size_t) {
+      if (t.name == "robot/current/left") last = sb::RosserialPort::now();
+    };
+    return cb;
+  }
+  // Data later than after within seconds, ticking the port as serial_bridge_node does (10 Hz).
+  bool waitFor(double after, double seconds) {
     for (const double end = sb::RosserialPort::now() + seconds; sb::RosserialPort::now() < end && last.load() <= after;)
       port.tick(), std::this_thread::sleep_for(std::chrono::milliseconds(100));
     return last.load() > after;
-  };
-  ASSERT_TRUE(waitFor(0.0, 5.0)) << "no data before the reset";
+  }
+  std::string rig_link;
+  std::atomic<double> last{-1.0};
+  fs::AvrRig rig;
+  sb::RosserialPort port;
+};
+
+TEST(FirmwareInSimavr, AfterADeviceResetWithThePortOpenItsDataIsBackWithin2s) {
+  OnAPty p("reset", 0.1, 1.0);  // the Mega's bootloader waits 1 s after a reset
+  ASSERT_TRUE(p.waitFor(0.0, 5.0)) << "no data before the reset";
   const double reset_at = sb::RosserialPort::now();
-  rig.resetDevice();
-  waitFor(1e18, 0.8);
-  EXPECT_LT(last.load(), reset_at + 0.2) << "data kept coming: the device did not reset";
-  ASSERT_TRUE(waitFor(reset_at + 0.9, 4.0)) << "no data within 4 s of the reset";
-  std::printf("data back %.0f ms after the reset (1 s of it in the bootloader)\n", (last.load() - reset_at) * 1000.0);
-  EXPECT_LE(last.load() - reset_at, 2.0);
+  p.rig.resetDevice();
+  p.waitFor(1e18, 0.8);
+  EXPECT_LT(p.last.load(), reset_at + 0.2) << "data kept coming: the device did not reset";
+  ASSERT_TRUE(p.waitFor(reset_at + 0.9, 4.0)) << "no data within 4 s of the reset";
+  std::printf("data back %.0f ms after the reset (1 s of it in the bootloader)\n", (p.last.load() - reset_at) * 1000.0);
+  EXPECT_LE(p.last.load() - reset_at, 2.0);
 }
 
 TEST(FirmwareInSimavr, UnpluggedWhileTheHostSendsAt100HzNothingHangsAndDataComesBack) {
-  namespace sb = fleet_mapping::serial_bridge;
-  fs::AvrRigSettings s = fast();
-  s.real_time_factor = 1.0;
-  s.pty_link = "/tmp/fm_unplug_test_" + std::to_string(::getpid());
-  fs::AvrRig rig(s);
-  rig.start();
-  std::atomic<double> last{-1.0};
-  sb::RosserialHost::Callbacks cb;
-  cb.now = [](uint32_t& sec, uint32_t& nsec) { sec = 1, nsec = 0; };
-  cb.on_message = [&last](const sb::DeviceTopic& t, const uint8_t*, size_t) {
-    if (t.name == "robot/current/left") last = sb::RosserialPort::now();
-  };
-  sb::RosserialPort port(s.pty_link, 115200, 0.5, cb);  // serial_bridge_node's default retry
-  port.start();
+  OnAPty p("unplug", 0.5, 0.0);  // serial_bridge_node's default retry
   std::atomic<bool> sending{true};
   std::atomic<int> sent{0};
   std::thread publisher([&] {  // a 100 Hz publisher, as a ROS topic into the bridge would be
     uint8_t speed[4] = {0, 0, 0x80, 0x3E};  // 0.25f
     while (sending) {
       {
-        std::lock_guard<std::mutex> lock(port.mutex());
+        std::lock_guard<std::mutex> lock(p.port.mutex());
         std::string why;
-        sent += port.host().send("robot/motor/left/speed", speed, 4, why);
+        sent += p.port.host().send("robot/motor/left/speed", speed, 4, why);
       }
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
   });
-  auto waitFor = [&](double after, double seconds) {
-    for (const double end = sb::RosserialPort::now() + seconds; sb::RosserialPort::now() < end && last.load() <= after;)
-      port.tick(), std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    return last.load() > after;
-  };
-  ASSERT_TRUE(waitFor(0.0, 5.0)) << "no data before the pty went";
-  rig.dropPty();
+  ASSERT_TRUE(p.waitFor(0.0, 5.0)) << "no data before the pty went";
+  p.rig.dropPty();
   std::this_thread::sleep_for(std::chrono::milliseconds(1000));
   const int sent_before = sent.load();
-  rig.restorePty();
+  p.rig.restorePty();
   const double back_at = sb::RosserialPort::now();
-  const bool back = waitFor(back_at, 3.0);
+  const bool back = p.waitFor(back_at, 3.0);
   sending = false;
   publisher.join();  // a send blocked on the dead port would hang here
   ASSERT_TRUE(back) << "no data within 3 s of the pty's return";
-  std::printf("data back %.0f ms after the pty returned; %d speed messages sent in all\n", (last.load() - back_at) * 1000.0, sent.load());
+  std::printf("data back %.0f ms after the pty returned; %d speed messages sent in all\n", (p.last.load() - back_at) * 1000.0, sent.load());
   EXPECT_GT(sent.load(), sent_before) << "nothing sent after the pty returned";
-  EXPECT_GE(port.link().reconnects(), 1u) << "the host never saw the pty go";
+  EXPECT_GE(p.port.link().reconnects(), 1u) << "the host never saw the pty go";
 }

@@ -3,6 +3,7 @@
 // and more than robot_radius from every obstacle), 8-connected (diagonals cost sqrt 2, never between two blocked
 // sides). Unknown cells count as passable, as the planner takes them. The assigner's path cost, not the
 // straight-line distance.
+#include <cmath>
 #include <limits>
 #include <vector>
 
@@ -19,6 +20,7 @@ class TravelDistance {
   TravelDistance(const OccupancyGridData& g, const std::vector<uint8_t>& standable, const Eigen::Vector2d& from,
                  double escape_radius = 0.6);
   double to(const Eigen::Vector2d& p) const;  // metres, kUnreachable when it cannot get there
+  bool reaches(int x, int y) const { return std::isfinite(metres_[static_cast<size_t>(y) * geometry_.width + x]); }  // a cell of g
 
  private:
   GridGeometry geometry_;

@@ -47,8 +47,8 @@ class SimNode {
   double real_time_factor_ = 1.0, odom_rate_hz_ = 50.0, clock_start_ = 1.0;
   bool publish_depth_image_ = false;
   std::string motor_topic_ = "robot/motor";  // <robot>/<motor_topic>/{left,right}/speed drive the tracks
-  bool cmd_vel_ = true;  // <robot>/cmd_vel drives them too (off when the firmware drives: no way round its fail-safes)
                                              // (hardware/motor when the firmware in simavr drives them)
+  bool cmd_vel_ = true;  // <robot>/cmd_vel drives them too (off when the firmware drives: no way round its fail-safes)
   bool publish_world_tf_ = false;  // world -> <robot>/odom from ground truth (no mapper running)
   bool world_tf_from_truth_ = false;  // that transform follows the truth at the odometry rate (a perfect
                                       // localiser on a building map) instead of staying the spawn pose
