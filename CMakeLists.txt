@@ -47,7 +47,8 @@ target_include_directories(fleet_mapping_common PUBLIC include ${EIGEN3_INCLUDE_
 target_link_libraries(fleet_mapping_common PUBLIC ${OpenCV_LIBS} yaml-cpp)
 
 add_library(fleet_mapping_robot
-  src/robot/robot_model.cpp)
+  src/robot/robot_model.cpp
+  src/robot/track_command.cpp)
 target_include_directories(fleet_mapping_robot PUBLIC include ${EIGEN3_INCLUDE_DIR} ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(fleet_mapping_robot PUBLIC ${urdfdom_LIBRARIES})
 
@@ -107,7 +108,7 @@ add_library(fleet_mapping_planning
   src/planning/planner_params.cpp
   src/planning/path_follower.cpp
   src/planning/stall_monitor.cpp)
-target_link_libraries(fleet_mapping_planning PUBLIC fleet_mapping_costmap)
+target_link_libraries(fleet_mapping_planning PUBLIC fleet_mapping_costmap fleet_mapping_robot)
 
 # The OMPL backend, in a library of its own (OMPL headers stay out of the rest).
 add_library(fleet_mapping_planning_ompl src/planning/ompl_planner.cpp)
@@ -252,7 +253,7 @@ else()
 endif()
 
 # ---- nodes ----
-foreach(node sim_node depth_view_node scripted_drive_node mapper_node planner_node mission_node map_merge_node
+foreach(node sim_node depth_view_node scripted_drive_node mapper_node planner_node mission_node cmd_vel_tracks_node map_merge_node
     recogniser_node obstacle_node static_map_update_node)
   add_executable(${node} src/nodes/${node}.cpp)
   target_link_libraries(${node} fleet_mapping_ros)

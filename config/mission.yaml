@@ -19,3 +19,4 @@ rate_hz: 20.0
 pose_timeout: 0.5           # s: an older robot pose stops the robot
 align_at_goal: false        # true: at the goal, turn on the spot to the goal pose's heading (exploration sets it)
 yaw_tolerance: 0.15         # rad: that heading is reached this well
+publish_tracks: true        # false: cmd_vel only (cmd_vel_tracks_node makes the track speeds, as when the firmware drives)

@@ -17,7 +17,8 @@
   <arg name="planning" default="true"/>
   <arg name="planner_config" default="$(find fleet_mapping)/config/planner.yaml"/>
   <arg name="mission" default="false"/>
-  <arg name="align_at_goal" default="false"/>  <!-- the mission turns to the goal pose's heading at the end -->
+  <arg name="align_at_goal" default="false"/>
+  <arg name="mission_tracks" default="true"/>  <!-- false: the mission sends cmd_vel only (cmd_vel_tracks_node makes track speeds) -->  <!-- the mission turns to the goal pose's heading at the end -->
   <arg name="recognition" default="false"/>
   <arg name="map_frame" default="$(arg ns)/map"/>  <!-- "map": the robot localised on a building map (no mapper) -->
   <arg name="object_library" default="$(env HOME)/.ros/fleet_mapping/objects"/>
@@ -42,6 +43,7 @@
     <node if="$(arg mission)" pkg="fleet_mapping" type="mission_node" name="mission" output="screen">
       <rosparam command="load" file="$(find fleet_mapping)/config/mission.yaml"/>
       <param name="align_at_goal" value="$(arg align_at_goal)"/>
+      <param name="publish_tracks" value="$(arg mission_tracks)"/>
       <param name="map_frame" value="$(arg map_frame)"/>
     </node>
   </group>

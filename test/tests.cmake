@@ -10,6 +10,7 @@ fm_unit_test(test_depth_camera)
 fm_unit_test(test_tracked_base)
 fm_unit_test(test_world_loader)
 fm_unit_test(test_robot_model)
+fm_unit_test(test_track_command)
 fm_unit_test(test_config_files)
 target_link_libraries(test_config_files fleet_mapping_merging fleet_mapping_recognition fleet_mapping_costmap
   fleet_mapping_infrastructure fleet_mapping_exploration)

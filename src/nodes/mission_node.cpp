@@ -1,5 +1,6 @@
 // The mission: follows <ns>/goal_path with the robot's pose from TF, publishes left/right track speeds
-// (robot/motor/{left,right}/speed, m/s) and cmd_vel; stops at the goal and when the path is empty or the
+// (robot/motor/{left,right}/speed, m/s; off with ~publish_tracks false, when cmd_vel_tracks_node turns cmd_vel
+// into them for the firmware) and cmd_vel; stops at the goal and when the path is empty or the
 // pose goes stale. With ~align_at_goal it turns at the goal to the path's last heading (the goal pose's, from
 // the planner). Params: config/mission.yaml.
 #include <geometry_msgs/Twist.h>
@@ -39,7 +40,7 @@ int main(int argc, char** argv) {
   std::string map_frame = fm::ros_conv::tfPrefixForNamespace(nh.getNamespace()) + "map";
   std::string base_frame = fm::ros_conv::tfPrefixForNamespace(nh.getNamespace()) + "base_link";
   double rate = 20.0, pose_timeout = 0.5;
-  bool align_at_goal = false;
+  bool align_at_goal = false, publish_tracks = true;
   try {
     follower = std::make_unique<fm::planning::PathFollower>(readSettings(params, nh));
     params.read("map_frame", map_frame);
@@ -47,6 +48,7 @@ int main(int argc, char** argv) {
     params.read("rate_hz", rate);
     params.read("pose_timeout", pose_timeout);
     params.read("align_at_goal", align_at_goal);
+    params.read("publish_tracks", publish_tracks);
   } catch (const std::exception& e) {
     ROS_FATAL("mission: %s", e.what());
     std::fprintf(stderr, "mission: %s\n", e.what());
@@ -71,7 +73,7 @@ int main(int argc, char** argv) {
   auto send = [&](const fm::planning::FollowCommand& c) {
     std_msgs::Float32 l, r;
     l.data = static_cast<float>(c.left), r.data = static_cast<float>(c.right);
-    left.publish(l), right.publish(r);
+    if (publish_tracks) left.publish(l), right.publish(r);
     geometry_msgs::Twist t;
     t.linear.x = c.linear, t.angular.z = c.angular;
     twist.publish(t);

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "fleet_mapping/common/settings_error.h"
+#include "fleet_mapping/robot/track_command.h"
 
 namespace fleet_mapping {
 namespace planning {
@@ -71,15 +72,9 @@ size_t PathFollower::aimIndex(const Eigen::Vector2d& at) {
 }
 
 FollowCommand PathFollower::command(double linear, double angular, const std::string& status) const {
+  const robot::TrackSpeeds t = robot::trackSpeeds(linear, angular, s_.track_width, s_.max_track_speed);
   FollowCommand c;
-  c.linear = linear, c.angular = angular, c.status = status;
-  c.left = c.linear - 0.5 * s_.track_width * c.angular;
-  c.right = c.linear + 0.5 * s_.track_width * c.angular;
-  const double peak = std::max(std::abs(c.left), std::abs(c.right));
-  if (peak > s_.max_track_speed) {  // scale both tracks (and the twist) together: same curvature
-    const double k = s_.max_track_speed / peak;
-    c.left *= k, c.right *= k, c.linear *= k, c.angular *= k;
-  }
+  c.linear = t.linear, c.angular = t.angular, c.left = t.left, c.right = t.right, c.status = status;
   return c;
 }
 

@@ -4,6 +4,7 @@
 
 #include "fleet_mapping/common/pose_lift.h"
 #include "fleet_mapping/common/settings_error.h"
+#include "fleet_mapping/robot/track_command.h"
 #include "fleet_mapping/sim/collision.h"
 
 namespace fleet_mapping {
@@ -38,8 +39,8 @@ void Simulation::commandTracks(size_t i, double left, double right) {
 }
 
 void Simulation::commandTwist(size_t i, double v, double w) {
-  const double half = 0.5 * robots_[i].model.track_width;
-  commandTracks(i, v - w * half, v + w * half);
+  const robot::TrackSpeeds t = robot::trackSpeeds(v, w, robots_[i].model.track_width);
+  commandTracks(i, t.left, t.right);
 }
 
 void Simulation::step() {

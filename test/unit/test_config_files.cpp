@@ -17,6 +17,7 @@
 #include "fleet_mapping/merging/merge_params.h"
 #include "fleet_mapping/planning/planner_params.h"
 #include "fleet_mapping/recognition/recogniser_params.h"
+#include "fleet_mapping/robot/track_command.h"
 #include "fleet_mapping/sim/sim_params.h"
 #include "fleet_mapping/sim/world_loader.h"
 #include "helpers/sim_helpers.h"
@@ -43,6 +44,7 @@ TEST(ConfigFiles, EveryNodeConfigHasAReaderAndValidates) {
       {"demo_route.yaml", [](const YamlParamSource& p) { EXPECT_GT(fs::readRoute(p).duration(), 0.0); }},
       {"demo_route_robot2.yaml", [](const YamlParamSource& p) { EXPECT_GT(fs::readRoute(p).duration(), 0.0); }},
       {"demo_recognition_route.yaml", [](const YamlParamSource& p) { EXPECT_GT(fs::readRoute(p).duration(), 0.0); }},
+      {"cmd_vel_tracks.yaml", [](const YamlParamSource& p) { fleet_mapping::robot::readCmdVelRelaySettings(p); }},
       {"mission.yaml", [](const YamlParamSource& p) { fleet_mapping::planning::readFollowerSettings(p); }},
       {"planner.yaml", [](const YamlParamSource& p) { fleet_mapping::planning::readPlannerSettings(p); }},
       {"merger.yaml",
