@@ -187,7 +187,7 @@ add_executable(topic_bytes_node src/nodes/topic_bytes_node.cpp)
 target_include_directories(topic_bytes_node PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(topic_bytes_node ${catkin_LIBRARIES})
 
-add_executable(serial_bridge_node src/nodes/serial_bridge_node.cpp)
+add_executable(serial_bridge_node src/nodes/serial_bridge_node.cpp src/ros/device_services.cpp)
 target_include_directories(serial_bridge_node PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(serial_bridge_node fleet_mapping_serial_bridge ${catkin_LIBRARIES})
 add_executable(firmware_monitor_node src/nodes/firmware_monitor_node.cpp)

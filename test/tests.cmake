@@ -117,7 +117,7 @@ endif()
 catkin_add_gtest(test_firmware_health test/unit/test_firmware_health.cpp)
 target_link_libraries(test_firmware_health fleet_mapping_serial_bridge GTest::gtest_main)
 catkin_add_gtest(test_serial_bridge test/unit/test_serial_bridge.cpp firmware/logic/robot_logic.cpp firmware/logic/serial_node.cpp)
-target_include_directories(test_serial_bridge PRIVATE firmware/logic)
+target_include_directories(test_serial_bridge PRIVATE firmware/logic test)
 target_link_libraries(test_serial_bridge fleet_mapping_serial_bridge GTest::gtest_main)
 
 # The layered costmap core (costmap_2d's contract) on hand-made grids.

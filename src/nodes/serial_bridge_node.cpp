@@ -2,7 +2,9 @@
 // this firmware or any stock rosserial client. Opens ~port at ~baud, asks for the device's topics, publishes
 // and subscribes them (any message type, as topic_tools::ShapeShifter), and keeps going through corrupt bytes,
 // oversize messages and the device vanishing (it reopens the port every ~retry s) or resetting (a device that
-// stops asking for the time for ~sync_timeout s is negotiated again). Link state and counters go to /diagnostics.
+// stops asking for the time for ~sync_timeout s is negotiated again). The device's rosserial services go both
+// ways (a device's service server is advertised on ROS, its calls are made on ROS; ~service_timeout s for its
+// answers). Link state and counters go to /diagnostics.
 #include <diagnostic_updater/diagnostic_updater.h>
 #include <ros/ros.h>
 #include <std_msgs/Bool.h>
@@ -18,6 +20,7 @@
 #include <map>
 #include <mutex>
 
+#include "fleet_mapping/ros/device_services.h"
 #include "fleet_mapping/serial_bridge/rosserial_port.h"
 
 namespace sb = fleet_mapping::serial_bridge;
@@ -43,6 +46,10 @@ class SerialBridge {
  public:
   explicit SerialBridge(ros::NodeHandle nh, ros::NodeHandle pnh)
       : nh_(nh), pnh_(pnh), port_name_(pnh.param<std::string>("port", "/dev/ttyACM0")),
+        services_(nh, [this](const std::string& name, const std::vector<uint8_t>& payload, std::string& why) {
+          std::lock_guard<std::mutex> lock(port_.mutex());
+          return port_.host().sendService(name, payload.data(), payload.size(), why);
+        }, pnh.param("service_timeout", 2.0)),
         port_(port_name_, static_cast<unsigned>(pnh.param("baud", 115200)), pnh.param("retry", 0.5), hostCallbacks(),
               portEvents(), pnh.param("sync_timeout", 5.0)) {
     updater_.setHardwareID(port_name_);
@@ -65,6 +72,8 @@ class SerialBridge {
     };
     cb.on_topic = [this](const sb::DeviceTopic& t, bool publishes) { publishes ? advertise(t) : subscribe(t); };
     cb.on_message = [this](const sb::DeviceTopic& t, const uint8_t* p, size_t n) { republish(t, p, n); };
+    cb.on_service = [this](const sb::DeviceService& s) { services_.add(s); };
+    cb.on_service_message = [this](const sb::DeviceService& s, const uint8_t* p, size_t n) { services_.onMessage(s, p, n); };
     cb.param = [this](const std::string& name, std::vector<int32_t>& ints, std::vector<float>& floats) {
       XmlRpc::XmlRpcValue v;
       if (!lookUp(name, v)) return;
@@ -126,6 +135,7 @@ class SerialBridge {
   void retire() {
     for (auto& s : subs_) retired_.push_back(std::move(s.second));
     subs_.clear(), pubs_.clear();
+    services_.retire();
   }
 
   void buryRetired() {
@@ -134,6 +144,8 @@ class SerialBridge {
       std::lock_guard<std::mutex> lock(port_.mutex());
       dead.swap(retired_);
     }
+    dead.clear();
+    services_.maintain(port_.mutex());
   }
 
   // Every refusal counted; logged at once, then at most every 5 s per topic with how many since.
@@ -218,6 +230,7 @@ class SerialBridge {
     ros::WallTime logged;
   };
   std::map<std::string, Refusals> refusals_;  // by topic; touched with the port's lock held
+  fleet_mapping::ros_conv::DeviceServices services_;
   sb::RosserialPort port_;  // after what its callbacks use
   diagnostic_updater::Updater updater_;
   ros::WallTimer timer_;

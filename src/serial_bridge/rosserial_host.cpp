@@ -20,7 +20,11 @@ void RosserialHost::connected(double now_s) {
 
 void RosserialHost::disconnected() {
   connected_ = false;
-  publishers_.clear(), subscribers_.clear();
+  forget();
+}
+
+void RosserialHost::forget() {
+  publishers_.clear(), subscribers_.clear(), services_.clear(), service_ids_.clear();
 }
 
 void RosserialHost::requestTopics(double now_s) {
@@ -36,7 +40,7 @@ void RosserialHost::tick(double now_s) {
 }
 
 void RosserialHost::lose(const std::string& why, double now_s) {
-  publishers_.clear(), subscribers_.clear();
+  forget();
   ++count_.renegotiations;
   if (cb_.on_lost) cb_.on_lost(why);
   requestTopics(now_s);
@@ -69,6 +73,35 @@ void RosserialHost::onTopicInfo(const uint8_t* payload, uint16_t len, bool devic
   if (cb_.on_topic) cb_.on_topic(t, device_publishes);
 }
 
+void RosserialHost::onServiceInfo(uint16_t kind, const uint8_t* payload, uint16_t len) {
+  rsw_reader r = rsw_reader_on(payload, len);
+  char name[256], type[256], md5[64];
+  const uint16_t id = rsw_get_u16(&r);
+  rsw_get_string(&r, name, sizeof name), rsw_get_string(&r, type, sizeof type), rsw_get_string(&r, md5, sizeof md5);
+  const int32_t buffer = rsw_get_i32(&r);
+  if (!r.ok || id == 0) return;
+  if (!negotiated()) last_sync_s_ = now_s_;
+  DeviceService& s = services_[name];
+  const bool was_complete = s.complete();
+  s.name = name, s.type = type;
+  s.device_serves = kind < RSW_ID_SERVICE_CLIENT;
+  const bool device_publishes = (kind - RSW_ID_SERVICE_SERVER) % 2 == 0;  // 2 and 4: its publisher half
+  const bool carries_requests = device_publishes != s.device_serves;      // 3 (it takes requests) and 4 (it sends them)
+  (carries_requests ? s.request_md5 : s.response_md5) = md5;
+  if (device_publishes) s.from_device = id, service_ids_[id] = s.name;
+  else s.to_device = id, s.to_device_buffer = buffer;
+  if (s.complete() && !was_complete && cb_.on_service) cb_.on_service(s);
+}
+
+bool RosserialHost::onServiceFrame(uint16_t topic, const uint8_t* payload, uint16_t len) {
+  const auto id = service_ids_.find(topic);
+  if (id == service_ids_.end()) return false;
+  const DeviceService& s = services_.at(id->second);
+  ++count_.messages_in;
+  if (s.complete() && cb_.on_service_message) cb_.on_service_message(s, payload, len);
+  return true;
+}
+
 void RosserialHost::onParamRequest(const uint8_t* payload, uint16_t len) {
   rsw_reader r = rsw_reader_on(payload, len);
   char name[256];
@@ -87,6 +120,7 @@ void RosserialHost::onParamRequest(const uint8_t* payload, uint16_t len) {
 void RosserialHost::onFrame(uint16_t topic, const uint8_t* payload, uint16_t len) {
   last_frame_s_ = now_s_;
   if (topic == RSW_ID_PUBLISHER || topic == RSW_ID_SUBSCRIBER) return onTopicInfo(payload, len, topic == RSW_ID_PUBLISHER);
+  if (topic >= RSW_ID_SERVICE_SERVER && topic < RSW_ID_PARAMETER_REQUEST) return onServiceInfo(topic, payload, len);
   if (topic == RSW_ID_TIME) {
     last_sync_s_ = now_s_;
     uint8_t out[8];
@@ -107,6 +141,7 @@ void RosserialHost::onFrame(uint16_t topic, const uint8_t* payload, uint16_t len
     return;
   }
   const auto it = publishers_.find(topic);
+  if (it == publishers_.end() && onServiceFrame(topic, payload, len)) return;
   if (it == publishers_.end()) {  // a device that reset publishes before it is asked: ask (once a second)
     ++count_.unknown_topic;
     if (now_s_ - last_request_s_ >= 1.0) negotiated() ? lose("a message on unknown topic id " + std::to_string(topic), now_s_) : requestTopics(now_s_);
@@ -119,10 +154,22 @@ void RosserialHost::onFrame(uint16_t topic, const uint8_t* payload, uint16_t len
 bool RosserialHost::send(const std::string& topic, const uint8_t* payload, size_t n, std::string& why) {
   const auto it = subscribers_.find(topic);
   if (it == subscribers_.end()) return ++count_.refused_out, why = "the device does not subscribe to " + topic, false;
-  if (n > static_cast<size_t>(it->second.buffer_size) || n + RSW_OVERHEAD > tx_.size())
-    return ++count_.refused_out, why = topic + ": " + std::to_string(n) + " bytes do not fit the device's " +
-                                       std::to_string(it->second.buffer_size) + "-byte buffer", false;
-  sendFrame(it->second.id, payload, n);
+  return sendFitting(it->second.id, it->second.buffer_size, topic, payload, n, why);
+}
+
+bool RosserialHost::sendService(const std::string& name, const uint8_t* payload, size_t n, std::string& why) {
+  const auto it = services_.find(name);
+  if (it == services_.end() || !it->second.complete())
+    return ++count_.refused_out, why = "the device has no service " + name, false;
+  return sendFitting(it->second.to_device, it->second.to_device_buffer, name, payload, n, why);
+}
+
+bool RosserialHost::sendFitting(uint16_t id, int32_t buffer, const std::string& name, const uint8_t* payload, size_t n,
+                                std::string& why) {
+  if (n > static_cast<size_t>(buffer) || n + RSW_OVERHEAD > tx_.size())
+    return ++count_.refused_out,
+           why = name + ": " + std::to_string(n) + " bytes do not fit the device's " + std::to_string(buffer) + "-byte buffer", false;
+  sendFrame(id, payload, n);
   ++count_.messages_out;
   return true;
 }

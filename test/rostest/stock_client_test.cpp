@@ -1,17 +1,23 @@
 // A stock rosserial client (rosserial_client's rules) emulated on a pty against serial_bridge_node: it announces a
 // publisher and a subscriber with a 64-byte buffer, asks for the time every 2.5 s and for its private parameter
 // ~gain. The bridge must keep the session for 15 s, answer ~gain, deliver a 64-byte String payload and refuse
-// (and log) a 65-byte one.
+// (and log) a 65-byte one. Services both ways: the client serves stock/set (std_srvs/SetBool), answered on
+// ROS through the bridge, and calls stock/trigger (std_srvs/Trigger), served on ROS by this test; a device that
+// does not answer makes the ROS call fail after the bridge's timeout instead of hanging it.
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <poll.h>
 #include <rosgraph_msgs/Log.h>
 #include <std_msgs/String.h>
+#include <std_srvs/SetBool.h>
+#include <std_srvs/Trigger.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cstdlib>
 #include <string>
+#include <thread>
 
 #include "helpers/wire_helpers.h"
 #include "rostest_helpers.h"
@@ -19,6 +25,7 @@
 namespace {
 
 constexpr uint16_t kOut = 100, kIn = 101;
+constexpr uint16_t kSetRequests = 102, kSetResponses = 103, kTriggerRequests = 104, kTriggerResponses = 105;
 constexpr int32_t kBuffer = 64;
 
 class StockClient {
@@ -48,6 +55,7 @@ class StockClient {
     for (; seen_ < frames_.got.size(); ++seen_) onFrame(frames_.got[seen_]);
     if (negotiated_ && now - last_time_request_ >= 2.5) send(RSW_ID_TIME, fm_test::Bytes(8, 0)), last_time_request_ = now;
   }
+  void callTrigger() { send(kTriggerRequests, {}); }  // std_srvs/Trigger's request is empty
   void askParameter(const char* name) {
     uint8_t b[64];
     rsw_writer w = rsw_writer_on(b, sizeof b);
@@ -60,11 +68,19 @@ class StockClient {
   std::vector<int32_t> param_ints;
   bool param_answered = false;
   std::vector<size_t> received;  // payload sizes on kIn
+  bool answer_set = true;        // false: stock/set requests go unanswered
+  int set_requests = 0;
+  std::string trigger_message;   // the last stock/trigger response's message, "" before one
+  bool trigger_success = false;
 
  private:
   void send(uint16_t topic, const fm_test::Bytes& payload) {
     const fm_test::Bytes f = fm_test::frame(topic, payload);
     if (write(master_, f.data(), f.size()) != static_cast<ssize_t>(f.size())) ADD_FAILURE() << "pty write failed";
+  }
+  template <class M>
+  void announce(uint16_t kind, uint16_t id, const char* name, const char* type) {
+    announce(kind, id, name, type, ros::message_traits::md5sum<M>());
   }
   void announce(uint16_t kind, uint16_t id, const char* name, const char* type, const char* md5) {
     uint8_t b[200];
@@ -76,6 +92,11 @@ class StockClient {
     if (r.topic == RSW_ID_PUBLISHER && r.payload.empty()) {  // the host asks for topics
       announce(RSW_ID_PUBLISHER, kOut, "stock/out", "std_msgs/UInt8", RSW_MD5_UINT8);
       announce(RSW_ID_SUBSCRIBER, kIn, "stock/in", "std_msgs/String", RSW_MD5_STRING);
+      // a ServiceServer's halves (ros_lib: request subscriber, response publisher), then a ServiceClient's
+      announce<std_srvs::SetBoolRequest>(RSW_ID_SERVICE_SERVER + RSW_ID_SUBSCRIBER, kSetRequests, "stock/set", "std_srvs/SetBool");
+      announce<std_srvs::SetBoolResponse>(RSW_ID_SERVICE_SERVER + RSW_ID_PUBLISHER, kSetResponses, "stock/set", "std_srvs/SetBool");
+      announce<std_srvs::TriggerRequest>(RSW_ID_SERVICE_CLIENT + RSW_ID_PUBLISHER, kTriggerRequests, "stock/trigger", "std_srvs/Trigger");
+      announce<std_srvs::TriggerResponse>(RSW_ID_SERVICE_CLIENT + RSW_ID_SUBSCRIBER, kTriggerResponses, "stock/trigger", "std_srvs/Trigger");
       negotiated_ = true;
     } else if (r.topic == RSW_ID_TIME) {
       ++time_replies;
@@ -86,7 +107,23 @@ class StockClient {
       param_answered = rd.ok;
     } else if (r.topic == kIn) {
       received.push_back(r.payload.size());
+    } else if (r.topic == kSetRequests && r.payload.size() == 1) {
+      ++set_requests;
+      if (answer_set) respondToSet(r.payload[0] != 0);
+    } else if (r.topic == kTriggerResponses) {
+      rsw_reader rd = rsw_reader_on(r.payload.data(), static_cast<uint16_t>(r.payload.size()));
+      trigger_success = rsw_get_u8(&rd) != 0;
+      char text[64];
+      rsw_get_string(&rd, text, sizeof text);
+      if (rd.ok) trigger_message = text;
     }
+  }
+  void respondToSet(bool on) {  // SetBool's response: success, message
+    uint8_t b[32];
+    rsw_writer w = rsw_writer_on(b, sizeof b);
+    rsw_put_u8(&w, on ? 1 : 0);
+    rsw_put_string(&w, on ? "on" : "off");
+    send(kSetResponses, fm_test::Bytes(b, b + w.len));
   }
 
   int master_;
@@ -144,6 +181,55 @@ TEST(StockClient, SyncsParametersAndTheBufferRule) {
   EXPECT_EQ(renegotiations, "0") << "the bridge dropped the session";
   const bool logged = std::any_of(errors.begin(), errors.end(), [](const std::string& e) { return e.find("not sent") != std::string::npos; });
   EXPECT_TRUE(logged) << "the refusal was not logged";
+}
+
+// After the first test: this one opens the pty anew and the bridge reopens it.
+TEST(StockClient, ServicesGoBothWays) {
+  ros::NodeHandle nh, pnh("~");
+  std::string pty;
+  ASSERT_TRUE(pnh.getParam("pty", pty));
+  StockClient client(pty);
+  ASSERT_TRUE(client.ok()) << "no pty";
+  const ros::WallTime start = ros::WallTime::now();
+  auto run = [&](const std::function<bool()>& done, double seconds) {
+    return fm_rostest::spinUntil([&] { client.poll((ros::WallTime::now() - start).toSec()); return done(); }, seconds);
+  };
+  ASSERT_TRUE(run([&] { return client.negotiated_ && ros::service::exists("/stock/set", false); }, 10.0))
+      << "the device's service server was not advertised";
+  // a ROS call of the device's service, answered by the device
+  auto callSet = [&](bool data, std_srvs::SetBool& srv) {
+    srv.request.data = data;
+    std::atomic<bool> done{false}, ok{false};
+    std::thread caller([&] { ok = ros::service::call("/stock/set", srv), done = true; });
+    run([&] { return done.load(); }, 8.0);
+    caller.join();
+    return ok.load();
+  };
+  std_srvs::SetBool set;
+  ASSERT_TRUE(callSet(true, set)) << "the call through the bridge failed";
+  EXPECT_TRUE(set.response.success);
+  EXPECT_EQ(set.response.message, "on");
+  ASSERT_TRUE(callSet(false, set));
+  EXPECT_FALSE(set.response.success);
+  EXPECT_EQ(set.response.message, "off");
+  // the device calls a ROS service
+  const boost::function<bool(std_srvs::Trigger::Request&, std_srvs::Trigger::Response&)> fire =
+      [](std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
+        res.success = true, res.message = "fired";
+        return true;
+      };
+  ros::ServiceServer trigger = nh.advertiseService("/stock/trigger", fire);
+  client.callTrigger();
+  EXPECT_TRUE(run([&] { return !client.trigger_message.empty(); }, 5.0)) << "the device's call was not answered";
+  EXPECT_TRUE(client.trigger_success);
+  EXPECT_EQ(client.trigger_message, "fired");
+  // a device that does not answer: the ROS call fails (the bridge waits its service_timeout, 1 s here)
+  client.answer_set = false;
+  const int asked = client.set_requests;
+  EXPECT_FALSE(callSet(true, set)) << "an unanswered call succeeded";
+  EXPECT_EQ(client.set_requests, asked + 1) << "the request did not reach the device";
+  client.answer_set = true;
+  EXPECT_TRUE(callSet(true, set)) << "the service did not recover after an unanswered call";
 }
 
 int main(int argc, char** argv) {

@@ -14,6 +14,7 @@
 
 #include "fleet_mapping/serial_bridge/rosserial_host.h"
 #include "fleet_mapping/serial_bridge/rosserial_port.h"
+#include "helpers/wire_helpers.h"
 #include "robot_logic.h"
 #include "serial_node.h"
 
@@ -184,4 +185,85 @@ TEST(SerialBridge, OnAPortTheHostAsksForTopicsAndSaysGoodbyeOnTheWayOut) {
   const std::vector<uint8_t> bye = readFor(master, 0.3);
   EXPECT_NE(std::search(bye.begin(), bye.end(), stop.begin(), stop.end()), bye.end()) << "no TX stop: " << bye.size() << " bytes";
   close(master);
+}
+
+namespace {
+
+// A host fed by hand as a stock device would feed it: its announcements and messages, and what it sends back.
+struct HandFedHost {
+  HandFedHost() : host(callbacks()), out(1024) {}
+  sb::RosserialHost::Callbacks callbacks() {
+    sb::RosserialHost::Callbacks cb;
+    cb.write = [this](const uint8_t* d, size_t n) { out.feed(d, n); };
+    cb.on_service = [this](const sb::DeviceService& s) { services.push_back(s); };
+    cb.on_service_message = [this](const sb::DeviceService& s, const uint8_t* p, size_t n) {
+      service_messages.push_back({s.name, fm_test::Bytes(p, p + n)});
+    };
+    return cb;
+  }
+  void announce(uint16_t kind, uint16_t id, const char* name, const char* md5, int32_t buffer = 64) {
+    uint8_t b[200];
+    rsw_writer w = rsw_writer_on(b, sizeof b);
+    rsw_put_topic_info(&w, id, name, "std_srvs/SetBool", md5, buffer);
+    feed(kind, fm_test::Bytes(b, b + w.len));
+  }
+  void feed(uint16_t topic, const fm_test::Bytes& payload) {
+    const fm_test::Bytes f = fm_test::frame(topic, payload);
+    host.feed(f.data(), f.size(), 1.0);
+    host.quiet();
+  }
+  sb::RosserialHost host;
+  fm_test::FrameCollector out;
+  std::vector<sb::DeviceService> services;
+  std::vector<std::pair<std::string, fm_test::Bytes>> service_messages;
+};
+
+}  // namespace
+
+// rosserial's service halves: a server's request subscriber (3) and response publisher (2), a client's request
+// publisher (4) and response subscriber (5). Each service is reported once, when both halves are known; what
+// the device sends on a service's id comes out as that service's message, and what goes to it uses the other id.
+TEST(SerialBridge, DeviceServicesBothWaysPassRequestsAndResponses) {
+  HandFedHost h;
+  h.host.connected(1.0);
+  h.announce(RSW_ID_SERVICE_SERVER + RSW_ID_SUBSCRIBER, 120, "dev/set", "req-md5", 16);
+  EXPECT_TRUE(h.services.empty()) << "reported with one half only";
+  h.announce(RSW_ID_SERVICE_SERVER + RSW_ID_PUBLISHER, 121, "dev/set", "res-md5");
+  h.announce(RSW_ID_SERVICE_CLIENT + RSW_ID_PUBLISHER, 122, "dev/ask", "ask-req-md5");
+  h.announce(RSW_ID_SERVICE_CLIENT + RSW_ID_SUBSCRIBER, 123, "dev/ask", "ask-res-md5", 32);
+  ASSERT_EQ(h.services.size(), 2u);
+  const sb::DeviceService& set = h.services[0];
+  EXPECT_TRUE(set.device_serves);
+  EXPECT_EQ(set.to_device, 120);
+  EXPECT_EQ(set.from_device, 121);
+  EXPECT_EQ(set.request_md5, "req-md5");
+  EXPECT_EQ(set.response_md5, "res-md5");
+  const sb::DeviceService& ask = h.services[1];
+  EXPECT_FALSE(ask.device_serves);
+  EXPECT_EQ(ask.to_device, 123);
+  EXPECT_EQ(ask.from_device, 122);
+  EXPECT_EQ(ask.request_md5, "ask-req-md5");
+  EXPECT_EQ(ask.response_md5, "ask-res-md5");
+
+  std::string why;
+  const uint8_t request = 1;
+  ASSERT_TRUE(h.host.sendService("dev/set", &request, 1, why)) << why;
+  ASSERT_FALSE(h.out.got.empty());
+  EXPECT_EQ(h.out.got.back().topic, 120);
+  EXPECT_EQ(h.out.got.back().payload, fm_test::Bytes{1});
+  h.feed(121, {1, 0, 0, 0, 0});  // the device's response
+  h.feed(122, {});               // the device calls dev/ask
+  ASSERT_EQ(h.service_messages.size(), 2u);
+  EXPECT_EQ(h.service_messages[0].first, "dev/set");
+  EXPECT_EQ(h.service_messages[0].second.size(), 5u);
+  EXPECT_EQ(h.service_messages[1].first, "dev/ask");
+  EXPECT_EQ(h.host.counters().unknown_topic, 0u);
+
+  const std::vector<uint8_t> too_big(17, 0);
+  EXPECT_FALSE(h.host.sendService("dev/set", too_big.data(), too_big.size(), why));
+  EXPECT_NE(why.find("16-byte buffer"), std::string::npos) << why;
+  EXPECT_FALSE(h.host.sendService("dev/none", &request, 1, why));
+  EXPECT_NE(why.find("no service"), std::string::npos) << why;
+  h.host.disconnected();
+  EXPECT_FALSE(h.host.sendService("dev/set", &request, 1, why)) << "a service outlived its session";
 }

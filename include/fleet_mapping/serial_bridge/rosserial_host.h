@@ -5,6 +5,9 @@
 // TopicInfo is refused, as rosserial_python does; the frame's 8 bytes do not count). A device that stops asking
 // for the time for sync_timeout (rosserial_server's 5 s; stock clients ask every 2.5 s), or sends on a topic id
 // it never announced (it reset), is negotiated again: its topics are forgotten (on_lost) and asked for anew.
+// Services both ways: a device's service server (its request subscriber and response publisher, TopicInfo ids
+// 3 and 2) and service client (request publisher and response subscriber, ids 4 and 5) become one
+// DeviceService each once both halves are announced; requests and responses pass as raw payloads.
 // Bytes in by feed(), bytes out through the write callback. Any rosserial device, ours or stock.
 #include <cstdint>
 #include <functional>
@@ -23,6 +26,16 @@ struct DeviceTopic {
   int32_t buffer_size = 0;  // the device's buffer for this topic's messages
 };
 
+// A service the device serves (device_serves: requests go to it, responses come back) or calls (requests come
+// from it, responses go to it). Ids are the device's topic ids of the two halves; 0 while a half is unknown.
+struct DeviceService {
+  std::string name, type, request_md5, response_md5;
+  bool device_serves = true;
+  uint16_t to_device = 0, from_device = 0;
+  int32_t to_device_buffer = 0;  // the device's buffer for what goes to it
+  bool complete() const { return to_device != 0 && from_device != 0; }
+};
+
 struct HostCounters {
   rsw_counters line{};          // frames, checksum errors, resyncs, oversize, ...
   uint64_t time_requests = 0, param_requests = 0, messages_in = 0, messages_out = 0, refused_out = 0, unknown_topic = 0;
@@ -37,6 +50,9 @@ class RosserialHost {
     std::function<void(const DeviceTopic&, bool device_publishes)> on_topic;    // negotiated
     std::function<void(const DeviceTopic&, const uint8_t*, size_t)> on_message; // from a device publisher
     std::function<void(uint8_t level, const std::string&)> on_log;
+    std::function<void(const DeviceService&)> on_service;                        // both halves announced
+    // from the device: a response (device_serves) or a request (it calls)
+    std::function<void(const DeviceService&, const uint8_t*, size_t)> on_service_message;
     std::function<void(const std::string& why)> on_lost;  // the topics are forgotten; a new negotiation follows
     // A parameter the device asks for (rosserial_msgs/RequestParam): fill ints/floats; nothing when unknown.
     std::function<void(const std::string& name, std::vector<int32_t>& ints, std::vector<float>& floats)> param;
@@ -50,14 +66,17 @@ class RosserialHost {
   void tick(double now_s);          // re-asks for topics while none came; a silent device is negotiated again
   // A message for a device subscriber; false with why when there is none of that name or it does not fit.
   bool send(const std::string& topic, const uint8_t* payload, size_t n, std::string& why);
+  // A request for a service the device serves, or a response to one it called; false with why as send().
+  bool sendService(const std::string& name, const uint8_t* payload, size_t n, std::string& why);
   void stop();                      // tells the device the host goes away (TX stop)
 
-  bool negotiated() const { return !publishers_.empty() || !subscribers_.empty(); }
+  bool negotiated() const { return !publishers_.empty() || !subscribers_.empty() || !services_.empty(); }
   bool synced(double now_s) const { return negotiated() && now_s - last_sync_s_ <= sync_timeout_s_; }
   double lastFrameTime() const { return last_frame_s_; }
   const HostCounters& counters();
   const std::map<uint16_t, DeviceTopic>& publishers() const { return publishers_; }
   const std::map<std::string, DeviceTopic>& subscribers() const { return subscribers_; }
+  const std::map<std::string, DeviceService>& services() const { return services_; }
 
   static constexpr uint16_t kBufferBytes = 4096;  // the largest frame taken from a device
 
@@ -65,8 +84,12 @@ class RosserialHost {
   static void frameThunk(void* self, uint16_t topic, const uint8_t* payload, uint16_t len);
   void onFrame(uint16_t topic, const uint8_t* payload, uint16_t len);
   void onTopicInfo(const uint8_t* payload, uint16_t len, bool device_publishes);
+  void onServiceInfo(uint16_t kind, const uint8_t* payload, uint16_t len);
+  bool onServiceFrame(uint16_t topic, const uint8_t* payload, uint16_t len);
   void onParamRequest(const uint8_t* payload, uint16_t len);
+  void forget();
   void sendFrame(uint16_t topic, const uint8_t* payload, size_t n);
+  bool sendFitting(uint16_t id, int32_t buffer, const std::string& name, const uint8_t* payload, size_t n, std::string& why);
   void requestTopics(double now_s);
   void lose(const std::string& why, double now_s);
 
@@ -76,6 +99,8 @@ class RosserialHost {
   HostCounters count_;
   std::map<uint16_t, DeviceTopic> publishers_;
   std::map<std::string, DeviceTopic> subscribers_;
+  std::map<std::string, DeviceService> services_;
+  std::map<uint16_t, std::string> service_ids_;  // from_device id -> service name
   double sync_timeout_s_;
   double now_s_ = 0.0, last_request_s_ = -1e9, last_frame_s_ = -1e9, last_sync_s_ = -1e9;
   bool connected_ = false;
