@@ -9,6 +9,12 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 add_compile_options(-Wall -Wextra)
+# scripts/fuzz: a clang build of the cores with AddressSanitizer + UBSan and libFuzzer's coverage (build-fuzz/)
+option(FM_FUZZ "instrument everything for the libFuzzer targets (scripts/fuzz; clang only)" OFF)
+if(FM_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(catkin REQUIRED COMPONENTS
   roscpp rosgraph_msgs std_msgs geometry_msgs sensor_msgs nav_msgs visualization_msgs
@@ -150,7 +156,7 @@ target_compile_definitions(fleet_mapping_recognition PRIVATE ${PCL_DEFINITIONS})
 target_link_libraries(fleet_mapping_recognition PUBLIC fleet_mapping_common PRIVATE ${PCL_LIBRARIES})
 
 # PCD reading: the one place PCL's io is compiled in.
-add_library(fleet_mapping_pcd_io src/io/pcd_file.cpp)
+add_library(fleet_mapping_pcd_io src/io/pcd_file.cpp src/io/pcd_header.cpp)
 target_include_directories(fleet_mapping_pcd_io PUBLIC include ${EIGEN3_INCLUDE_DIR} PRIVATE ${PCL_INCLUDE_DIRS})
 target_compile_definitions(fleet_mapping_pcd_io PRIVATE ${PCL_DEFINITIONS})
 target_link_libraries(fleet_mapping_pcd_io PRIVATE ${PCL_LIBRARIES})
@@ -328,6 +334,10 @@ if(SIMAVR_INCLUDE_DIR AND SIMAVR_LIBRARY)
   add_dependencies(bench_serial firmware)
 else()
   message(STATUS "libsimavr not found: no firmware-in-the-loop (scripts/test installs libsimavr-dev)")
+endif()
+
+if(FM_FUZZ)
+  include(test/fuzz/fuzz.cmake)
 endif()
 
 # ---- tests ----

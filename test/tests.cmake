@@ -41,6 +41,9 @@ target_link_libraries(test_merging fleet_mapping_merge_eval GTest::gtest_main)
 catkin_add_gtest(test_recognition test/unit/test_recognition.cpp)
 target_link_libraries(test_recognition fleet_mapping_recognition fleet_mapping_pcd_io GTest::gtest_main)
 
+catkin_add_gtest(test_pcd_header test/unit/test_pcd_header.cpp)
+target_link_libraries(test_pcd_header fleet_mapping_pcd_io GTest::gtest_main)
+
 catkin_add_gtest(test_recognition_sim test/unit/test_recognition_sim.cpp)
 target_link_libraries(test_recognition_sim fleet_mapping_recognition fleet_mapping_sim GTest::gtest_main)
 target_include_directories(test_recognition_sim PRIVATE test)

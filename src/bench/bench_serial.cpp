@@ -5,10 +5,13 @@
 // the first answer when the device sits 1.5 s in its bootloader after the port opens (an Arduino Mega's reset):
 // the host's first topic request is lost and asked again. Last, 60 s served by a host with rosserial_server's sync
 // rule (a device silent on time requests for 5 s is dropped and negotiated again) and with rosserial_python's (15 s),
-// a ping every 100 ms: sessions lost and pings lost.
+// a ping every 100 ms: sessions lost and pings lost. And the pty unplugged for 1 s, 5 times, while the host sends
+// a speed at 100 Hz (retry 0.5 s, serial_bridge_node's default): the time from the pty's return to the device's
+// next message, median and max.
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <cstdio>
@@ -122,6 +125,53 @@ void benchSyncRule(const std::string& elf, double sync_timeout_s, const char* ta
   std::printf("%s_rule_lost_60s: %d count\n", tag, lost);
 }
 
+// The pty gone for 1 s, kUnplugs times, while a 100 Hz sender runs: ms from its return to the next data.
+void benchUnplug(const std::string& elf) {
+  constexpr int kUnplugs = 5;
+  fsim::AvrRigSettings s;
+  s.elf = elf;
+  s.pty_link = "/tmp/bench_serial_" + std::to_string(::getpid()) + "_unplug";
+  fsim::AvrRig rig(s);
+  rig.start();
+  std::atomic<double> last{-1.0};
+  sb::RosserialHost::Callbacks hc;
+  hc.now = [](uint32_t& sec, uint32_t& nsec) { sec = 1, nsec = 0; };
+  hc.on_message = [&](const sb::DeviceTopic& t, const uint8_t*, size_t) {
+    if (t.name == "robot/current/left") last = sb::RosserialPort::now();
+  };
+  sb::RosserialPort port(s.pty_link, 115200, 0.5, hc, {});
+  port.start();
+  std::atomic<bool> sending{true};
+  std::thread sender([&] {
+    const uint8_t speed[4] = {0, 0, 0x80, 0x3E};  // 0.25f
+    for (std::string why; sending; std::this_thread::sleep_for(std::chrono::milliseconds(10))) {
+      std::lock_guard<std::mutex> lock(port.mutex());
+      port.host().send("robot/motor/left/speed", speed, 4, why);
+    }
+  });
+  auto waitFor = [&](double after, double seconds) {  // ticking the port at 10 Hz, as the node does
+    for (const double end = sb::RosserialPort::now() + seconds; sb::RosserialPort::now() < end && last.load() <= after;)
+      port.tick(), std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    return last.load() > after;
+  };
+  std::vector<double> back_ms;
+  int never = 0;
+  waitFor(0.0, 5.0);
+  for (int k = 0; k < kUnplugs; ++k) {
+    rig.dropPty();
+    std::this_thread::sleep_for(std::chrono::seconds(1));
+    rig.restorePty();
+    const double back_at = sb::RosserialPort::now();
+    if (waitFor(back_at, 5.0)) back_ms.push_back((last.load() - back_at) * 1e3);
+    else ++never;
+  }
+  sending = false;
+  sender.join();
+  std::printf("unplug_data_back_ms_median: %.0f ms\n", back_ms.empty() ? -1.0 : percentile(back_ms, 0.5));
+  std::printf("unplug_data_back_ms_max: %.0f ms\n", back_ms.empty() ? -1.0 : percentile(back_ms, 1.0));
+  std::printf("unplug_data_never_back: %d count\n", never);
+}
+
 }  // namespace
 
 int main() {
@@ -131,5 +181,6 @@ int main() {
   benchBaud(dir + "/tracked_robot.elf", 115200, 1.5);
   benchSyncRule(dir + "/tracked_robot.elf", 5.0, "server");
   benchSyncRule(dir + "/tracked_robot.elf", 15.0, "python");
+  benchUnplug(dir + "/tracked_robot.elf");
   return 0;
 }

@@ -1,14 +1,24 @@
 #include "fleet_mapping/io/pcd_file.h"
 
+#include <fstream>
+
 #include <pcl/PCLPointCloud2.h>
 #include <pcl/conversions.h>
 #include <pcl/io/pcd_io.h>
 #include <pcl/point_types.h>
 
+#include "fleet_mapping/io/pcd_header.h"
+
 namespace fleet_mapping {
 namespace io {
 
 bool loadPcdXyz(const std::string& path, XyzCloud& out, std::string& why) {
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
+  if (!in) return why = "cannot open PCD file '" + path + "'", false;
+  const std::streamoff size = in.tellg();
+  in.seekg(0);
+  PcdHeader header;
+  if (!readPcdHeader(in, size > 0 ? static_cast<size_t>(size) : 0, header, why)) return why = "'" + path + "': " + why, false;
   pcl::PCLPointCloud2 blob;
   pcl::PCDReader reader;
   if (reader.read(path, blob) < 0) return why = "cannot read PCD file '" + path + "'", false;

@@ -52,7 +52,9 @@ OccupancyGridData composeGrids(const std::vector<PlacedGrid>& grids, double r, c
   if (grids.empty() || !(r > 0.0)) return {};
   Eigen::Vector2d lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
   for (const auto& pg : grids) extend(pg, lo, hi);
-  const int w = static_cast<int>(std::ceil((hi.x() - lo.x()) / r - 1e-9)), h = static_cast<int>(std::ceil((hi.y() - lo.y()) / r - 1e-9));
+  const double wd = std::ceil((hi.x() - lo.x()) / r - 1e-9), hd = std::ceil((hi.y() - lo.y()) / r - 1e-9);
+  if (!(wd * hd <= kMaxComposedCells)) return {};  // grids placed absurdly far apart: nothing rather than all memory
+  const int w = static_cast<int>(wd), h = static_cast<int>(hd);
   OccupancyGridData frame;
   frame.width = w, frame.height = h, frame.resolution = r, frame.origin = lo;
   std::vector<cv::Mat> warped;

@@ -12,7 +12,7 @@ std::string gridProblem(const OccupancyGridData& g) {
   if (g.data.size() != static_cast<size_t>(g.width) * g.height)
     return "data has " + std::to_string(g.data.size()) + " cells, width * height is " +
            std::to_string(static_cast<size_t>(g.width) * g.height);
-  if (!(g.resolution > 0.0) || !std::isfinite(g.resolution)) return "resolution must be > 0 m";
+  if (!(g.resolution >= 1e-3 && g.resolution <= 10.0)) return "resolution must be 0.001..10 m (is " + std::to_string(g.resolution) + ")";
   if (!std::isfinite(g.origin.x()) || !std::isfinite(g.origin.y())) return "origin is not finite";
   if (g.yaw != 0.0) return "rotated origin (yaw " + std::to_string(g.yaw) + " rad): the merger takes axis-aligned grids";
   if (std::none_of(g.data.begin(), g.data.end(), [](int8_t v) { return v >= 0; })) return "nothing known (all cells unknown)";

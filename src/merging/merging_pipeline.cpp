@@ -11,6 +11,9 @@ namespace merging {
 
 MergingPipeline::MergingPipeline(const MergeSettings& s) : s_(s) { s_.validate(); }
 
+constexpr double kMaxMergedCells = double(1 << 26);  // one grid resampled to the merged resolution (64 M cells)
+constexpr double kMaxPoseMetres = 1e4;                // a known pose farther out is a mistake, not a building
+
 void MergingPipeline::feed(const std::vector<OccupancyGridData>& grids) {
   prepared_.assign(grids.size(), {});
   results_.assign(grids.size(), {});
@@ -23,6 +26,12 @@ void MergingPipeline::feed(const std::vector<OccupancyGridData>& grids) {
       continue;
     }
     if (resolution_ <= 0.0) resolution_ = grids[k].resolution;  // the first usable grid's
+    const double scale = grids[k].resolution / resolution_;
+    if (grids[k].width * scale * grids[k].height * scale > kMaxMergedCells) {
+      results_[k].reason = "rejected: " + std::to_string(grids[k].width) + "x" + std::to_string(grids[k].height) +
+                           " cells of " + std::to_string(grids[k].resolution) + " m make more than 2^26 cells at the merged resolution";
+      continue;
+    }
     prepared_[k] = resampled(cropToKnown(grids[k], s_.crop_padding), resolution_);
     results_[k].reason = "not estimated yet";
   }
@@ -38,6 +47,8 @@ Pose2D MergingPipeline::metric(const cv::Matx23d& A, const OccupancyGridData& gi
 }
 
 bool MergingPipeline::estimateTransforms(size_t reference) {
+  pairs_.clear();
+  if (!(resolution_ > 0.0)) return false;  // no usable grid was fed: each says why already
   // Fine grids are estimated on a max-pooled copy (walls kept): ORB needs walls thicker than a pixel.
   const int factor = std::max(1, static_cast<int>(std::floor(s_.estimation_resolution / resolution_ + 1e-9)));
   std::vector<OccupancyGridData> coarse(prepared_.size());
@@ -87,8 +98,9 @@ void MergingPipeline::setTransforms(const std::vector<std::optional<Pose2D>>& po
     r = GridResult{};
     const bool given = k < poses.size() && poses[k] && std::isfinite(poses[k]->x) && std::isfinite(poses[k]->y) &&
                        std::isfinite(poses[k]->yaw);
-    r.merged = given;
-    r.reason = given ? "known pose" : "no initial pose given";
+    const bool near = given && std::abs(poses[k]->x) <= kMaxPoseMetres && std::abs(poses[k]->y) <= kMaxPoseMetres;
+    r.merged = near;
+    r.reason = near ? "known pose" : given ? "known pose more than 10 km from the global origin" : "no initial pose given";
     if (given) r.global_T_grid = *poses[k];
   }
 }

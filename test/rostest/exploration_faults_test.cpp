@@ -87,7 +87,9 @@ TEST(ExplorationFaults, BadMapsAKilledRobotNoPathAndARobotNotPlaced) {
   EXPECT_EQ(goals["robot1"].header.frame_id, "robot1/map");
   EXPECT_EQ(goals["robot3"].header.frame_id, "robot3/map");
   EXPECT_GT(goals["robot3"].pose.position.y, 6.0) << "robot3 stands at y 7.5 in its own map, by its door at y 8";
-  EXPECT_EQ(frontierOf("robot3").state.rfind("alone", 0), 0u) << frontierOf("robot3").state;
+  // the status may come a cycle after the goals
+  EXPECT_TRUE(fm_rostest::spinUntil([&] { return frontierOf("robot3").state.rfind("alone", 0) == 0; }, 5.0))
+      << frontierOf("robot3").state;
   fm_rostest::spinUntil([&] { return frontierOf("robot1").has_goal && frontierOf("robot2").has_goal; }, 5.0);
   EXPECT_LT(frontierOf("robot1").frontier.y, 5.0);
   EXPECT_GT(frontierOf("robot2").frontier.y, 5.0);

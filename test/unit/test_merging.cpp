@@ -9,6 +9,7 @@
 
 #include "fleet_mapping/common/map_file.h"
 #include "fleet_mapping/eval/merge_cases.h"
+#include "fleet_mapping/merging/grid_composer.h"
 #include "fleet_mapping/merging/grid_image.h"
 #include "fleet_mapping/merging/merging_pipeline.h"
 #include "fleet_mapping/merging/transform_graph.h"
@@ -210,6 +211,32 @@ TEST(Merging, KnownPosesAcceptOnlyFinitePoses) {
   EXPECT_FALSE(p.results()[1].merged);  // NaN pose
   EXPECT_FALSE(p.results()[2].merged);  // no pose given
   EXPECT_EQ(p.results()[2].reason, "no initial pose given");
+}
+
+// Found by fuzz_merge_inputs: absurd resolutions overflowed the estimator's cell arithmetic, a far known pose
+// asked for a merged grid of billions of cells.
+TEST(Merging, AbsurdResolutionsAndFarPosesAreLeftOutNotMerged) {
+  mg::MergingPipeline p{mg::MergeSettings{}};
+  p.feed({filled(10, 10, 0), filled(10, 10, 0, 1e-258), filled(10, 10, 0, 1e3), filled(3000, 3000, 0, 0.2)});
+  EXPECT_NE(p.results()[1].reason.find("0.001..10 m"), std::string::npos) << p.results()[1].reason;
+  EXPECT_NE(p.results()[2].reason.find("0.001..10 m"), std::string::npos) << p.results()[2].reason;
+  EXPECT_NE(p.results()[3].reason.find("2^26 cells"), std::string::npos) << p.results()[3].reason;  // 0.2 m -> 0.05 m
+  p.estimateTransforms(0);
+  for (size_t k = 1; k < 4; ++k) EXPECT_FALSE(p.results()[k].merged) << k;
+  mg::MergingPipeline q{mg::MergeSettings{}};
+  q.feed({filled(10, 10, 0), filled(10, 10, 0)});
+  q.setTransforms({fm::Pose2D{}, fm::Pose2D{2e4, 0.0, 0.0}});
+  EXPECT_FALSE(q.results()[1].merged);
+  EXPECT_NE(q.results()[1].reason.find("10 km"), std::string::npos) << q.results()[1].reason;
+  mg::MergingPipeline none{mg::MergeSettings{}};
+  none.feed({filled(10, 10, 0, 0.0)});
+  EXPECT_FALSE(none.estimateTransforms(0)) << "no usable grid";
+}
+
+TEST(GridComposer, AGridOfMoreThanItsCapIsNotMade) {
+  const fm::OccupancyGridData a = filled(10, 10, 0);
+  EXPECT_EQ(mg::composeGrids({{&a, fm::Pose2D{}}, {&a, fm::Pose2D{5e3, 5e3, 0.0}}}, 0.05, "max").cells(), 0u);
+  EXPECT_GT(mg::composeGrids({{&a, fm::Pose2D{}}, {&a, fm::Pose2D{5.0, 5.0, 0.0}}}, 0.05, "max").cells(), 0u);
 }
 
 TEST(TransformGraph, TheLargestComponentAndItsStrongestEdges) {

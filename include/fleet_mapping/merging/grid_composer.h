@@ -16,7 +16,8 @@ struct PlacedGrid {
   Pose2D global_T_grid;  // the grid's frame in the global frame
 };
 
-// At `resolution` (m), covering every placed grid; empty when none.
+constexpr double kMaxComposedCells = double(1 << 28);  // a merged grid larger than this is not made
+// At `resolution` (m), covering every placed grid; empty when none, or when it would exceed kMaxComposedCells.
 OccupancyGridData composeGrids(const std::vector<PlacedGrid>& grids, double resolution, const std::string& mode);
 
 // One placed grid as a cell image (0..100, kUnknownCell) over the cells of `frame` (its size, origin, resolution).

@@ -1,0 +1,20 @@
+# libFuzzer targets (FM_FUZZ=ON, clang): every file a user can hand the package, and the serial frame parser.
+# scripts/fuzz builds them into build-fuzz/ and runs each; `cmake --build build-fuzz --target fuzz_targets`.
+function(fm_fuzz_target name)
+  add_executable(fuzz_${name} test/fuzz/fuzz_${name}.cpp)
+  target_include_directories(fuzz_${name} PRIVATE test/fuzz)
+  target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+  target_link_libraries(fuzz_${name} ${ARGN})
+  set(FM_FUZZ_TARGETS ${FM_FUZZ_TARGETS} fuzz_${name} PARENT_SCOPE)
+endfunction()
+
+fm_fuzz_target(map_file fleet_mapping_common)
+fm_fuzz_target(world_file fleet_mapping_sim)
+fm_fuzz_target(pcd fleet_mapping_pcd_io)
+fm_fuzz_target(signature_library fleet_mapping_recognition)
+fm_fuzz_target(urdf fleet_mapping_robot)
+fm_fuzz_target(merge_inputs fleet_mapping_merging)
+add_executable(fuzz_frame_parser firmware/fuzz/fuzz_frame_parser.cpp)
+target_include_directories(fuzz_frame_parser PRIVATE firmware/protocol)
+target_link_options(fuzz_frame_parser PRIVATE -fsanitize=fuzzer)
+add_custom_target(fuzz_targets DEPENDS ${FM_FUZZ_TARGETS} fuzz_frame_parser)
