@@ -161,6 +161,20 @@ TEST(Merging, ThreeGridsChainThroughTheSpanningTree) {
   }
 }
 
+// Two maps of one place that disagree (the second has walls across the first's rooms, as after a refit or a
+// wrong map): the features still match, but the walls landing in the other's open space refuse the pair.
+TEST(Merging, MapsWhoseWallsCrossTheOthersRoomsAreRefused) {
+  REQUIRE_DATA(data("willow/navigation_stage_willow-full-0.05.pgm"));
+  fm::eval::MergeCase c = fm::eval::cropCase("willow", willow(), 0.5, 0.0);
+  ASSERT_TRUE(estimate(c).merged) << "the crops as they are: " << estimate(c).reason;
+  for (int y = 6; y < c.b.height; y += 10)  // a wall every 0.5 m across b's free space
+    for (int x = 0; x < c.b.width; ++x)
+      if (c.b.data[static_cast<size_t>(y) * c.b.width + x] == 0) c.b.data[static_cast<size_t>(y) * c.b.width + x] = 100;
+  const Estimate e = estimate(c);
+  EXPECT_FALSE(e.merged) << "merged although its walls cross the other's rooms";
+  EXPECT_NE(e.reason.find("open space"), std::string::npos) << e.reason;
+}
+
 TEST(Merging, DifferentBuildingsAreNotMerged) {
   REQUIRE_DATA(data("upenn_levine/levinelobby.yaml"));
   mg::MergingPipeline p{mg::MergeSettings{}};

@@ -57,6 +57,24 @@ TEST(Wavefront, GoesAroundAWallAndKeepsClearOfIt) {
   EXPECT_NEAR(plan.path.back().x(), 2.5, 1e-9);
 }
 
+// A wall one cell thick along a diagonal touches only at corners: a path must not slip between two of its cells,
+// neither in the search nor in the smoothing; it goes round the wall's end. (No inflation: a tiny robot.)
+TEST(Wavefront, NeverCutsBetweenTheCellsOfADiagonalWall) {
+  auto g = grid(40, 40);
+  for (int k = 0; k < 34; ++k) g.data[static_cast<size_t>(k) * g.width + k] = 100;  // open at the top right
+  fp::PlannerSettings s = settings();
+  s.robot_radius = 0.01, s.clearance = 0.0;
+  fp::WavefrontPlanner p(s);
+  const fp::Plan plan = p.plan(g, {30.5 * 0.05, 5.5 * 0.05}, {5.5 * 0.05, 30.5 * 0.05});
+  ASSERT_TRUE(plan.ok()) << plan.message;
+  EXPECT_GT(plan.length, 2.5) << "crossed the diagonal (the straight line is 1.77 m)";
+  for (size_t i = 1; i < plan.path.size(); ++i) {  // below the diagonal until past the wall's end, then above
+    const Eigen::Vector2d a = plan.path[i - 1] / 0.05, b = plan.path[i] / 0.05;
+    const bool crosses = (a.x() - a.y()) * (b.x() - b.y()) < 0.0;
+    if (crosses) EXPECT_GT(std::min(a.x() + a.y(), b.x() + b.y()) / 2.0, 33.0) << "crossed at " << a.transpose() << " -> " << b.transpose();
+  }
+}
+
 TEST(Wavefront, UnreachableGoalSaysNoPath) {
   auto g = grid(60, 40);
   wallX(g, 30, 0, 40);
