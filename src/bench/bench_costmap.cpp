@@ -3,7 +3,9 @@
 // 1165x945 at 0.05 m):
 // - one update cycle (static patch + re-inflation of its box) after a 1 m x 1 m map change, on a 10 m x 10 m
 //   crop of Willow split into 1 cm cells (1e6 cells, as the 1 cm mapper sees that floor) and a 20 m x 20 m one
-//   (4e6): median and p90 over 41 changes (each the fastest of 3), a new 10 cm obstacle in each corner;
+//   (4e6): median and p90 over 41 changes (each the fastest of 3), a new 10 cm obstacle in each corner; and the
+//   update that removes them again (the inflation layer folds new obstacles into the distance field it keeps,
+//   but measures the surroundings of removed ones again);
 // - a whole-map update of Willow (every layer reset: static copy and every cell re-inflated) over OpenCV's exact
 //   distance transform of the same obstacles (DIST_MASK_PRECISE) in the same run, on one core and on all.
 // - the camera-obstacle layer after 100 obstacles (0.2-1.0 m boxes, any yaw) all moved to new places on the 1e6-cell
@@ -55,32 +57,39 @@ struct RobotCostmap {
   std::shared_ptr<fc::StaticLayer> static_layer;
 };
 
-// ms of one update cycle after each of kUpdates 1 m patches: the fastest of 3 (patch, update, undo, update).
-std::vector<double> updateTimes(const fm::OccupancyGridData& map) {
+// ms of one update cycle after each of kUpdates 1 m patches, and after the patch that undoes it (its obstacles
+// removed again): each the fastest of 3 (patch, update, undo, update).
+struct UpdateTimes {
+  std::vector<double> change, undo;
+};
+UpdateTimes updateTimes(const fm::OccupancyGridData& map) {
   RobotCostmap c(map);
   fm_bench::Updates u(map);
-  std::vector<double> t;
+  UpdateTimes t;
   std::string why;
   for (int k = 0; k < kUpdates; ++k) {
     const fc::GridPatch p = u.next(), undo = u.restore(p);
-    double best = 1e9;
+    double best = 1e9, best_undo = 1e9;
     for (int rep = 0; rep < 3; ++rep) {
-      const auto t0 = Clock::now();
+      auto t0 = Clock::now();
       c.static_layer->applyUpdate(p, why);
       c.layers.updateMap(0, 0, 0);
       best = std::min(best, msSince(t0));
+      t0 = Clock::now();
       c.static_layer->applyUpdate(undo, why);
       c.layers.updateMap(0, 0, 0);
+      best_undo = std::min(best_undo, msSince(t0));
     }
-    t.push_back(best);
+    t.change.push_back(best), t.undo.push_back(best_undo);
   }
   return t;
 }
 
 void benchUpdate(const char* name, const fm::OccupancyGridData& map) {
-  const std::vector<double> t = updateTimes(map);
-  std::printf("update_1m_on_%s_cells_ms: %.3f ms\n", name, fm_bench::median(t));
-  std::printf("update_1m_on_%s_cells_ms_p90: %.3f ms\n", name, fm_bench::percentile(t, 0.9));
+  const UpdateTimes t = updateTimes(map);
+  std::printf("update_1m_on_%s_cells_ms: %.3f ms\n", name, fm_bench::median(t.change));
+  std::printf("update_1m_on_%s_cells_ms_p90: %.3f ms\n", name, fm_bench::percentile(t.change, 0.9));
+  std::printf("update_1m_obstacles_removed_on_%s_cells_ms: %.3f ms\n", name, fm_bench::median(t.undo));
 }
 
 // Whole-map inflation of Willow against OpenCV's exact distance transform of its lethal cells.

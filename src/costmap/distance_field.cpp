@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 namespace fleet_mapping {
 namespace costmap {
@@ -160,6 +161,60 @@ DistanceField distanceField(const Costmap& c, const CellBox& box, const CostSet&
   DistanceField f;
   distanceField(c, box, sources, max_cells, margin, f);
   return f;
+}
+
+namespace {
+
+// out[q] = min(out[q], (squared distance from q to columns [a, b]) + f) for q in [lo, hi): a run of source
+// columns with one vertical distance, over part of a row.
+#if defined(__x86_64__) && defined(__GNUC__)
+__attribute__((target_clones("avx2", "default")))
+#endif
+void stamp(int32_t* out, int lo, int hi, int a, int b, int32_t f) {
+  for (int q = lo; q < std::min(hi, a); ++q) out[q] = std::min(out[q], (a - q) * (a - q) + f);
+  for (int q = std::max(lo, a); q < std::min(hi, b + 1); ++q) out[q] = std::min(out[q], f);
+  for (int q = std::max(lo, b + 1); q < hi; ++q) out[q] = std::min(out[q], (q - b) * (q - b) + f);
+}
+
+}  // namespace
+
+void sparseDistanceField(std::vector<std::pair<int, int>> sources, const CellBox& box, int max_cells, DistanceField& f) {
+  f.box = box;
+  f.d2.assign(static_cast<size_t>(box.width()) * box.height(), kFar);
+  if (box.empty() || sources.empty()) return;
+  std::sort(sources.begin(), sources.end());  // by column, then row
+  struct Column {
+    int x;
+    size_t at, end;  // its sources' range in `sources`; at: the nearest at or above the current row
+  };
+  std::vector<Column> columns;
+  for (size_t i = 0; i < sources.size(); ++i) {
+    if (sources[i].first < box.x0 - max_cells || sources[i].first >= box.x1 + max_cells) continue;
+    if (columns.empty() || columns.back().x != sources[i].first) columns.push_back({sources[i].first, i, i});
+    columns.back().end = i + 1;
+  }
+  const int64_t r2 = int64_t(max_cells) * max_cells;
+  auto stampRun = [&](int32_t* out, int a, int b, int dy) {
+    const int span = static_cast<int>(std::sqrt(static_cast<double>(r2 - int64_t(dy) * dy)));  // within max_cells
+    stamp(out, std::max(box.x0, a - span), std::min(box.x1, b + span + 1), a, b, dy * dy);
+  };
+  for (int y = box.y0; y < box.y1; ++y) {
+    int32_t* out = &f.d2[static_cast<size_t>(y - box.y0) * box.width()] - box.x0;  // indexed by x
+    int run_a = 0, run_b = -2, run_dy = -1;  // adjacent columns at one distance are stamped as one run
+    for (Column& c : columns) {  // the column's nearest source: its pointer only moves down the column
+      while (c.at + 1 < c.end && sources[c.at + 1].second <= y) ++c.at;
+      int dy = std::abs(sources[c.at].second - y);
+      if (c.at + 1 < c.end) dy = std::min(dy, sources[c.at + 1].second - y);
+      if (dy > max_cells) continue;
+      if (dy == run_dy && c.x == run_b + 1) {
+        run_b = c.x;
+        continue;
+      }
+      if (run_dy >= 0) stampRun(out, run_a, run_b, run_dy);
+      run_a = run_b = c.x, run_dy = dy;
+    }
+    if (run_dy >= 0) stampRun(out, run_a, run_b, run_dy);
+  }
 }
 
 bool anyCost(const Costmap& c, const CellBox& box, const CostSet& costs) {

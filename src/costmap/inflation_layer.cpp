@@ -73,17 +73,73 @@ void InflationLayer::updateBounds(double, double, double, Bounds& bounds) {
 
 void InflationLayer::updateCosts(Costmap& master, const CellBox& box) {
   if (cell_radius_ == 0 || kernel_.empty() || box.empty()) return;
-  // Obstacles up to the radius outside the box still reach into it: take them as sources too.
+  const CellBox all = master.all();
+  const bool whole = 2 * static_cast<size_t>(box.width()) * box.height() >= static_cast<size_t>(all.width()) * all.height();
+  if (!field_valid_ || field_.box.x1 != all.x1 || field_.box.y1 != all.y1 || whole) measureAll(master);
+  else measureChanges(master, box);
+  writeCosts(master, box);
+}
+
+void InflationLayer::measureAll(const Costmap& master) {
   static const CostSet lethal = costSet({kLethal});
-  distanceField(master, box, lethal, cell_radius_ + 1, cell_radius_ + 1, dist_);
-  const DistanceField& dist = dist_;
+  distanceField(master, master.all(), lethal, cell_radius_ + 1, 0, field_);
+  lethal_.resize(master.costs().size());
+  for (size_t i = 0; i < lethal_.size(); ++i) lethal_[i] = master.costs()[i] == kLethal;
+  field_valid_ = true;
+}
+
+// The box's cells that became lethal are folded in; around those that stopped being lethal, measured again.
+void InflationLayer::measureChanges(const Costmap& master, const CellBox& box) {
+  static const CostSet lethal = costSet({kLethal});
+  CellBox removed{box.x1, box.y1, box.x0, box.y0}, added = removed;
+  added_.clear();
+  for (int y = box.y0; y < box.y1; ++y) {
+    const uint8_t* now = &master.costs()[master.index(box.x0, y)];
+    uint8_t* was = &lethal_[master.index(box.x0, y)];
+    uint8_t differs = 0;  // most rows did not change: a loop that vectorises says so
+    for (int x = 0; x < box.width(); ++x) differs |= static_cast<uint8_t>((now[x] == kLethal) ^ was[x]);
+    if (!differs) continue;
+    for (int x = 0; x < box.width(); ++x) {
+      const uint8_t l = now[x] == kLethal;
+      if (l == was[x]) continue;
+      CellBox& b = l ? added : removed;
+      b.x0 = std::min(b.x0, box.x0 + x), b.x1 = std::max(b.x1, box.x0 + x + 1);
+      b.y0 = std::min(b.y0, y), b.y1 = std::max(b.y1, y + 1);
+      if (l) added_.push_back(master.index(box.x0 + x, y));
+      was[x] = l;
+    }
+  }
+  const int r = cell_radius_ + 1;
+  if (!removed.empty()) {  // every cell that may have had a removed one as its nearest, from all sources
+    distanceField(master, removed.grown(r).clipped(master.width(), master.height()), lethal, r, r, part_);
+    for (int y = part_.box.y0; y < part_.box.y1; ++y)
+      std::copy_n(&part_.d2[static_cast<size_t>(y - part_.box.y0) * part_.box.width()], part_.box.width(),
+                  &field_.d2[master.index(part_.box.x0, y)]);
+  }
+  if (!added.empty()) foldInAdded(added.grown(r).clipped(master.width(), master.height()));
+}
+
+// The added cells alone, measured over `near` (their box grown by the radius), folded in by minimum.
+void InflationLayer::foldInAdded(const CellBox& near) {
+  const int w = field_.box.width();
+  added_cells_.clear();
+  for (size_t i : added_) added_cells_.emplace_back(static_cast<int>(i % w), static_cast<int>(i / w));
+  sparseDistanceField(added_cells_, near, cell_radius_ + 1, part_);
+  for (int y = near.y0; y < near.y1; ++y) {
+    const int32_t* in = &part_.d2[static_cast<size_t>(y - near.y0) * near.width()];
+    int32_t* out = &field_.d2[static_cast<size_t>(y) * w + near.x0];
+    for (int x = 0; x < near.width(); ++x) out[x] = std::min(out[x], in[x]);
+  }
+}
+
+void InflationLayer::writeCosts(Costmap& master, const CellBox& box) const {
   // The kernel's last entry is 0: farther cells clamp onto it. Unknown cells take a cost from threshold up.
   const int32_t last = static_cast<int32_t>(kernel_.size()) - 1;
   const uint8_t threshold = s_.inflate_unknown ? 1 : kInscribed;
   const uint8_t* kernel = kernel_.data();  // locals: the byte stores below could alias members
   const int w = box.width();
   for (int y = box.y0; y < box.y1; ++y) {
-    const int32_t* d2 = &dist.d2[static_cast<size_t>(y - dist.box.y0) * dist.box.width()];
+    const int32_t* d2 = &field_.d2[master.index(box.x0, y)];
     uint8_t* out = &master.costs()[master.index(box.x0, y)];
     for (int i = 0; i < w; ++i) {  // branch-free: most cells are near something in a building
       const uint8_t cost = kernel[std::min(d2[i], last)], m = out[i];

@@ -165,6 +165,50 @@ TEST(LayeredCostmap, AnUpdateRewritesOnlyItsBoxAndMatchesAFullInflation) {
   EXPECT_EQ(st.costmap.costmap().cost(95, 65), fc::kLethal);
 }
 
+// The inflation layer keeps its distance field between updates (new obstacles folded in, removed ones measured
+// again around them): after every one of 40 random patches that add and remove obstacles, the costmap equals
+// one inflated from scratch on the same map, cell for cell.
+TEST(LayeredCostmap, UpdatesThatAddAndRemoveObstaclesMatchAFreshInflationEveryTime) {
+  fc::InflationSettings s;
+  s.inflation_radius = 0.4, s.cost_scaling_factor = 5.0;
+  Stack st(s);
+  std::mt19937 rng(11);
+  fm::OccupancyGridData g = grid(160, 120, 0.05);
+  for (int k = 0; k < 60; ++k) g.data[rng() % g.data.size()] = 100;
+  st.map->setMap(g);
+  st.costmap.updateMap(0, 0, 0);
+  for (int step = 0; step < 40; ++step) {
+    fc::GridPatch p{static_cast<int>(rng() % 140), static_cast<int>(rng() % 100), 1 + static_cast<int>(rng() % 20),
+                    1 + static_cast<int>(rng() % 20), {}};
+    for (int y = p.y; y < p.y + p.height; ++y)  // each cell kept, cleared or made a wall
+      for (int x = p.x; x < p.x + p.width; ++x) {
+        const int8_t old = g.at(x, y), v = rng() % 3 == 0 ? (old ? 0 : 100) : old;
+        p.data.push_back(v), g.data[static_cast<size_t>(y) * g.width + x] = v;
+      }
+    std::string why;
+    ASSERT_TRUE(st.map->applyUpdate(p, why)) << why;
+    st.costmap.updateMap(0, 0, 0);
+    Stack fresh(s);
+    fresh.map->setMap(g);
+    fresh.costmap.updateMap(0, 0, 0);
+    ASSERT_EQ(st.costmap.costmap().costs(), fresh.costmap.costmap().costs()) << "after patch " << step;
+  }
+}
+
+TEST(DistanceField, TheSparseFieldOfAFewSourcesIsExact) {
+  const std::vector<std::pair<int, int>> sources = {{10, 10}, {11, 10}, {12, 10}, {40, 25}, {41, 26}, {-5, 30}};
+  const fc::CellBox box{0, 0, 50, 40};
+  fc::DistanceField f;
+  fc::sparseDistanceField(sources, box, 15, f);
+  for (int y = box.y0; y < box.y1; ++y)
+    for (int x = box.x0; x < box.x1; ++x) {
+      int best = fc::DistanceField::kFar;
+      for (auto [sx, sy] : sources) best = std::min(best, (sx - x) * (sx - x) + (sy - y) * (sy - y));
+      if (best <= 15 * 15) ASSERT_EQ(f.squared(x, y), best) << x << "," << y;
+      else ASSERT_GT(f.squared(x, y), 15 * 15) << x << "," << y;
+    }
+}
+
 TEST(StaticLayer, AMapOrPatchThatChangesNoCostCostsNoUpdate) {
   Stack st;
   fm::OccupancyGridData g = grid(120, 90, 0.05, {{50, 50}});

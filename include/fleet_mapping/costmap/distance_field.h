@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdint>
 #include <initializer_list>
+#include <utility>
 #include <vector>
 
 #include "fleet_mapping/costmap/costmap.h"
@@ -32,6 +33,10 @@ DistanceField distanceField(const Costmap& c, const CellBox& box, const CostSet&
 void distanceField(const Costmap& c, const CellBox& box, const CostSet& sources, int max_cells, int margin,
                    DistanceField& out);
 bool anyCost(const Costmap& c, const CellBox& box, const CostSet& costs);  // some cell of box has one
+
+// The cells of box to the nearest of a few source cells (x, y), those beyond max_cells as kFar: time grows with
+// the box's area and the sources' columns, not with a window around the box (inflation folding in new obstacles).
+void sparseDistanceField(std::vector<std::pair<int, int>> sources, const CellBox& box, int max_cells, DistanceField& out);
 
 }  // namespace costmap
 }  // namespace fleet_mapping

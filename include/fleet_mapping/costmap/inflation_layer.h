@@ -2,7 +2,9 @@
 // costmap_2d's inflation: every cell gets the cost of its distance d to the nearest lethal cell: lethal at
 // 0, inscribed within the footprint's inscribed radius, else 252 * exp(-cost_scaling_factor * (d - inscribed))
 // out to inflation_radius. Distances are exact (Euclidean distance transform) and costs come from a kernel
-// cached by squared cell distance; only the changed box (grown by the radius) is re-inflated.
+// cached by squared cell distance; only the changed box (grown by the radius) is re-inflated. The layer keeps
+// the whole map's distance field and which cells were lethal: lethal cells added since are measured alone and
+// folded in (a few new obstacles cost little), removed ones make their surroundings be measured again.
 #include <vector>
 
 #include "fleet_mapping/costmap/distance_field.h"
@@ -37,12 +39,22 @@ class InflationLayer : public Layer {
 
  private:
   void computeKernel();
+  void onActivate() override { need_reinflation_ = true; }  // the master changed while it was off
+  void measureAll(const Costmap& master);
+  void measureChanges(const Costmap& master, const CellBox& box);
+  void foldInAdded(const CellBox& added);
+  void writeCosts(Costmap& master, const CellBox& box) const;
 
   InflationSettings s_;
   double resolution_ = 0.0, inscribed_ = 0.0;
   int cell_radius_ = 0;
   std::vector<uint8_t> kernel_;  // cost by squared cell distance, 0 .. (cell_radius_ + 1)^2
-  DistanceField dist_;           // the last update's, kept for its memory
+  DistanceField field_;          // squared distances over the whole master (valid when field_valid_)
+  std::vector<uint8_t> lethal_;  // 1 where the master was lethal at the last update
+  bool field_valid_ = false;
+  DistanceField part_;           // scratch: a re-measured part
+  std::vector<size_t> added_;    // scratch: cells lethal since the last update
+  std::vector<std::pair<int, int>> added_cells_;  // scratch: the same as (x, y)
   bool need_reinflation_ = true;
 };
 
