@@ -83,30 +83,28 @@ void InflationLayer::updateCosts(Costmap& master, const CellBox& box) {
 void InflationLayer::measureAll(const Costmap& master) {
   static const CostSet lethal = costSet({kLethal});
   distanceField(master, master.all(), lethal, cell_radius_ + 1, 0, field_);
-  lethal_.resize(master.costs().size());
-  for (size_t i = 0; i < lethal_.size(); ++i) lethal_[i] = master.costs()[i] == kLethal;
   field_valid_ = true;
 }
 
 // The box's cells that became lethal are folded in; around those that stopped being lethal, measured again.
+// (A cell was lethal when its distance is 0: the field itself remembers.)
 void InflationLayer::measureChanges(const Costmap& master, const CellBox& box) {
   static const CostSet lethal = costSet({kLethal});
   CellBox removed{box.x1, box.y1, box.x0, box.y0}, added = removed;
   added_.clear();
   for (int y = box.y0; y < box.y1; ++y) {
     const uint8_t* now = &master.costs()[master.index(box.x0, y)];
-    uint8_t* was = &lethal_[master.index(box.x0, y)];
-    uint8_t differs = 0;  // most rows did not change: a loop that vectorises says so
-    for (int x = 0; x < box.width(); ++x) differs |= static_cast<uint8_t>((now[x] == kLethal) ^ was[x]);
+    const int32_t* d2 = &field_.d2[master.index(box.x0, y)];  // 0 exactly where it was lethal
+    bool differs = false;  // most rows did not change: a loop that vectorises says so
+    for (int x = 0; x < box.width(); ++x) differs |= (now[x] == kLethal) != (d2[x] == 0);
     if (!differs) continue;
     for (int x = 0; x < box.width(); ++x) {
-      const uint8_t l = now[x] == kLethal;
-      if (l == was[x]) continue;
+      const bool l = now[x] == kLethal;
+      if (l == (d2[x] == 0)) continue;
       CellBox& b = l ? added : removed;
       b.x0 = std::min(b.x0, box.x0 + x), b.x1 = std::max(b.x1, box.x0 + x + 1);
       b.y0 = std::min(b.y0, y), b.y1 = std::max(b.y1, y + 1);
       if (l) added_.push_back(master.index(box.x0 + x, y));
-      was[x] = l;
     }
   }
   const int r = cell_radius_ + 1;

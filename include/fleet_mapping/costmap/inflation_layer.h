@@ -3,7 +3,7 @@
 // 0, inscribed within the footprint's inscribed radius, else 252 * exp(-cost_scaling_factor * (d - inscribed))
 // out to inflation_radius. Distances are exact (Euclidean distance transform) and costs come from a kernel
 // cached by squared cell distance; only the changed box (grown by the radius) is re-inflated. The layer keeps
-// the whole map's distance field and which cells were lethal: lethal cells added since are measured alone and
+// the whole map's distance field (0 where a cell was lethal): lethal cells added since are measured alone and
 // folded in (a few new obstacles cost little), removed ones make their surroundings be measured again.
 #include <vector>
 
@@ -49,8 +49,7 @@ class InflationLayer : public Layer {
   double resolution_ = 0.0, inscribed_ = 0.0;
   int cell_radius_ = 0;
   std::vector<uint8_t> kernel_;  // cost by squared cell distance, 0 .. (cell_radius_ + 1)^2
-  DistanceField field_;          // squared distances over the whole master (valid when field_valid_)
-  std::vector<uint8_t> lethal_;  // 1 where the master was lethal at the last update
+  DistanceField field_;          // squared distances over the whole master (valid when field_valid_); 0: lethal
   bool field_valid_ = false;
   DistanceField part_;           // scratch: a re-measured part
   std::vector<size_t> added_;    // scratch: cells lethal since the last update
