@@ -140,14 +140,23 @@ std_msgs::String ofPayload(size_t bytes) {  // a String whose serialised size is
   return s;
 }
 
+// The client on the test's pty (~pty), and a spin that keeps it answering.
+class OnThePty : public ::testing::Test {
+ protected:
+  OnThePty() : client(ros::NodeHandle("~").param<std::string>("pty", "")), start(ros::WallTime::now()) {}
+  void SetUp() override { ASSERT_TRUE(client.ok()) << "no pty (~pty not set?)"; }
+  double now() const { return (ros::WallTime::now() - start).toSec(); }
+  bool run(const std::function<bool()>& done, double seconds) {
+    return fm_rostest::spinUntil([&] { client.poll(now()); return done(); }, seconds);
+  }
+  ros::NodeHandle nh;
+  StockClient client;
+  ros::WallTime start;
+};
+
 }  // namespace
 
-TEST(StockClient, SyncsParametersAndTheBufferRule) {
-  ros::NodeHandle nh, pnh("~");
-  std::string pty;
-  ASSERT_TRUE(pnh.getParam("pty", pty));
-  StockClient client(pty);
-  ASSERT_TRUE(client.ok()) << "no pty";
+TEST_F(OnThePty, SyncsParametersAndTheBufferRule) {
   std::vector<std::string> errors;
   std::string renegotiations;
   ros::Subscriber logs = nh.subscribe<rosgraph_msgs::Log>("/rosout", 50, [&](const rosgraph_msgs::Log::ConstPtr& m) {
@@ -159,11 +168,6 @@ TEST(StockClient, SyncsParametersAndTheBufferRule) {
         if (kv.key == "renegotiations") renegotiations = kv.value;
   });
   ros::Publisher in = nh.advertise<std_msgs::String>("/stock/in", 5);
-  const ros::WallTime start = ros::WallTime::now();
-  auto now = [&] { return (ros::WallTime::now() - start).toSec(); };
-  auto run = [&](const std::function<bool()>& done, double seconds) {
-    return fm_rostest::spinUntil([&] { client.poll(now()); return done(); }, seconds);
-  };
   ASSERT_TRUE(run([&] { return client.negotiated_; }, 10.0)) << "the bridge never asked for topics";
   ASSERT_TRUE(run([&] { return in.getNumSubscribers() > 0; }, 5.0)) << "the bridge did not subscribe stock/in";
   client.askParameter("~gain");
@@ -184,16 +188,7 @@ TEST(StockClient, SyncsParametersAndTheBufferRule) {
 }
 
 // After the first test: this one opens the pty anew and the bridge reopens it.
-TEST(StockClient, ServicesGoBothWays) {
-  ros::NodeHandle nh, pnh("~");
-  std::string pty;
-  ASSERT_TRUE(pnh.getParam("pty", pty));
-  StockClient client(pty);
-  ASSERT_TRUE(client.ok()) << "no pty";
-  const ros::WallTime start = ros::WallTime::now();
-  auto run = [&](const std::function<bool()>& done, double seconds) {
-    return fm_rostest::spinUntil([&] { client.poll((ros::WallTime::now() - start).toSec()); return done(); }, seconds);
-  };
+TEST_F(OnThePty, ServicesGoBothWays) {
   ASSERT_TRUE(run([&] { return client.negotiated_ && ros::service::exists("/stock/set", false); }, 10.0))
       << "the device's service server was not advertised";
   // a ROS call of the device's service, answered by the device

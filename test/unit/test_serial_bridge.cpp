@@ -232,18 +232,11 @@ TEST(SerialBridge, DeviceServicesBothWaysPassRequestsAndResponses) {
   h.announce(RSW_ID_SERVICE_CLIENT + RSW_ID_PUBLISHER, 122, "dev/ask", "ask-req-md5");
   h.announce(RSW_ID_SERVICE_CLIENT + RSW_ID_SUBSCRIBER, 123, "dev/ask", "ask-res-md5", 32);
   ASSERT_EQ(h.services.size(), 2u);
-  const sb::DeviceService& set = h.services[0];
-  EXPECT_TRUE(set.device_serves);
-  EXPECT_EQ(set.to_device, 120);
-  EXPECT_EQ(set.from_device, 121);
-  EXPECT_EQ(set.request_md5, "req-md5");
-  EXPECT_EQ(set.response_md5, "res-md5");
-  const sb::DeviceService& ask = h.services[1];
-  EXPECT_FALSE(ask.device_serves);
-  EXPECT_EQ(ask.to_device, 123);
-  EXPECT_EQ(ask.from_device, 122);
-  EXPECT_EQ(ask.request_md5, "ask-req-md5");
-  EXPECT_EQ(ask.response_md5, "ask-res-md5");
+  auto is = [](const sb::DeviceService& s, bool serves, uint16_t to, uint16_t from, const char* req, const char* res) {
+    return s.device_serves == serves && s.to_device == to && s.from_device == from && s.request_md5 == req && s.response_md5 == res;
+  };
+  EXPECT_TRUE(is(h.services[0], true, 120, 121, "req-md5", "res-md5")) << "the device's server: requests go to 120";
+  EXPECT_TRUE(is(h.services[1], false, 123, 122, "ask-req-md5", "ask-res-md5")) << "the device's client: responses go to 123";
 
   std::string why;
   const uint8_t request = 1;
