@@ -69,6 +69,7 @@ OccupancyGridData loadMapFile(const std::string& yaml_path) {
   } catch (const YAML::Exception& e) {
     throw MapFileError(yaml_path + ": " + e.what());
   }
+  if (!root.IsMap()) throw MapFileError(yaml_path + ": not a YAML mapping of image, resolution, origin, ...");
   OccupancyGridData g;
   g.resolution = field<double>(root, "resolution", yaml_path);
   if (!(g.resolution > 0.0) || !std::isfinite(g.resolution)) throw MapFileError(yaml_path + ": resolution must be > 0");

@@ -60,6 +60,13 @@ TEST(MapFile, BadFilesNameTheProblem) {
     EXPECT_NE(std::string(e.what()).find("resolution"), std::string::npos);
   }
   EXPECT_THROW(loadMapFile("/nonexistent.yaml"), MapFileError);
+  std::ofstream(base + "4.yaml") << "just a line of text\n";  // a scalar, not a mapping (found by fuzz_map_file)
+  try {
+    loadMapFile(base + "4.yaml");
+    FAIL();
+  } catch (const MapFileError& e) {
+    EXPECT_NE(std::string(e.what()).find("not a YAML mapping"), std::string::npos) << e.what();
+  }
   OccupancyGridData empty;
   EXPECT_THROW(saveMapFile(empty, base + "3"), MapFileError);
 }
