@@ -112,12 +112,12 @@ nav_msgs::OccupancyGrid toOccupancyGridMsg(const OccupancyGridData& g, const std
 }
 
 bool fromOccupancyGridMsg(const nav_msgs::OccupancyGrid& msg, OccupancyGridData& g, std::string& why) {
-  if (!(msg.info.resolution > 0.0f)) return why = "resolution is not > 0", false;
+  if (!(msg.info.resolution >= 1e-3f && msg.info.resolution <= 10.0f))
+    return why = "resolution " + std::to_string(msg.info.resolution) + " m is outside 0.001..10 m", false;
   if (msg.data.size() != static_cast<size_t>(msg.info.width) * msg.info.height)
     return why = "data.size() != width * height", false;
   const Pose2D o = toPose2D(msg.info.origin);
-  if (!std::isfinite(o.x) || !std::isfinite(o.y) || !std::isfinite(o.yaw) || !std::isfinite(msg.info.resolution))
-    return why = "origin or resolution is not finite", false;
+  if (!std::isfinite(o.x) || !std::isfinite(o.y) || !std::isfinite(o.yaw)) return why = "origin is not finite", false;
   g.width = msg.info.width;
   g.height = msg.info.height;
   g.resolution = msg.info.resolution;

@@ -70,6 +70,30 @@ TEST(Conversions, MalformedCloudsAreRefusedWithAReason) {
   EXPECT_NE(why.find("no float32 z"), std::string::npos);
 }
 
+// What every map subscriber (costmap, planner, merger, exploration) is protected by.
+TEST(Conversions, MalformedMapMessagesAreRefusedWithAReason) {
+  nav_msgs::OccupancyGrid m;
+  m.info.width = 4, m.info.height = 3, m.info.resolution = 0.05f;
+  m.info.origin.orientation.w = 1.0;
+  m.data.assign(12, 0);
+  fleet_mapping::OccupancyGridData g;
+  std::string why;
+  ASSERT_TRUE(rc::fromOccupancyGridMsg(m, g, why)) << why;
+  auto refused = [&](nav_msgs::OccupancyGrid bad, const char* expect) {
+    const bool ok = rc::fromOccupancyGridMsg(bad, g, why);
+    return !ok && why.find(expect) != std::string::npos;
+  };
+  nav_msgs::OccupancyGrid wrong_size = m, nan_origin = m, huge = m, zero = m;
+  wrong_size.data.resize(11);
+  nan_origin.info.origin.position.x = NAN;
+  huge.info.resolution = 1e30f;
+  zero.info.resolution = 0.0f;
+  EXPECT_TRUE(refused(wrong_size, "width * height")) << why;
+  EXPECT_TRUE(refused(nan_origin, "not finite")) << why;
+  EXPECT_TRUE(refused(huge, "0.001..10 m")) << why;
+  EXPECT_TRUE(refused(zero, "0.001..10 m")) << why;
+}
+
 TEST(Conversions, PoseAndTransformRoundTrip) {
   const fleet_mapping::Pose2D p{1.5, -2.0, 2.8};
   const auto back = rc::toPose2D(rc::toPose(p));
