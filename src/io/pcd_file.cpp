@@ -22,10 +22,20 @@ bool loadPcdXyz(const std::string& path, XyzCloud& out, std::string& why) {
   pcl::PCLPointCloud2 blob;
   pcl::PCDReader reader;
   if (reader.read(path, blob) < 0) return why = "cannot read PCD file '" + path + "'", false;
-  bool has_xyz[3] = {false, false, false};
+  // What PCL read must hold what its conversion copies: x, y, z as single float32 inside each point, and every
+  // point's bytes (a short ASCII body or a lying header otherwise overflows fromPCLPointCloud2).
+  int has_xyz = 0;
   for (const auto& f : blob.fields)
-    for (int i = 0; i < 3; ++i) has_xyz[i] |= f.name == std::string(1, static_cast<char>('x' + i));
-  if (!(has_xyz[0] && has_xyz[1] && has_xyz[2])) return why = "'" + path + "' has no x/y/z fields", false;
+    for (int i = 0; i < 3; ++i)
+      if (f.name == std::string(1, static_cast<char>('x' + i))) {
+        if (f.datatype != pcl::PCLPointField::FLOAT32 || f.count != 1 || f.offset + 4 > blob.point_step)
+          return why = "'" + path + "': field " + f.name + " is not one float32 inside the point", false;
+        has_xyz |= 1 << i;
+      }
+  if (has_xyz != 7) return why = "'" + path + "' has no x/y/z fields", false;
+  if (blob.data.size() < static_cast<size_t>(blob.point_step) * blob.width * blob.height)
+    return why = "'" + path + "': " + std::to_string(blob.data.size()) + " bytes of points, the header says " +
+                 std::to_string(static_cast<size_t>(blob.point_step) * blob.width * blob.height), false;
   pcl::PointCloud<pcl::PointXYZ> cloud;
   pcl::fromPCLPointCloud2(blob, cloud);
   out.width = static_cast<int>(cloud.width);

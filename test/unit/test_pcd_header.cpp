@@ -1,8 +1,10 @@
 // The PCD header check that stands before PCL's reader (PCL 1.13 crashes on an empty file, found by fuzz_pcd).
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <sstream>
 
+#include "fleet_mapping/io/pcd_file.h"
 #include "fleet_mapping/io/pcd_header.h"
 
 namespace fi = fleet_mapping::io;
@@ -58,4 +60,22 @@ TEST(PcdHeader, BadHeadersAreRefusedWithTheReason) {
     EXPECT_FALSE(check(text, why)) << expect;
     EXPECT_NE(why.find(expect), std::string::npos) << "'" << why << "' should say " << expect;
   }
+}
+
+// What PCL reads is checked before it is converted (found by fuzz_pcd: a z of COUNT 2 and a short ASCII body
+// overflowed PCL's fromPCLPointCloud2).
+TEST(PcdFile, FieldsAndPointsPclCannotConvertAreRefused) {
+  const std::string dir = ::testing::TempDir();
+  auto load = [&](const std::string& name, const std::string& text, std::string& why) {
+    const std::string path = dir + "/" + name;
+    std::ofstream(path) << text;
+    fi::XyzCloud c;
+    return fi::loadPcdXyz(path, c, why);
+  };
+  std::string why;
+  const std::string good = std::string(kHeader) + "ascii\n1 2 3\n4 5 6\n";
+  EXPECT_TRUE(load("good.pcd", good, why)) << why;
+  EXPECT_FALSE(load("count2.pcd", replaced(replaced(good, "COUNT 1 1 1", "COUNT 1 1 2"), "1 2 3\n4 5 6", "1 2 3 3\n4 5 6 6"), why));
+  EXPECT_NE(why.find("not one float32"), std::string::npos) << why;
+  EXPECT_FALSE(load("double.pcd", replaced(replaced(good, "SIZE 4 4 4", "SIZE 8 8 8"), "TYPE F F F", "TYPE F F F"), why));
 }
