@@ -27,6 +27,8 @@ target_link_libraries(test_planning fleet_mapping_planning fleet_mapping_plannin
 # The mapping core on its own.
 catkin_add_gtest(test_mapping_grid test/unit/test_mapping_grid.cpp)
 target_link_libraries(test_mapping_grid fleet_mapping_mapping GTest::gtest_main)
+catkin_add_gtest(test_scan_matcher test/unit/test_scan_matcher.cpp)
+target_link_libraries(test_scan_matcher fleet_mapping_mapping GTest::gtest_main)
 catkin_add_gtest(test_mapping_real_data test/unit/test_mapping_real_data.cpp)
 target_link_libraries(test_mapping_real_data fleet_mapping_mapping fleet_mapping_pcd_io GTest::gtest_main)
 catkin_add_gtest(test_mapping_sim test/unit/test_mapping_sim.cpp)
