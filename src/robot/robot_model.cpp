@@ -21,8 +21,9 @@ Eigen::Isometry3d linkInRoot(const urdf::ModelInterface& model, const std::strin
   urdf::LinkConstSharedPtr l = model.getLink(link);
   if (!l) throw RobotModelError("robot_description has no link '" + link + "'");
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  while (l && l->name != root) {
+  for (size_t steps = 0; l && l->name != root; ++steps) {
     if (!l->parent_joint) throw RobotModelError("link '" + link + "' is not below '" + root + "'");
+    if (steps > model.links_.size()) throw RobotModelError("the joints above link '" + link + "' form a loop");
     t = toEigen(l->parent_joint->parent_to_joint_origin_transform) * t;
     l = model.getLink(l->parent_joint->parent_link_name);
   }
@@ -60,6 +61,13 @@ double RobotModel::footprintRadius() const {
 RobotModel parseRobotModel(const std::string& urdf_xml, const RobotModelOptions& o) {
   const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(urdf_xml);
   if (!model) throw RobotModelError("robot_description is not valid URDF");
+  // urdfdom's links hold their children by shared_ptr: joints in a loop would keep the model alive for ever.
+  struct Untangle {
+    urdf::ModelInterface& m;
+    ~Untangle() {
+      for (auto& kv : m.links_) kv.second->child_links.clear(), kv.second->child_joints.clear();
+    }
+  } untangle{*model};
   const std::string base = o.prefix + o.base_link;
   RobotModel m;
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;

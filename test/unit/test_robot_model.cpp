@@ -50,3 +50,19 @@ TEST(RobotModel, BadDescriptionsGiveClearErrors) {
     EXPECT_NE(std::string(e.what()).find("kinect_link"), std::string::npos);
   }
 }
+
+// Found by fuzz_urdf: a joint whose parent is its own child made the walk to base_link run for ever.
+TEST(RobotModel, JointsInALoopAreAnErrorNotAHang) {
+  const std::string loop = R"(<robot name="r">
+    <link name="base_link"><collision><geometry><box size="0.4 0.3 0.2"/></geometry></collision></link>
+    <link name="a"/>
+    <joint name="j0" type="fixed"><parent link="base_link"/><child link="a"/></joint>
+    <joint name="j1" type="fixed"><parent link="a"/><child link="a"/></joint>
+  </robot>)";
+  try {
+    fr::parseRobotModel(loop);
+    FAIL() << "a loop was accepted";
+  } catch (const fr::RobotModelError& e) {
+    SUCCEED() << e.what();
+  }
+}
