@@ -51,6 +51,6 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     if (!res.merged && res.reason.empty()) std::abort();
   const fm::OccupancyGridData merged = pipeline.composeGrids();
   if (merged.data.size() != merged.cells()) std::abort();
-  if (merged.cells() > (size_t(1) << 28)) std::abort();  // the composer's cap
+  if (merged.cells() > (size_t(1) << 26)) std::abort();  // the composer's cap
   return 0;
 }

@@ -16,7 +16,7 @@ struct PlacedGrid {
   Pose2D global_T_grid;  // the grid's frame in the global frame
 };
 
-constexpr double kMaxComposedCells = double(1 << 28);  // a merged grid larger than this is not made
+constexpr double kMaxComposedCells = double(1 << 26);  // a merged grid larger than this is not made (8192^2)
 // At `resolution` (m), covering every placed grid; empty when none, or when it would exceed kMaxComposedCells.
 OccupancyGridData composeGrids(const std::vector<PlacedGrid>& grids, double resolution, const std::string& mode);
 

@@ -38,7 +38,7 @@ class MergingPipeline {
   bool estimateTransforms(size_t reference = 0);
   // Known initial poses: each grid's frame in the global frame; nullopt (or not finite, or beyond 10 km) leaves a grid out.
   void setTransforms(const std::vector<std::optional<Pose2D>>& global_T_grid);
-  // The merged grid in the global frame at resolution(); empty when nothing is merged (or more than 2^28 cells).
+  // The merged grid in the global frame at resolution(); empty when nothing is merged (or more than 2^26 cells).
   OccupancyGridData composeGrids() const;
 
   // The merged grids (cropped, at resolution()) and where they lie; index k of results() for each.
