@@ -53,7 +53,8 @@ OccupancyGridData composeGrids(const std::vector<PlacedGrid>& grids, double r, c
   Eigen::Vector2d lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
   for (const auto& pg : grids) extend(pg, lo, hi);
   const double wd = std::ceil((hi.x() - lo.x()) / r - 1e-9), hd = std::ceil((hi.y() - lo.y()) / r - 1e-9);
-  if (!(wd * hd <= kMaxComposedCells)) return {};  // grids placed absurdly far apart: nothing rather than all memory
+  // grids placed absurdly far apart (or a grid absurdly long): nothing rather than all memory
+  if (!(wd >= 1.0 && hd >= 1.0 && wd <= kMaxComposedCells && hd <= kMaxComposedCells && wd * hd <= kMaxComposedCells)) return {};
   const int w = static_cast<int>(wd), h = static_cast<int>(hd);
   OccupancyGridData frame;
   frame.width = w, frame.height = h, frame.resolution = r, frame.origin = lo;
