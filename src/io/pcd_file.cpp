@@ -19,10 +19,14 @@ bool loadPcdXyz(const std::string& path, XyzCloud& out, std::string& why) {
   in.seekg(0);
   PcdHeader header;
   if (!readPcdHeader(in, size > 0 ? static_cast<size_t>(size) : 0, header, why)) return why = "'" + path + "': " + why, false;
+  int xyz = 0;
   for (size_t i = 0; i < header.fields.size(); ++i)  // PCL's ASCII reader corrupted its heap on a z of COUNT 2
-    if ((header.fields[i] == "x" || header.fields[i] == "y" || header.fields[i] == "z") &&
-        (header.sizes[i] != 4 || header.types[i] != 'F' || header.counts[i] != 1))
-      return why = "'" + path + "': field " + header.fields[i] + " is not one float32 (SIZE 4 TYPE F COUNT 1)", false;
+    if (header.fields[i] == "x" || header.fields[i] == "y" || header.fields[i] == "z") {
+      if (header.sizes[i] != 4 || header.types[i] != 'F' || header.counts[i] != 1)
+        return why = "'" + path + "': field " + header.fields[i] + " is not one float32 (SIZE 4 TYPE F COUNT 1)", false;
+      xyz |= 1 << (header.fields[i][0] - 'x');
+    }
+  if (xyz != 7) return why = "'" + path + "' has no x/y/z fields", false;
   pcl::PCLPointCloud2 blob;
   pcl::PCDReader reader;
   if (reader.read(path, blob) < 0) return why = "cannot read PCD file '" + path + "'", false;

@@ -68,6 +68,8 @@ bool readPcdHeader(std::istream& in, size_t file_size, PcdHeader& h, std::string
   std::vector<long long> v;
   for (std::string text; std::getline(in, text);) {
     if (text.size() > 65536) return why = "a header line longer than 64 KB", false;
+    for (const char ch : text)  // a header is text: PCL's reader splits a line at a NUL where we would not
+      if (static_cast<unsigned char>(ch) < 0x20 && ch != '\t' && ch != '\r') return why = "control characters in the header", false;
     std::istringstream line(text);
     std::string key;
     if (!(line >> key) || key[0] == '#') continue;

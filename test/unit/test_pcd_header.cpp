@@ -54,6 +54,7 @@ TEST(PcdHeader, BadHeadersAreRefusedWithTheReason) {
       {replaced(binary, "DATA binary", "DATA zip"), "DATA"},
       {replaced(binary, "WIDTH 2", "WIDTH 999999999999"), "WIDTH"},
       {std::string(kHeader) + "binary_compressed\n" + std::string(4, '\0'), "no sizes"},
+      {replaced(binary, "FIELDS x", std::string("FIELDS CO\0Sx", 12)), "control characters"},
   };
   for (const auto& [text, expect] : cases) {
     std::string why;
