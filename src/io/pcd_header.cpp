@@ -70,6 +70,9 @@ bool readPcdHeader(std::istream& in, size_t file_size, PcdHeader& h, std::string
     if (text.size() > 65536) return why = "a header line longer than 64 KB", false;
     for (const char ch : text)  // a header is text: PCL's reader splits a line at a NUL where we would not
       if (static_cast<unsigned char>(ch) < 0x20 && ch != '\t' && ch != '\r') return why = "control characters in the header", false;
+    if (!text.empty() && text.back() == '\r') text.pop_back();  // CRLF files
+    if (text.find_first_not_of(" \t") == std::string::npos || text.find('\r') != std::string::npos)
+      return why = "a blank header line, or a carriage return inside one (PCL's reader misreads them)", false;
     std::istringstream line(text);
     std::string key;
     if (!(line >> key) || key[0] == '#') continue;
