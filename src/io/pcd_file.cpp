@@ -29,7 +29,11 @@ bool loadPcdXyz(const std::string& path, XyzCloud& out, std::string& why) {
   if (xyz != 7) return why = "'" + path + "' has no x/y/z fields", false;
   pcl::PCLPointCloud2 blob;
   pcl::PCDReader reader;
-  if (reader.read(path, blob) < 0) return why = "cannot read PCD file '" + path + "'", false;
+  try {
+    if (reader.read(path, blob) < 0) return why = "cannot read PCD file '" + path + "'", false;
+  } catch (const std::exception& e) {  // PCL throws on some malformed bodies
+    return why = "cannot read PCD file '" + path + "': " + e.what(), false;
+  }
   // What PCL read must hold what its conversion copies: x, y, z as single float32 inside each point, and every
   // point's bytes (a short ASCII body or a lying header otherwise overflows fromPCLPointCloud2).
   int has_xyz = 0;
