@@ -9,6 +9,11 @@
 
 namespace fleet_mapping {
 namespace costmap {
+namespace {
+
+const CostSet kLethalSources = costSet({kLethal});  // what inflation measures from
+
+}  // namespace
 
 void InflationSettings::validate() const {
   require(std::isfinite(inflation_radius) && inflation_radius >= 0.0, "inflation_radius", "must be >= 0 m");
@@ -81,17 +86,15 @@ void InflationLayer::updateCosts(Costmap& master, const CellBox& box) {
 }
 
 void InflationLayer::measureAll(const Costmap& master) {
-  static const CostSet lethal = costSet({kLethal});
-  distanceField(master, master.all(), lethal, cell_radius_ + 1, 0, field_);
+  distanceField(master, master.all(), kLethalSources, cell_radius_ + 1, 0, field_);
   field_valid_ = true;
 }
 
 // The box's cells that became lethal are folded in; around those that stopped being lethal, measured again.
 // (A cell was lethal when its distance is 0: the field itself remembers.)
 void InflationLayer::measureChanges(const Costmap& master, const CellBox& box) {
-  static const CostSet lethal = costSet({kLethal});
   CellBox removed{box.x1, box.y1, box.x0, box.y0}, added = removed;
-  added_.clear();
+  added_cells_.clear();
   for (int y = box.y0; y < box.y1; ++y) {
     const uint8_t* now = &master.costs()[master.index(box.x0, y)];
     const int32_t* d2 = &field_.d2[master.index(box.x0, y)];  // 0 exactly where it was lethal
@@ -104,12 +107,12 @@ void InflationLayer::measureChanges(const Costmap& master, const CellBox& box) {
       CellBox& b = l ? added : removed;
       b.x0 = std::min(b.x0, box.x0 + x), b.x1 = std::max(b.x1, box.x0 + x + 1);
       b.y0 = std::min(b.y0, y), b.y1 = std::max(b.y1, y + 1);
-      if (l) added_.push_back(master.index(box.x0 + x, y));
+      if (l) added_cells_.emplace_back(box.x0 + x, y);
     }
   }
   const int r = cell_radius_ + 1;
   if (!removed.empty()) {  // every cell that may have had a removed one as its nearest, from all sources
-    distanceField(master, removed.grown(r).clipped(master.width(), master.height()), lethal, r, r, part_);
+    distanceField(master, removed.grown(r).clipped(master.width(), master.height()), kLethalSources, r, r, part_);
     for (int y = part_.box.y0; y < part_.box.y1; ++y)
       std::copy_n(&part_.d2[static_cast<size_t>(y - part_.box.y0) * part_.box.width()], part_.box.width(),
                   &field_.d2[master.index(part_.box.x0, y)]);
@@ -120,8 +123,6 @@ void InflationLayer::measureChanges(const Costmap& master, const CellBox& box) {
 // The added cells alone, measured over `near` (their box grown by the radius), folded in by minimum.
 void InflationLayer::foldInAdded(const CellBox& near) {
   const int w = field_.box.width();
-  added_cells_.clear();
-  for (size_t i : added_) added_cells_.emplace_back(static_cast<int>(i % w), static_cast<int>(i / w));
   sparseDistanceField(added_cells_, near, cell_radius_ + 1, part_);
   for (int y = near.y0; y < near.y1; ++y) {
     const int32_t* in = &part_.d2[static_cast<size_t>(y - near.y0) * near.width()];

@@ -52,8 +52,7 @@ class InflationLayer : public Layer {
   DistanceField field_;          // squared distances over the whole master (valid when field_valid_); 0: lethal
   bool field_valid_ = false;
   DistanceField part_;           // scratch: a re-measured part
-  std::vector<size_t> added_;    // scratch: cells lethal since the last update
-  std::vector<std::pair<int, int>> added_cells_;  // scratch: the same as (x, y)
+  std::vector<std::pair<int, int>> added_cells_;  // scratch: (x, y) of the cells lethal since the last update
   bool need_reinflation_ = true;
 };
 
