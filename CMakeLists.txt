@@ -86,7 +86,8 @@ add_library(fleet_mapping_mapping
   src/mapping/map_accuracy.cpp
   src/mapping/mapper_params.cpp
   src/mapping/voxel_point_map.cpp
-  src/mapping/map_objects_file.cpp)
+  src/mapping/map_objects_file.cpp
+  src/mapping/mapper_state_file.cpp)
 target_link_libraries(fleet_mapping_mapping PUBLIC fleet_mapping_common)
 
 # Layered costmap (costmap_2d's contract and cost values): costmap, layers, static and inflation layers.
@@ -170,6 +171,8 @@ add_library(fleet_mapping_ros
   src/ros/conversions.cpp
   src/ros/box_detection_conversions.cpp
   src/ros/params.cpp
+  src/ros/tf_policy.cpp
+  src/ros/mission_node.cpp
   src/ros/sim_node.cpp
   src/ros/sim_cameras.cpp
   src/ros/obstacle_node.cpp
@@ -189,14 +192,14 @@ add_library(fleet_mapping_serial_bridge src/serial_bridge/rosserial_host.cpp src
   src/serial_bridge/rosserial_port.cpp src/serial_bridge/firmware_health.cpp)
 target_include_directories(fleet_mapping_serial_bridge PUBLIC include firmware/protocol)
 target_link_libraries(fleet_mapping_serial_bridge PUBLIC fleet_mapping_common pthread)
-add_executable(topic_bytes_node src/nodes/topic_bytes_node.cpp)
+add_executable(topic_bytes_node src/nodes/topic_bytes_main.cpp)
 target_include_directories(topic_bytes_node PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(topic_bytes_node ${catkin_LIBRARIES})
 
-add_executable(serial_bridge_node src/nodes/serial_bridge_node.cpp src/ros/device_services.cpp)
+add_executable(serial_bridge_node src/nodes/serial_bridge_main.cpp src/ros/device_services.cpp)
 target_include_directories(serial_bridge_node PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(serial_bridge_node fleet_mapping_serial_bridge ${catkin_LIBRARIES})
-add_executable(firmware_monitor_node src/nodes/firmware_monitor_node.cpp)
+add_executable(firmware_monitor_node src/nodes/firmware_monitor_main.cpp)
 target_include_directories(firmware_monitor_node PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(firmware_monitor_node fleet_mapping_serial_bridge ${catkin_LIBRARIES})
 
@@ -240,10 +243,10 @@ endif()
 add_library(fleet_mapping_costmap_plugins SHARED src/plugins/static_layer_plugin.cpp src/plugins/inflation_layer_plugin.cpp
   src/plugins/camera_obstacle_layer_plugin.cpp)
 target_link_libraries(fleet_mapping_costmap_plugins fleet_mapping_ros fleet_mapping_costmap ${FM_PLUGINLIB})
-add_executable(costmap_node src/nodes/costmap_node.cpp src/ros/costmap_node.cpp)
+add_executable(costmap_node src/nodes/costmap_main.cpp src/ros/costmap_node.cpp)
 target_link_libraries(costmap_node fleet_mapping_ros fleet_mapping_costmap ${FM_PLUGINLIB})
 add_dependencies(costmap_node fleet_mapping_costmap_plugins)
-add_executable(exploration_node src/nodes/exploration_node.cpp src/ros/exploration_node.cpp src/ros/exploration_markers.cpp)
+add_executable(exploration_node src/nodes/exploration_main.cpp src/ros/exploration_node.cpp src/ros/exploration_markers.cpp)
 target_link_libraries(exploration_node fleet_mapping_ros fleet_mapping_exploration)
 
 # Where costmap_2d is installed (Noetic): one costmap_2d::Layer that runs any fleet_mapping layer in move_base's
@@ -261,7 +264,8 @@ endif()
 # ---- nodes ----
 foreach(node sim_node depth_view_node scripted_drive_node mapper_node planner_node mission_node cmd_vel_tracks_node map_merge_node
     recogniser_node obstacle_node static_map_update_node)
-  add_executable(${node} src/nodes/${node}.cpp)
+  string(REGEX REPLACE "_node$" "" base ${node})
+  add_executable(${node} src/nodes/${base}_main.cpp)  # the node's main; its class (if any) is in src/ros/
   target_link_libraries(${node} fleet_mapping_ros)
 endforeach()
 
@@ -324,7 +328,7 @@ if(SIMAVR_INCLUDE_DIR AND SIMAVR_LIBRARY)
   add_library(fleet_mapping_firmware_sim src/firmware_sim/avr_rig.cpp)
   target_include_directories(fleet_mapping_firmware_sim PRIVATE ${SIMAVR_INCLUDE_DIR})
   target_link_libraries(fleet_mapping_firmware_sim PUBLIC fleet_mapping_common PRIVATE ${SIMAVR_LIBRARY} util pthread)
-  add_executable(firmware_sim_node src/nodes/firmware_sim_node.cpp)
+  add_executable(firmware_sim_node src/nodes/firmware_sim_main.cpp)
   target_include_directories(firmware_sim_node PRIVATE ${catkin_INCLUDE_DIRS})
   target_link_libraries(firmware_sim_node fleet_mapping_firmware_sim ${catkin_LIBRARIES})
   target_compile_definitions(firmware_sim_node PRIVATE FM_FIRMWARE_ELF="${FM_FIRMWARE_ELF}")

@@ -8,7 +8,7 @@ planner_status_topic: "<robot>/planner_status"   # a refusal (no path, goal in a
 mission_status_topic: "<robot>/mission_status"   # "at the goal" ends it, "stuck" fails it
 robot_map_topic: "<robot>/map"        # a robot not placed in the merged map yet explores this, its own map ("": waits)
 rate_hz: 1.0                          # cycles per second
-robot_timeout: 3.0                    # s: an older pose (no TF, nodes killed) skips the robot, its goal goes to others
+tf_max_age: 3.0                       # s: an older pose (no TF, nodes killed) skips the robot, its goal goes to others
 tf_timeout: 0.1                       # s
 robot_radius: -1.0                    # m; < 0: the first robot's URDF footprint (circumscribed) + safety_margin
 safety_margin: 0.05                   # m, as the planner's

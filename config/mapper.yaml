@@ -37,11 +37,15 @@ min_resize_period: 30.0     # s (wall): the published grid takes a new size at m
 map_growth_tiles: 4         # tiles (2.56 m at 1 cm): the published grid grows this far past what was mapped, so seldom
 tf_rate: 20.0               # Hz, map -> odom
 transform_tolerance: 0.1    # s the map -> odom stamp is post-dated
-tf_timeout: 0.2             # s to wait for odom -> sensor at a cloud's stamp
-max_cloud_age: 1.0          # s: older clouds are skipped
-future_tolerance: 0.05      # s: clouds stamped later than now by more are skipped
+tf_timeout: 0.2             # s to wait for odom -> sensor at a cloud's stamp (the TF policy: docs/architecture.md)
+tf_max_age: 1.0             # s: older clouds are skipped
+tf_future_tolerance: 0.05   # s: clouds stamped later than now by more are skipped
 initial_pose: [0.0, 0.0, 0.0]  # map -> odom at start: where odom starts in the map (x, y, yaw rad)
 initial_map: ""             # a map_server yaml to start from
+autosave_path: ""           # base path (no extension): the map, objects and map -> odom saved there when changed ("": off)
+autosave_period: 30.0       # s (wall)
+cloud_timeout: 2.0          # s (wall) without a cloud: "no cloud" (a frozen camera) on /diagnostics
+resume: false               # start from what autosave_path holds (a restarted mapper goes on where it stopped)
 publish_band_scan: true
 publish_point_map: false    # also a voxel-downsampled 3D point map on point_map
 point_map_voxel: 0.05       # m

@@ -16,7 +16,7 @@ backoff_distance: 0.25      # m reversed after a stall, then it faces the (repla
 backoff_speed: 0.1          # m/s
 max_recoveries: 3           # stalls per goal before it stops and reports "stuck"
 rate_hz: 20.0
-pose_timeout: 0.5           # s: an older robot pose stops the robot
+tf_max_age: 0.5             # s: an older robot pose stops the robot (the TF policy)
 align_at_goal: false        # true: at the goal, turn on the spot to the goal pose's heading (exploration sets it)
 yaw_tolerance: 0.15         # rad: that heading is reached this well
 publish_tracks: true        # false: cmd_vel only (cmd_vel_tracks_node makes the track speeds, as when the firmware drives)

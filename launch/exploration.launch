@@ -6,7 +6,9 @@
   <arg name="robots" default="[robot1, robot2]"/>
   <arg name="map_topic" default="/map"/>
   <arg name="detector" default="rrt"/>  <!-- rrt | wavefront -->
-  <node pkg="fleet_mapping" type="exploration_node" name="exploration" output="screen">
+  <arg name="respawn" default="false"/>  <!-- true: started again 1 s after it dies -->
+  <node pkg="fleet_mapping" type="exploration_node" name="exploration" output="screen"
+        respawn="$(arg respawn)" respawn_delay="1">
     <rosparam command="load" file="$(arg config)"/>
     <rosparam param="robots" subst_value="true">$(arg robots)</rosparam>
     <param name="map_topic" value="$(arg map_topic)"/>

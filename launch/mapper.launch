@@ -10,8 +10,12 @@
   <arg name="odom_frame" default="$(arg ns)/odom"/>
   <arg name="robot_height" default="0.40"/>
   <arg name="tf_fallback_latest" default="false"/>
-  <arg name="max_cloud_age" default="1.0"/>
-  <node pkg="fleet_mapping" type="mapper_node" name="mapper" ns="$(arg ns)" output="screen">
+  <arg name="tf_max_age" default="1.0"/>
+  <arg name="respawn" default="false"/>
+  <arg name="autosave_path" default=""/>  <!-- base path of the saved state ("": none) -->
+  <arg name="resume" default="false"/>    <!-- start from the state saved at autosave_path -->
+  <node pkg="fleet_mapping" type="mapper_node" name="mapper" ns="$(arg ns)" output="screen"
+        respawn="$(arg respawn)" respawn_delay="1">
     <rosparam command="load" file="$(arg config)"/>
     <rosparam param="initial_pose" subst_value="true">$(arg initial_pose)</rosparam>
     <param name="matcher/enabled" value="$(arg drift_correction)"/>
@@ -19,7 +23,9 @@
     <param name="odom_frame" value="$(arg odom_frame)"/>
     <param name="robot_height" value="$(arg robot_height)"/>
     <param name="tf_fallback_latest" value="$(arg tf_fallback_latest)"/>
-    <param name="max_cloud_age" value="$(arg max_cloud_age)"/>
+    <param name="tf_max_age" value="$(arg tf_max_age)"/>
+    <param name="autosave_path" value="$(arg autosave_path)"/>
+    <param name="resume" value="$(arg resume)"/>
     <remap from="cloud" to="$(arg cloud)"/>
   </node>
 </launch>

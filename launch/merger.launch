@@ -4,7 +4,9 @@
 <launch>
   <arg name="config" default="$(find fleet_mapping)/config/merger.yaml"/>
   <arg name="poses" default=""/>
-  <node pkg="fleet_mapping" type="map_merge_node" name="map_merge" output="screen">
+  <arg name="respawn" default="false"/>  <!-- true: started again 1 s after it dies -->
+  <node pkg="fleet_mapping" type="map_merge_node" name="map_merge" output="screen"
+        respawn="$(arg respawn)" respawn_delay="1">
     <rosparam command="load" file="$(arg config)"/>
     <rosparam if="$(eval poses != '')" command="load" file="$(arg poses)"/>
   </node>

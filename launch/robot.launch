@@ -22,25 +22,32 @@
   <arg name="recognition" default="false"/>
   <arg name="map_frame" default="$(arg ns)/map"/>  <!-- "map": the robot localised on a building map (no mapper) -->
   <arg name="object_library" default="$(env HOME)/.ros/fleet_mapping/objects"/>
+  <arg name="respawn" default="false"/>  <!-- true: a node that dies is started again (1 s later) -->
+  <arg name="mapper_autosave" default=""/>  <!-- base path: the mapper saves its state there; with respawn it resumes from it -->
+  <arg name="mapper_resume" default="$(eval arg('respawn') and arg('mapper_autosave') != '')"/>
   <group ns="$(arg ns)">
     <param name="robot_description" command="$(find fleet_mapping)/scripts/prefix_urdf $(arg urdf) $(arg ns)"/>
     <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher">
       <param name="publish_frequency" value="20.0"/>
     </node>
-    <node if="$(arg costmap)" pkg="fleet_mapping" type="costmap_node" name="costmap" output="screen">
+    <node if="$(arg costmap)" pkg="fleet_mapping" type="costmap_node" name="costmap" output="screen"
+          respawn="$(arg respawn)" respawn_delay="1">
       <rosparam command="load" file="$(arg costmap_config)"/>
       <param name="global_frame" value="$(arg map_frame)"/>
     </node>
-    <node if="$(arg planning)" pkg="fleet_mapping" type="planner_node" name="planner" output="screen">
+    <node if="$(arg planning)" pkg="fleet_mapping" type="planner_node" name="planner" output="screen"
+          respawn="$(arg respawn)" respawn_delay="1">
       <rosparam command="load" file="$(arg planner_config)"/>
       <param name="use_costmap" value="$(arg costmap)"/>
       <param name="map_frame" value="$(arg map_frame)"/>
     </node>
-    <node if="$(arg recognition)" pkg="fleet_mapping" type="recogniser_node" name="recogniser" output="screen">
+    <node if="$(arg recognition)" pkg="fleet_mapping" type="recogniser_node" name="recogniser" output="screen"
+          respawn="$(arg respawn)" respawn_delay="1">
       <rosparam command="load" file="$(find fleet_mapping)/config/recogniser.yaml"/>
       <param name="library_dir" value="$(arg object_library)"/>
     </node>
-    <node if="$(arg mission)" pkg="fleet_mapping" type="mission_node" name="mission" output="screen">
+    <node if="$(arg mission)" pkg="fleet_mapping" type="mission_node" name="mission" output="screen"
+          respawn="$(arg respawn)" respawn_delay="1">
       <rosparam command="load" file="$(find fleet_mapping)/config/mission.yaml"/>
       <param name="align_at_goal" value="$(arg align_at_goal)"/>
       <param name="publish_tracks" value="$(arg mission_tracks)"/>
@@ -52,5 +59,8 @@
     <arg name="config" value="$(arg mapper_config)"/>
     <arg name="initial_pose" value="$(arg initial_pose)"/>
     <arg name="drift_correction" value="$(arg drift_correction)"/>
+    <arg name="respawn" value="$(arg respawn)"/>
+    <arg name="autosave_path" value="$(arg mapper_autosave)"/>
+    <arg name="resume" value="$(arg mapper_resume)"/>
   </include>
 </launch>

@@ -25,6 +25,8 @@ catkin_add_gtest(test_planning test/unit/test_planning.cpp)
 target_link_libraries(test_planning fleet_mapping_planning fleet_mapping_planning_ompl GTest::gtest_main)
 
 # The mapping core on its own.
+catkin_add_gtest(test_mapper_state_file test/unit/test_mapper_state_file.cpp)
+target_link_libraries(test_mapper_state_file fleet_mapping_mapping GTest::gtest_main)
 catkin_add_gtest(test_mapping_grid test/unit/test_mapping_grid.cpp)
 target_link_libraries(test_mapping_grid fleet_mapping_mapping GTest::gtest_main)
 catkin_add_gtest(test_scan_matcher test/unit/test_scan_matcher.cpp)
@@ -53,6 +55,8 @@ target_include_directories(test_recognition_sim PRIVATE test)
 # Conversions and params: the ROS layer without a roscore.
 catkin_add_gtest(test_conversions test/unit/test_conversions.cpp)
 target_link_libraries(test_conversions fleet_mapping_ros GTest::gtest_main)
+catkin_add_gtest(test_tf_policy test/unit/test_tf_policy.cpp)
+target_link_libraries(test_tf_policy fleet_mapping_ros GTest::gtest_main)
 
 # rostests: few, short, each launching the real launch files.
 function(fm_rostest name)
@@ -78,6 +82,9 @@ target_link_libraries(exploration_test fleet_mapping_ros fleet_mapping_eval)
 add_dependencies(exploration_test ${PROJECT_NAME}_generate_messages_cpp exploration_node)
 fm_rostest(exploration_faults)
 add_dependencies(exploration_faults_test ${PROJECT_NAME}_generate_messages_cpp exploration_node)
+fm_rostest(robot_faults)
+add_dependencies(robot_faults_test ${PROJECT_NAME}_generate_messages_cpp sim_node mapper_node costmap_node planner_node
+  mission_node map_merge_node exploration_node)
 fm_rostest(stock_client)
 target_include_directories(stock_client_test PRIVATE test firmware/protocol)
 add_dependencies(stock_client_test serial_bridge_node)

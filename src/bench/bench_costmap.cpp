@@ -18,7 +18,6 @@
 #include <memory>
 #include <random>
 #include <string>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "bench_maps.h"
@@ -178,12 +177,12 @@ void benchCameraLayer(const fm::OccupancyGridData& map) {
 
 int main() {
   cv::setNumThreads(1);  // one core, as the costmap node has (the whole-map figure also has OpenCV on all)
-  const cv::Mat img = cv::imread(fm_bench::willowPath(), cv::IMREAD_GRAYSCALE);
-  if (img.empty()) {
+  const auto loaded = fm_bench::loadWillow();
+  if (!loaded) {
     std::printf("willow: skipped (no ../shared/data next to the source tree)\n");
     return 0;
   }
-  const fm::OccupancyGridData willow = fm_bench::fromImage(img, 0.05);
+  const fm::OccupancyGridData& willow = *loaded;
   benchUpdate("1e6", fm_bench::upsampledCrop(willow, 380, 300, 200, 200, 5));
   benchUpdate("4e6", fm_bench::upsampledCrop(willow, 380, 300, 400, 400, 5));
   benchWholeMap(willow);

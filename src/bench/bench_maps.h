@@ -1,10 +1,11 @@
 #pragma once
 // Maps and map updates shared by the benchmark programs.
 #include <algorithm>
-#include <opencv2/core.hpp>
+#include <optional>
 #include <random>
 #include <string>
 
+#include "fleet_mapping/common/map_file.h"
 #include "fleet_mapping/common/occupancy_grid.h"
 #include "fleet_mapping/costmap/costmap.h"
 
@@ -13,22 +14,23 @@ namespace fm_bench {
 namespace fm = fleet_mapping;
 namespace fc = fleet_mapping::costmap;
 
-// map_server image semantics: dark occupied, light free, the rest (205) unknown.
-inline fm::OccupancyGridData fromImage(const cv::Mat& img, double res) {
-  fm::OccupancyGridData g;
-  g.width = img.cols, g.height = img.rows, g.resolution = res;
-  g.data.resize(g.cells());
-  for (int r = 0; r < img.rows; ++r)
-    for (int c = 0; c < img.cols; ++c) {
-      const int v = img.at<uint8_t>(r, c);
-      g.data[static_cast<size_t>(img.rows - 1 - r) * g.width + c] = v < 100 ? 100 : (v > 230 ? 0 : -1);
-    }
-  return g;
-}
-
 // The Willow Garage map (1165x945 at 0.05 m) in ../shared/data, next to the source tree.
 inline std::string willowPath() {
   return std::string(FM_SOURCE_DIR) + "/../shared/data/maps/willow/navigation_stage_willow-full-0.05.pgm";
+}
+
+// The Willow Garage map through the package's map-image loader, with the benchmarks' rules since they began: a
+// pixel below 100 occupied, above 230 free, the rest unknown (map_server's defaults would also free 206..230).
+// nullopt without ../shared/data.
+inline std::optional<fm::OccupancyGridData> loadWillow() {
+  fm::MapImageRules rules;
+  rules.resolution = 0.05;
+  rules.occupied_thresh = 1.0 - 99.5 / 255.0, rules.free_thresh = 1.0 - 230.5 / 255.0;
+  try {
+    return fm::loadMapImage(willowPath(), rules);
+  } catch (const fm::MapFileError&) {
+    return std::nullopt;
+  }
 }
 
 // The cells [x0, x0 + w) x [y0, y0 + h) of g, each split into factor x factor cells (a finer grid of the same

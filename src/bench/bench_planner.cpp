@@ -12,7 +12,6 @@
 #include <algorithm>
 #include <cstdio>
 #include <opencv2/core/utility.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <random>
 
 #include "bench_maps.h"
@@ -27,7 +26,6 @@ namespace fp = fleet_mapping::planning;
 namespace fc = fleet_mapping::costmap;
 using fm_bench::Clock;
 using fm_bench::fastest;
-using fm_bench::fromImage;
 using fm_bench::Updates;
 using fm_bench::median;
 using fm_bench::msSince;
@@ -262,9 +260,9 @@ void benchShort(const fm::OccupancyGridData& grid) {
 
 int main() {
   cv::setNumThreads(1);  // one core, like the BFS floor
-  const cv::Mat img = cv::imread(fm_bench::willowPath(), cv::IMREAD_GRAYSCALE);
-  if (img.empty()) std::printf("willow: skipped (no ../shared/data)\n");
-  else bench("willow", fromImage(img, 0.05), true);
+  const auto willow = fm_bench::loadWillow();
+  if (!willow) std::printf("willow: skipped (no ../shared/data)\n");
+  else bench("willow", *willow, true);
   const fm::OccupancyGridData r = rooms();
   bench("rooms_1cm", r, false);
   benchShort(r);

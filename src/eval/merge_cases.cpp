@@ -13,16 +13,6 @@ namespace fleet_mapping {
 namespace eval {
 namespace {
 
-OccupancyGridData subGrid(const OccupancyGridData& g, int x0, int y0, int w, int h) {
-  OccupancyGridData out;
-  out.width = w, out.height = h, out.resolution = g.resolution;
-  out.origin = g.origin + g.resolution * Eigen::Vector2d(x0, y0);
-  out.data.resize(static_cast<size_t>(w) * h);
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) out.data[static_cast<size_t>(y) * w + x] = g.at(x0 + x, y0 + y);
-  return out;
-}
-
 // The grid g (frame S) re-gridded in frame F with S_T_F = P: a canvas holding all of it, origin at F's zero.
 OccupancyGridData regrid(const OccupancyGridData& g, const Pose2D& P) {
   const double r = g.resolution;
@@ -56,9 +46,9 @@ MergeCase cropCase(const std::string& name, const OccupancyGridData& source, dou
   c.has_truth = true;
   const bool along_x = known.width >= known.height;
   const int W = along_x ? known.width : known.height, crop = static_cast<int>(std::lround(W / (2.0 - overlap)));
-  c.a = along_x ? subGrid(known, 0, 0, crop, known.height) : subGrid(known, 0, 0, known.width, crop);
-  const OccupancyGridData b0 = along_x ? subGrid(known, W - crop, 0, crop, known.height)
-                                       : subGrid(known, 0, W - crop, known.width, crop);
+  c.a = along_x ? cropGrid(known, 0, 0, crop, known.height) : cropGrid(known, 0, 0, known.width, crop);
+  const OccupancyGridData b0 = along_x ? cropGrid(known, W - crop, 0, crop, known.height)
+                                       : cropGrid(known, 0, W - crop, known.width, crop);
   // b's frame: rotated by angle about b0's centre, then shifted (S_T_b).
   const Eigen::Vector2d centre = b0.origin + 0.5 * b0.resolution * Eigen::Vector2d(b0.width, b0.height);
   const double cs = std::cos(angle), sn = std::sin(angle);

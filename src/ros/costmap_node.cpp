@@ -5,6 +5,7 @@
 
 #include <sstream>
 
+#include "fleet_mapping/common/pose_lift.h"
 #include "fleet_mapping/common/settings_error.h"
 #include "fleet_mapping/ros/conversions.h"
 #include "fleet_mapping/ros/params.h"
@@ -12,7 +13,12 @@
 namespace fleet_mapping {
 
 CostmapNode::CostmapNode(ros::NodeHandle nh, ros::NodeHandle pnh)
-    : nh_(nh), pnh_(pnh), loader_("fleet_mapping", "fleet_mapping::costmap::Layer"), tf_listener_(tf_buffer_) {
+    : nh_(nh),
+      pnh_(pnh),
+      loader_("fleet_mapping", "fleet_mapping::costmap::Layer"),
+      tf_listener_(tf_buffer_),
+      tf_(tf_buffer_, ros_conv::readTfPolicy(ros_conv::RosParamSource(pnh), {0.0, 1.0, 0.05, false})),
+      diagnostics_("costmap", tf_, nh) {
   const ros_conv::RosParamSource params(pnh_);
   bool track_unknown = true;
   params.read("track_unknown_space", track_unknown);
@@ -118,12 +124,11 @@ costmap::Polygon CostmapNode::readFootprint() const {
 }
 
 void CostmapNode::update() {
-  Pose2D robot;
-  try {
-    robot = ros_conv::toPose2D(tf_buffer_.lookupTransform(global_frame_, base_frame_, ros::Time(0)).transform);
-  } catch (const tf2::TransformException& e) {  // the static and inflation layers do not need it
-    ROS_WARN_THROTTLE(10.0, "costmap: no robot pose (%s): layers get (0, 0, 0)", e.what());
-  }
+  std::string why;
+  const auto pose = tf_.latest(global_frame_, base_frame_, why);
+  if (!pose)  // the static and inflation layers do not need it
+    ROS_WARN_THROTTLE(10.0, "costmap: no robot pose (%s): layers get (0, 0, 0)", why.c_str());
+  const Pose2D robot = pose ? flattenPose(*pose) : Pose2D{};
   costmap::CellBox box;
   try {
     box = layered_->updateMap(robot.x, robot.y, robot.yaw);

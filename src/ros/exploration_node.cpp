@@ -28,7 +28,12 @@ bool startsWith(const std::string& s, const char* prefix) { return s.rfind(prefi
 
 }  // namespace
 
-ExplorationNode::ExplorationNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh), tf_listener_(tf_buffer_) {
+ExplorationNode::ExplorationNode(ros::NodeHandle nh, ros::NodeHandle pnh)
+    : nh_(nh),
+      pnh_(pnh),
+      tf_listener_(tf_buffer_),
+      tf_(tf_buffer_, ros_conv::readTfPolicy(ros_conv::RosParamSource(pnh), {0.1, 3.0, 0.05, false})),
+      diagnostics_("exploration", tf_, nh) {
   const ros_conv::RosParamSource params(pnh_);
   exploration::ExplorerSettings s = exploration::readExplorerSettings(params);
   std::vector<std::string> names;
@@ -41,9 +46,6 @@ ExplorationNode::ExplorationNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(
                         {"planner_status_topic", &planner}, {"mission_status_topic", &mission}, {"map_topic", &map_topic},
                         {"robot_map_topic", &own_map}})
     params.read(key, *v);
-  params.read("robot_timeout", robot_timeout_);
-  params.read("tf_timeout", tf_timeout_);
-  require(robot_timeout_ > 0.0 && tf_timeout_ >= 0.0, "~robot_timeout/~tf_timeout", "must be > 0 s, >= 0 s");
   double rate = 1.0;
   params.read("rate_hz", rate);
   require(rate > 0.0, "~rate_hz", "must be > 0");
@@ -155,15 +157,9 @@ std::vector<exploration::FleetRobotInput> ExplorationNode::robotInputs() {
 
 exploration::RobotInput ExplorationNode::poseIn(const std::string& frame, const Robot& r, std::string& why) {
   exploration::RobotInput in;
-  try {
-    const auto t = tf_buffer_.lookupTransform(frame, r.base_frame, ros::Time(0), ros::Duration(tf_timeout_));
-    const double age = (ros::Time::now() - t.header.stamp).toSec();
-    in.position = {t.transform.translation.x, t.transform.translation.y};
-    in.available = age <= robot_timeout_;
-    if (!in.available) why = "its pose in " + frame + " is " + std::to_string(age) + " s old";
-  } catch (const tf2::TransformException& e) {
-    in.available = false, why = e.what();
-  }
+  const auto t = tf_.latest(frame, r.base_frame, why);
+  in.available = t.has_value();
+  if (t) in.position = t->translation().head<2>();
   return in;
 }
 
@@ -196,16 +192,17 @@ void ExplorationNode::sendGoal(size_t robot, const exploration::RobotGoal& goal)
   geometry_msgs::PoseStamped p;
   p.header = ros_conv::header(frame, ros::Time(0));
   p.pose = ros_conv::toPose({goal.approach.x(), goal.approach.y(), goal.facing});
-  try {
-    geometry_msgs::PoseStamped out = tf_buffer_.transform(p, r.goal_frame, ros::Duration(tf_timeout_));
+  std::string why;
+  if (auto placed = tf_.pose(p, r.goal_frame, why)) {
+    geometry_msgs::PoseStamped out = *placed;
     out.header.stamp = ros::Time::now();
     r.goal_pub.publish(out);
     r.goal_sent = ros::Time::now();
     ROS_INFO("exploration: %s to (%.2f, %.2f) in %s to see the frontier at (%.2f, %.2f), gain %.1f m2, %.1f m away",
              r.name.c_str(), goal.approach.x(), goal.approach.y(), frame.c_str(), goal.frontier.x(),
              goal.frontier.y(), goal.gain, goal.distance);
-  } catch (const tf2::TransformException& e) {
-    ROS_WARN("exploration: cannot send %s its goal (%s); it is given again", r.name.c_str(), e.what());
+  } else {
+    ROS_WARN("exploration: cannot send %s its goal (%s); it is given again", r.name.c_str(), why.c_str());
     explorer_->release(robot);
   }
 }

@@ -11,12 +11,18 @@
 #include "fleet_mapping/common/pose_lift.h"
 #include "fleet_mapping/common/settings_error.h"
 #include "fleet_mapping/mapping/mapper_params.h"
+#include "fleet_mapping/mapping/mapper_state_file.h"
 #include "fleet_mapping/ros/conversions.h"
 #include "fleet_mapping/ros/params.h"
 
 namespace fleet_mapping {
 
-MapperNode::MapperNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh), tf_listener_(tf_buffer_) {
+MapperNode::MapperNode(ros::NodeHandle nh, ros::NodeHandle pnh)
+    : nh_(nh),
+      pnh_(pnh),
+      tf_listener_(tf_buffer_),
+      tf_(tf_buffer_, ros_conv::readTfPolicy(ros_conv::RosParamSource(pnh), {0.2, 1.0, 0.05, false})),
+      diagnostics_("mapper", tf_, nh) {
   const ros_conv::RosParamSource params(pnh_);
   mapping::MapperSettings ms = mapping::readMapperSettings(params);
   ms.robot_height = robotHeight(ms.robot_height);
@@ -26,12 +32,8 @@ MapperNode::MapperNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(
   map_frame_ = prefix + "map", odom_frame_ = prefix + "odom";
   params.read("map_frame", map_frame_);
   params.read("odom_frame", odom_frame_);
-  params.read("tf_timeout", tf_timeout_);
   params.read("transform_tolerance", transform_tolerance_);
-  params.read("max_cloud_age", max_cloud_age_);
-  params.read("future_tolerance", future_tolerance_);
   params.read("publish_band_scan", publish_band_scan_);
-  params.read("tf_fallback_latest", tf_fallback_latest_);
   std::vector<double> initial{0.0, 0.0, 0.0};
   params.read("initial_pose", initial);
   require(initial.size() == 3, "~initial_pose", "expected [x, y, yaw]");
@@ -39,6 +41,11 @@ MapperNode::MapperNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(
   std::string initial_map;
   params.read("initial_map", initial_map);
   if (!initial_map.empty()) mapper_->loadMap(loadMapFile(initial_map));
+  readAutosave(params);
+  params.read("cloud_timeout", cloud_timeout_);
+  require(cloud_timeout_ > 0.0, "~cloud_timeout", "must be > 0 s");
+  last_cloud_ = ros::WallTime::now();
+  diagnostics_.add("clouds", [this](diagnostic_updater::DiagnosticStatusWrapper& s) { reportClouds(s); });
   bool point_map = false;
   double voxel = 0.05;
   int stride = 4;
@@ -89,6 +96,54 @@ MapperNode::MapperNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(
            mapping::readMatcherSettings(params).enabled ? "on" : "off");
 }
 
+// ~autosave_path: the state saved every ~autosave_period (wall) when it changed; ~resume: start from it.
+void MapperNode::readAutosave(const ParamSource& params) {
+  double period = 30.0;
+  bool resume = false;
+  params.read("autosave_path", autosave_path_);
+  params.read("autosave_period", period);
+  params.read("resume", resume);
+  require(period > 0.0, "~autosave_period", "must be > 0 s");
+  require(!resume || !autosave_path_.empty(), "~resume", "needs ~autosave_path");
+  if (resume) resumeFrom(autosave_path_);
+  if (!autosave_path_.empty())
+    autosave_timer_ = nh_.createWallTimer(ros::WallDuration(period), [this](const ros::WallTimerEvent&) { autosave(); });
+}
+
+// A bad or missing saved state is said and the mapper starts empty: a node that respawns must not die on it.
+void MapperNode::resumeFrom(const std::string& base) {
+  try {
+    const auto s = mapping::loadMapperState(base);
+    if (!s) {
+      ROS_INFO("mapper: nothing saved at %s yet: starting empty", base.c_str());
+      return;
+    }
+    mapper_->loadMap(s->map);
+    mapper_->setMapToOdom(s->map_to_odom);
+    for (const auto& o : s->objects) mapper_->placeObject(o);
+    ROS_INFO("mapper: resumed from %s.yaml (%dx%d cells, %zu objects, map -> odom %.3f %.3f %.3f)", base.c_str(),
+             s->map.width, s->map.height, s->objects.size(), s->map_to_odom.x, s->map_to_odom.y, s->map_to_odom.yaw);
+  } catch (const std::exception& e) {
+    ROS_ERROR("mapper: cannot resume from %s (%s): starting empty", base.c_str(), e.what());
+  }
+}
+
+void MapperNode::autosave() {
+  mapping::MapperState s;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!unsaved_) return;
+    s = {mapper_->occupancy(), mapper_->objects(), mapper_->mapToOdom()};
+    unsaved_ = false;
+  }
+  if (s.map.width <= 0) return;  // nothing mapped yet
+  try {
+    saveMapperState(s, autosave_path_);
+  } catch (const std::exception& e) {
+    ROS_ERROR_THROTTLE(60.0, "mapper: autosave to %s failed: %s", autosave_path_.c_str(), e.what());
+  }
+}
+
 // The robot's height from its URDF (robot_description in this namespace) when there is one.
 double MapperNode::robotHeight(double fallback) const {
   const auto model = ros_conv::robotModelOf(nh_);
@@ -97,34 +152,38 @@ double MapperNode::robotHeight(double fallback) const {
 }
 
 bool MapperNode::lookupSensor(const sensor_msgs::PointCloud2& msg, Eigen::Isometry3d& odom_T_sensor) {
-  const ros::Time now = ros::Time::now();
-  if (msg.header.stamp > now + ros::Duration(future_tolerance_)) {
-    ROS_WARN_THROTTLE(5.0, "mapper: cloud stamped %.3f s in the future; skipped", (msg.header.stamp - now).toSec());
-    return false;
-  }
-  if (now - msg.header.stamp > ros::Duration(max_cloud_age_)) {
-    ROS_WARN_THROTTLE(5.0, "mapper: cloud %.3f s old; skipped", (now - msg.header.stamp).toSec());
-    return false;
-  }
-  std::string frame = msg.header.frame_id;
-  if (!frame.empty() && frame[0] == '/') frame.erase(0, 1);  // tf1-style names: tf2 takes them without '/'
-  try {
-    odom_T_sensor = tf2::transformToEigen(
-        tf_buffer_.lookupTransform(odom_frame_, frame, msg.header.stamp, ros::Duration(tf_timeout_)));
-    return true;
-  } catch (const tf2::TransformException& e) {
-    if (tf_fallback_latest_ && tf_buffer_.canTransform(odom_frame_, frame, ros::Time(0))) {
-      ROS_WARN_THROTTLE(5.0, "mapper: no transform at the cloud's stamp (%s); using the latest", e.what());
-      odom_T_sensor = tf2::transformToEigen(tf_buffer_.lookupTransform(odom_frame_, frame, ros::Time(0)));
-      return true;
-    }
-    ROS_WARN_THROTTLE(5.0, "mapper: no transform %s -> %s at the cloud's stamp: %s; skipped", odom_frame_.c_str(),
-                      frame.c_str(), e.what());
-    return false;
-  }
+  std::string why;
+  const auto t = tf_.atStamp(odom_frame_, msg.header.frame_id, msg.header.stamp, why);
+  if (!t) ROS_WARN_THROTTLE(5.0, "mapper: cloud in %s skipped: %s", msg.header.frame_id.c_str(), why.c_str());
+  if (t) odom_T_sensor = *t;
+  return t.has_value();
+}
+
+// Clouds from two publishers are two robots under one name (or a bag played beside the camera): one robot's
+// TF would place the other's clouds, so none is mapped until one of them is gone.
+bool MapperNode::oneCloudSource() {
+  if (cloud_sub_.getNumPublishers() <= 1) return true;
+  ++clouds_refused_;
+  ROS_ERROR_THROTTLE(5.0, "mapper: %u publishers on %s: two robots named %s? Not mapping until one is gone",
+                     cloud_sub_.getNumPublishers(), cloud_sub_.getTopic().c_str(), nh_.getNamespace().c_str());
+  return false;
+}
+
+// The camera's health: when the last cloud came (wall clock) and whether two sources are mixed.
+void MapperNode::reportClouds(diagnostic_updater::DiagnosticStatusWrapper& stat) {
+  const double age = (ros::WallTime::now() - last_cloud_).toSec();
+  const unsigned publishers = cloud_sub_.getNumPublishers();
+  if (publishers > 1) stat.summary(diagnostic_msgs::DiagnosticStatus::ERROR, "two cloud sources: not mapping");
+  else if (age > cloud_timeout_) stat.summaryf(diagnostic_msgs::DiagnosticStatus::WARN, "no cloud for %.1f s", age);
+  else stat.summary(diagnostic_msgs::DiagnosticStatus::OK, "clouds arriving");
+  stat.add("last cloud (s ago)", age);
+  stat.add("publishers", publishers);
+  stat.add("refused: two sources", clouds_refused_);
 }
 
 void MapperNode::onCloud(const sensor_msgs::PointCloud2::ConstPtr& msg) {
+  last_cloud_ = ros::WallTime::now();
+  if (!oneCloudSource()) return;
   PointView view;
   std::string why;
   Eigen::Isometry3d odom_T_sensor;
@@ -139,7 +198,7 @@ void MapperNode::onCloud(const sensor_msgs::PointCloud2::ConstPtr& msg) {
     ROS_WARN_THROTTLE(5.0, "mapper: cloud not inserted: %s", rep.why.c_str());
     return;
   }
-  dirty_ = true;
+  dirty_ = unsaved_ = true;
   const Eigen::Isometry3d map_T_sensor = liftPose(mapper_->mapToOdom()) * odom_T_sensor;
   const double res = mapper_->settings().resolution;
   sensor_cell_ = {static_cast<int>(std::floor(map_T_sensor.translation().x() / res)),
@@ -215,20 +274,20 @@ void MapperNode::onObject(const MapObject::ConstPtr& msg) {
     ROS_WARN_THROTTLE(5.0, "mapper: ignoring an object without a name or with a non-finite belief");
     return;
   }
-  geometry_msgs::PoseStamped in_odom;
-  try {
-    in_odom = tf_buffer_.transform(msg->pose, odom_frame_, ros::Duration(tf_timeout_));
-  } catch (const tf2::TransformException& e) {
-    ROS_WARN_THROTTLE(5.0, "mapper: object '%s' not placed: %s", msg->name.c_str(), e.what());
+  std::string why;
+  const auto in_odom = tf_.pose(msg->pose, odom_frame_, why);
+  if (!in_odom) {
+    ROS_WARN_THROTTLE(5.0, "mapper: object '%s' not placed: %s", msg->name.c_str(), why.c_str());
     return;
   }
   {
     std::lock_guard<std::mutex> lock(mutex_);
     const Pose2D c = mapper_->mapToOdom();
-    const auto& p = in_odom.pose.position;
+    const auto& p = in_odom->pose.position;
     const double x = std::cos(c.yaw) * p.x - std::sin(c.yaw) * p.y + c.x;
     const double y = std::sin(c.yaw) * p.x + std::cos(c.yaw) * p.y + c.y;
     mapper_->placeObject({msg->name, Eigen::Vector3d(x, y, p.z), msg->belief});
+    unsaved_ = true;
   }
   publishObjectsAndPoints();  // at once: with a stopped clock (a finished bag) the timer would not tick
 }
@@ -276,7 +335,7 @@ bool MapperNode::onLoad(nav_msgs::LoadMap::Request& req, nav_msgs::LoadMap::Resp
     std::lock_guard<std::mutex> lock(mutex_);
     mapper_->loadMap(map);
     canvas_.reset();
-    dirty_ = true;
+    dirty_ = unsaved_ = true;
     res.map = ros_conv::toOccupancyGridMsg(map, map_frame_, ros::Time::now());
     res.result = nav_msgs::LoadMap::Response::RESULT_SUCCESS;
   } catch (const MapFileError& e) {

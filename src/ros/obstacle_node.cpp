@@ -14,7 +14,12 @@
 namespace fleet_mapping {
 namespace fi = infrastructure;
 
-ObstacleNode::ObstacleNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh), tf_listener_(tf_buffer_) {
+ObstacleNode::ObstacleNode(ros::NodeHandle nh, ros::NodeHandle pnh)
+    : nh_(nh),
+      pnh_(pnh),
+      tf_listener_(tf_buffer_),
+      tf_(tf_buffer_, ros_conv::readTfPolicy(ros_conv::RosParamSource(pnh), {0.05, 1.0, 0.05, false})),
+      diagnostics_("obstacles", tf_, nh) {
   const ros_conv::RosParamSource p(pnh_);
   std::vector<std::string> names;
   double rate = 5.0;
@@ -23,10 +28,8 @@ ObstacleNode::ObstacleNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), p
   p.read("map_frame", map_frame_);
   p.read("rate_hz", rate);
   p.read("max_detection_age", max_age_);
-  p.read("tf_timeout", tf_timeout_);
   require(rate > 0.0 && rate <= 50.0, "~rate_hz", "must be in (0, 50] Hz");
   require(max_age_ > 0.0, "~max_detection_age", "must be > 0 s");
-  require(tf_timeout_ >= 0.0 && tf_timeout_ < 1.0, "~tf_timeout", "must be in [0, 1) s");
   locator_ = fi::readLocatorSettings(p);
   tracker_ = std::make_unique<fi::ObstacleTracker>(fi::readTrackerSettings(p));
   obstacles_pub_ = nh_.advertise<ObstacleArray>("obstacles", 1, true);
@@ -78,14 +81,13 @@ bool ObstacleNode::frameOf(const Camera& c, fi::CameraFrame& frame) {
     ROS_WARN_THROTTLE(10.0, "obstacles: camera %s skipped: %s", c.name.c_str(), c.info ? why.c_str() : "no CameraInfo yet");
     return false;
   }
-  try {
-    frame.camera.world_T_optical = tf2::transformToEigen(tf_buffer_.lookupTransform(
-        map_frame_, c.detections->header.frame_id, c.detections->header.stamp, ros::Duration(tf_timeout_)));
-  } catch (const tf2::TransformException& e) {
+  const auto placed = tf_.atStamp(map_frame_, c.detections->header.frame_id, c.detections->header.stamp, why);
+  if (!placed) {
     ROS_WARN_THROTTLE(10.0, "obstacles: camera %s skipped: no TF %s -> %s (%s)", c.name.c_str(), map_frame_.c_str(),
-                      c.detections->header.frame_id.c_str(), e.what());
+                      c.detections->header.frame_id.c_str(), why.c_str());
     return false;
   }
+  frame.camera.world_T_optical = *placed;
   std::string ignored;  // every reason, once per frame: one throttled line says them all
   int bad = 0;
   for (const BoxDetection& d : c.detections->detections) {

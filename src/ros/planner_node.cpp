@@ -12,7 +12,12 @@
 
 namespace fleet_mapping {
 
-PlannerNode::PlannerNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh), tf_listener_(tf_buffer_) {
+PlannerNode::PlannerNode(ros::NodeHandle nh, ros::NodeHandle pnh)
+    : nh_(nh),
+      pnh_(pnh),
+      tf_listener_(tf_buffer_),
+      tf_(tf_buffer_, ros_conv::readTfPolicy(ros_conv::RosParamSource(pnh), {0.2, 1.0, 0.05, false})),
+      diagnostics_("planner", tf_, nh) {
   const ros_conv::RosParamSource params(pnh_);
   settings_ = planning::readPlannerSettings(params);
   std::string which = "circumscribed";
@@ -31,7 +36,6 @@ PlannerNode::PlannerNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh
   params.read("map_frame", map_frame_);
   params.read("base_frame", base_frame_);
   params.read("replan_check", replan_check_);
-  params.read("tf_timeout", tf_timeout_);
   double replan_period = 2.0;
   params.read("replan_period", replan_period);
   if (replan_period > 0.0)
@@ -90,29 +94,26 @@ void PlannerNode::mapChanged() {
 }
 
 void PlannerNode::onGoal(const geometry_msgs::PoseStamped::ConstPtr& msg) {
-  try {
-    const auto in_map = tf_buffer_.transform(*msg, map_frame_, ros::Duration(tf_timeout_));
-    goal_ = Eigen::Vector2d(in_map.pose.position.x, in_map.pose.position.y);
-    const auto& q = in_map.pose.orientation;
+  std::string why;
+  if (const auto in_map = tf_.pose(*msg, map_frame_, why)) {
+    goal_ = Eigen::Vector2d(in_map->pose.position.x, in_map->pose.position.y);
+    const auto& q = in_map->pose.orientation;
     goal_yaw_.reset();
-    if (q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w > 0.25) goal_yaw_ = ros_conv::toPose2D(in_map.pose).yaw;
-  } catch (const tf2::TransformException& e) {
+    if (q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w > 0.25) goal_yaw_ = ros_conv::toPose2D(in_map->pose).yaw;
+  } else {
     goal_.reset();
-    publish({}, std::string("goal not in ") + map_frame_ + ": " + e.what());
+    publish({}, "goal not in " + map_frame_ + ": " + why);
     return;
   }
   replan("new goal");
 }
 
 bool PlannerNode::robotPosition(Eigen::Vector2d& at) {
-  try {
-    const auto t = tf_buffer_.lookupTransform(map_frame_, base_frame_, ros::Time(0), ros::Duration(tf_timeout_));
-    at = Eigen::Vector2d(t.transform.translation.x, t.transform.translation.y);
-    return true;
-  } catch (const tf2::TransformException& e) {
-    publish({}, std::string("no robot pose: ") + e.what());
-    return false;
-  }
+  std::string why;
+  const auto t = tf_.latest(map_frame_, base_frame_, why);
+  if (t) at = t->translation().head<2>();
+  else publish({}, "no robot pose: " + why);
+  return t.has_value();
 }
 
 void PlannerNode::replan(const std::string& why) {

@@ -30,7 +30,11 @@ visualization_msgs::Marker box(int id, const std::string& ns, const std::string&
 
 }  // namespace
 
-RecogniserNode::RecogniserNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {
+RecogniserNode::RecogniserNode(ros::NodeHandle nh, ros::NodeHandle pnh)
+    : nh_(nh),
+      pnh_(pnh),
+      tf_(tf_buffer_, ros_conv::readTfPolicy(ros_conv::RosParamSource(pnh), {0.2, 1.0, 0.05, false})),
+      diagnostics_("recogniser", tf_, nh) {
   const ros_conv::RosParamSource params(pnh_);
   seg_ = recognition::readSegmentationSettings(params);
   desc_ = recognition::readDescriptorSettings(params);
@@ -100,13 +104,13 @@ void RecogniserNode::onCloud(const sensor_msgs::PointCloud2::ConstPtr& msg) {
 }
 
 void RecogniserNode::place(const recognition::FrameResult& frame, const std::string& camera, const ros::Time& stamp) {
-  Eigen::Isometry3d map_T_camera;
-  try {
-    map_T_camera = tf2::transformToEigen(tf_.lookupTransform(map_frame_, camera, stamp, ros::Duration(0.2)));
-  } catch (const tf2::TransformException& e) {
-    ROS_WARN_THROTTLE(5.0, "recogniser: no %s -> %s at the cloud's time: %s", camera.c_str(), map_frame_.c_str(), e.what());
+  std::string why;
+  const auto placed = tf_.atStamp(map_frame_, camera, stamp, why);
+  if (!placed) {
+    ROS_WARN_THROTTLE(5.0, "recogniser: no %s -> %s at the cloud's time: %s", camera.c_str(), map_frame_.c_str(), why.c_str());
     return;
   }
+  const Eigen::Isometry3d& map_T_camera = *placed;
   std::vector<recognition::Observation> seen;
   for (const auto& d : frame.detections)
     if (d.match.known) seen.push_back({d.match.object, map_T_camera * recognition::objectCentre(d), d.match.confidence});
@@ -194,16 +198,18 @@ void RecogniserNode::onClicked(const geometry_msgs::PointStamped::ConstPtr& msg)
     ROS_WARN("recogniser: clicked point ignored: no clusters in view");
     return;
   }
-  geometry_msgs::PointStamped in_camera;
-  try {
-    geometry_msgs::PointStamped latest = *msg;
-    latest.header.stamp = ros::Time(0);  // the robot stands while it records: the latest transform will do
-    in_camera = tf_.transform(latest, last_camera_frame_, ros::Duration(0.2));
-  } catch (const tf2::TransformException& e) {
-    ROS_WARN("recogniser: clicked point in %s not usable: %s", msg->header.frame_id.c_str(), e.what());
+  geometry_msgs::PoseStamped clicked;
+  clicked.header.frame_id = msg->header.frame_id;  // stamp 0: the robot stands while it records, the latest will do
+  clicked.pose.position = msg->point;
+  clicked.pose.orientation.w = 1.0;
+  std::string why;
+  const auto in_camera = tf_.pose(clicked, last_camera_frame_, why);
+  if (!in_camera) {
+    ROS_WARN("recogniser: clicked point in %s not usable: %s", msg->header.frame_id.c_str(), why.c_str());
     return;
   }
-  const Eigen::Vector3f p(in_camera.point.x, in_camera.point.y, in_camera.point.z);
+  const auto& c = in_camera->pose.position;
+  const Eigen::Vector3f p(c.x, c.y, c.z);
   const int k = nearestDetection(p, kClickReach);
   if (k < 0) {
     ROS_WARN("recogniser: no cluster within %.1f m of the clicked point", kClickReach);

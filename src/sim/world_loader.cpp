@@ -4,10 +4,11 @@
 
 #include <cmath>
 #include <fstream>
-#include <opencv2/imgcodecs.hpp>
 #include <regex>
 #include <set>
 #include <sstream>
+
+#include "fleet_mapping/common/map_file.h"
 
 namespace fleet_mapping {
 namespace sim {
@@ -197,23 +198,27 @@ void readMapImage(const Reader& r, const YAML::Node& root, const Defaults& d, Wo
   const std::string f = "map_image";
   r.keys(n, f, {"image", "resolution", "origin", "occupied_below", "height", "crop"});
   const std::string path = r.resolve(r.text(n, f, "image"));
-  cv::Mat img = cv::imread(path, cv::IMREAD_GRAYSCALE);
-  if (img.empty()) r.fail(n["image"], f + ".image", "cannot read image '" + path + "'");
+  MapImageRules rules;  // the map loader's: a pixel darker than occupied_below (0..255) is occupied, here a wall
+  rules.resolution = r.positive(n, f, "resolution", 0.05);
+  rules.occupied_thresh = 1.0 - (r.number(n, f, "occupied_below", 90.0) - 0.5) / 255.0;
+  rules.free_thresh = 0.0;
+  OccupancyGridData img;
+  try {
+    img = loadMapImage(path, rules);
+  } catch (const MapFileError& e) {
+    r.fail(n["image"], f + ".image", e.what());
+  }
   if (n["crop"]) {  // [column, row, width, height] in pixels from the image's top left: a part of a large plan
     const Eigen::VectorXd c = r.numbers(n, f, "crop", 4);
-    const cv::Rect rect(static_cast<int>(c[0]), static_cast<int>(c[1]), static_cast<int>(c[2]), static_cast<int>(c[3]));
-    if (rect.width <= 0 || rect.height <= 0 || (rect & cv::Rect(0, 0, img.cols, img.rows)) != rect)
-      r.fail(n["crop"], f + ".crop", "must lie inside the " + std::to_string(img.cols) + " x " + std::to_string(img.rows) + " image");
-    img = img(rect).clone();
+    const int x = static_cast<int>(c[0]), top = static_cast<int>(c[1]), cw = static_cast<int>(c[2]), ch = static_cast<int>(c[3]);
+    if (cw <= 0 || ch <= 0 || x < 0 || top < 0 || x + cw > img.width || top + ch > img.height)
+      r.fail(n["crop"], f + ".crop", "must lie inside the " + std::to_string(img.width) + " x " + std::to_string(img.height) + " image");
+    img = cropGrid(img, x, img.height - top - ch, cw, ch);
   }
-  const double res = r.positive(n, f, "resolution", 0.05);
-  const double below = r.number(n, f, "occupied_below", 90.0);
-  std::vector<uint8_t> occ(static_cast<size_t>(img.cols) * img.rows);
-  for (int row = 0; row < img.rows; ++row)
-    for (int col = 0; col < img.cols; ++col)
-      occ[static_cast<size_t>(img.rows - 1 - row) * img.cols + col] = img.at<uint8_t>(row, col) < below;
+  std::vector<uint8_t> occ(img.data.size());
+  for (size_t i = 0; i < occ.size(); ++i) occ[i] = img.data[i] == 100;
   const Eigen::Vector2d origin = n["origin"] ? Eigen::Vector2d(r.numbers(n, f, "origin", 2)) : Eigen::Vector2d::Zero();
-  w.grid_walls = GridWalls(img.cols, img.rows, res, origin, r.positive(n, f, "height", d.wall_height), std::move(occ));
+  w.grid_walls = GridWalls(img.width, img.height, rules.resolution, origin, r.positive(n, f, "height", d.wall_height), std::move(occ));
 }
 
 void readRobots(const Reader& r, const YAML::Node& root, World& w) {

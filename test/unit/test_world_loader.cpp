@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include "fleet_mapping/sim/world_loader.h"
 #include "helpers/sim_helpers.h"
 
@@ -118,4 +120,35 @@ TEST(WorldLoader, MapImageCropOfTheRealWillowMap) {
   EXPECT_EQ(differ, 0u);
   EXPECT_GT(walls, 1000u);
   EXPECT_NE(errorOf("name: x\n" + head + ", crop: [1000, 0, 300, 200]}\n").find("must lie inside"), std::string::npos);
+}
+
+// Walls from a map image through the package's one map-image loader: a pixel darker than occupied_below is a
+// wall; crop counts pixels from the image's top left; the image's top row is the grid's last.
+TEST(WorldLoader, MapImageWallsFollowOccupiedBelowAndCrop) {
+  const std::string dir = ::testing::TempDir();
+  {
+    std::ofstream pgm(dir + "/walls.pgm", std::ios::binary);
+    pgm << "P5\n4 3\n255\n";
+    const unsigned char px[12] = {0, 205, 206, 254,  //
+                                  254, 254, 254, 254,  //
+                                  254, 254, 254, 100};
+    pgm.write(reinterpret_cast<const char*>(px), sizeof px);
+  }
+  const fs::World w = fs::parseWorld("map_image: {image: walls.pgm, resolution: 0.5, occupied_below: 206}\n", "w.yaml", dir);
+  ASSERT_EQ(w.grid_walls.width(), 4);
+  ASSERT_EQ(w.grid_walls.height(), 3);
+  EXPECT_TRUE(w.grid_walls.occupiedCell(0, 2));   // 0, top row
+  EXPECT_TRUE(w.grid_walls.occupiedCell(1, 2));   // 205 < 206
+  EXPECT_FALSE(w.grid_walls.occupiedCell(2, 2));  // 206 is not below 206
+  EXPECT_TRUE(w.grid_walls.occupiedCell(3, 0));   // 100, bottom row
+  EXPECT_FALSE(w.grid_walls.occupiedCell(3, 1));
+  const fs::World c = fs::parseWorld(  // the bottom-right 2 x 2 pixels
+      "map_image: {image: walls.pgm, resolution: 0.5, occupied_below: 150, crop: [2, 1, 2, 2]}\n", "w.yaml", dir);
+  ASSERT_EQ(c.grid_walls.width(), 2);
+  ASSERT_EQ(c.grid_walls.height(), 2);
+  EXPECT_TRUE(c.grid_walls.occupiedCell(1, 0));  // the 100 pixel, bottom right
+  EXPECT_FALSE(c.grid_walls.occupiedCell(0, 0));
+  EXPECT_FALSE(c.grid_walls.occupiedCell(0, 1));
+  EXPECT_FALSE(c.grid_walls.occupiedCell(1, 1));
+  EXPECT_NE(errorOf("map_image: {image: missing.pgm}\n").find("map_image.image"), std::string::npos);
 }

@@ -47,4 +47,15 @@ struct OccupancyGridData : GridGeometry {
   int8_t at(int x, int y) const { return data[static_cast<size_t>(y) * width + x]; }
 };
 
+// The cells [x0, x0 + w) x [y0, y0 + h) of g (inside it), where they were.
+inline OccupancyGridData cropGrid(const OccupancyGridData& g, int x0, int y0, int w, int h) {
+  OccupancyGridData out;
+  out.width = w, out.height = h, out.resolution = g.resolution, out.yaw = g.yaw;
+  out.origin = g.fromGrid(g.resolution * Eigen::Vector2d(x0, y0));
+  out.data.resize(out.cells());
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) out.data[static_cast<size_t>(y) * w + x] = g.at(x0 + x, y0 + y);
+  return out;
+}
+
 }  // namespace fleet_mapping

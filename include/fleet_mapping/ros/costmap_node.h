@@ -13,6 +13,7 @@
 
 #include "fleet_mapping/costmap/footprint.h"
 #include "fleet_mapping/costmap/layered_costmap.h"
+#include "fleet_mapping/ros/tf_policy.h"
 
 namespace fleet_mapping {
 
@@ -34,6 +35,8 @@ class CostmapNode {
   bool ever_published_ = false;
   tf2_ros::Buffer tf_buffer_;
   tf2_ros::TransformListener tf_listener_;
+  ros_conv::TfPolicy tf_;  // the robot's latest pose
+  ros_conv::NodeDiagnostics diagnostics_;
   ros::Publisher costmap_pub_, update_pub_;
   ros::Timer timer_;
 };

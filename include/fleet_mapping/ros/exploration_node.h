@@ -3,7 +3,7 @@
 // in; every cycle (~rate_hz) each robot's new goal out on <robot>/goal_pose, in that robot's own map frame (through
 // the merger's TF), facing its frontier. A goal ends when the robot's mission says "at the goal" (reached) or
 // "stuck", or its planner refuses it (no path, goal in an obstacle): failed goals are blacklisted and the robot
-// gets another frontier. A robot whose pose is older than ~robot_timeout (no TF, nodes killed) is skipped with a
+// gets another frontier. A robot whose pose is older than ~tf_max_age (no TF, nodes killed) is skipped with a
 // warning and its goal goes to the others. A robot the merger has not placed yet (no TF from the exploration map to
 // its frame, a fresh pose in its own map frame) explores its own map (~robot_map_topic) alone until it is placed.
 // ~status (ExplorationStatus) and ~markers (frontiers, goals, trees).
@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "fleet_mapping/ros/tf_policy.h"
 #include "fleet_mapping/common/occupancy_grid.h"
 #include "fleet_mapping/exploration/fleet_explorer.h"
 
@@ -56,9 +57,10 @@ class ExplorationNode {
   OccupancyGridData map_;
   std::string map_frame_;
   bool have_map_ = false;
-  double robot_timeout_ = 3.0, tf_timeout_ = 0.1;
   tf2_ros::Buffer tf_buffer_;
   tf2_ros::TransformListener tf_listener_;
+  ros_conv::TfPolicy tf_;  // robots' latest poses (older than ~tf_max_age: skipped), goals
+  ros_conv::NodeDiagnostics diagnostics_;
   ros::Subscriber map_sub_;
   ros::Publisher status_pub_, marker_pub_;
   ros::Timer timer_;

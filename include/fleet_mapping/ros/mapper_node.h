@@ -17,9 +17,11 @@
 #include "fleet_mapping/MapObject.h"
 #include "fleet_mapping/SaveMap.h"
 #include "fleet_mapping/common/map_changes.h"
+#include "fleet_mapping/common/param_source.h"
 #include "fleet_mapping/mapping/map_canvas.h"
 #include "fleet_mapping/mapping/mapper.h"
 #include "fleet_mapping/mapping/voxel_point_map.h"
+#include "fleet_mapping/ros/tf_policy.h"
 
 namespace fleet_mapping {
 
@@ -40,14 +42,24 @@ class MapperNode {
   bool onLoad(nav_msgs::LoadMap::Request& req, nav_msgs::LoadMap::Response& res);
   bool onGetMap(nav_msgs::GetMap::Request& req, nav_msgs::GetMap::Response& res);
   double robotHeight(double fallback) const;
+  void readAutosave(const ParamSource& params);
+  bool oneCloudSource();
+  void reportClouds(diagnostic_updater::DiagnosticStatusWrapper& stat);
+  void resumeFrom(const std::string& base);
+  void autosave();
 
   ros::NodeHandle nh_, pnh_;
   std::unique_ptr<mapping::Mapper> mapper_;
   std::unique_ptr<mapping::VoxelPointMap> point_map_;  // when ~publish_point_map
   std::mutex mutex_;  // the mapper, between the cloud callback, timers and services
   std::string map_frame_, odom_frame_;
-  double tf_timeout_ = 0.2, transform_tolerance_ = 0.1, max_cloud_age_ = 1.0, future_tolerance_ = 0.05;
-  bool publish_band_scan_ = true, dirty_ = true, tf_fallback_latest_ = false, publish_updates_ = true;
+  double transform_tolerance_ = 0.1;
+  bool publish_band_scan_ = true, dirty_ = true, publish_updates_ = true;
+  std::string autosave_path_;  // "": no autosave
+  bool unsaved_ = false;       // changed since the last autosave
+  double cloud_timeout_ = 2.0;  // s (wall) without a cloud: a frozen camera on /diagnostics
+  ros::WallTime last_cloud_;
+  long clouds_refused_ = 0;
   double full_map_period_ = 120.0;  // s: the whole map at least this often (readers that missed an update)
   mapping::MapCanvas canvas_{4 * mapping::TiledGrid::kTileSize};  // the cells published
   MapChanges changes_;             // since the last publish, in ~update_tile tiles
@@ -61,11 +73,13 @@ class MapperNode {
   ros::Time last_tf_stamp_;
   tf2_ros::Buffer tf_buffer_;
   tf2_ros::TransformListener tf_listener_;
+  ros_conv::TfPolicy tf_;  // clouds at their stamp, objects
+  ros_conv::NodeDiagnostics diagnostics_;
   tf2_ros::TransformBroadcaster tf_broadcaster_;
   ros::Subscriber cloud_sub_, object_sub_;
   ros::Publisher map_pub_, update_pub_, meta_pub_, scan_pub_, objects_pub_, points_pub_;
   ros::ServiceServer save_srv_, load_srv_, get_srv_;
-  ros::WallTimer map_timer_;
+  ros::WallTimer map_timer_, autosave_timer_;
   ros::Timer tf_timer_;
 };
 

@@ -16,6 +16,7 @@
 #include "fleet_mapping/ObstacleArray.h"
 #include "fleet_mapping/infrastructure/obstacle_locator.h"
 #include "fleet_mapping/infrastructure/obstacle_tracker.h"
+#include "fleet_mapping/ros/tf_policy.h"
 
 namespace fleet_mapping {
 
@@ -40,13 +41,15 @@ class ObstacleNode {
 
   ros::NodeHandle nh_, pnh_;
   std::string camera_ns_ = "/cameras", map_frame_ = "map";
-  double max_age_ = 1.0, tf_timeout_ = 0.05;
+  double max_age_ = 1.0;
   infrastructure::LocatorSettings locator_;
   std::unique_ptr<infrastructure::ObstacleTracker> tracker_;
   std::map<std::string, Camera> cameras_;
   std::map<uint32_t, Obstacle> obstacles_;  // what the map has
   tf2_ros::Buffer tf_buffer_;
   tf2_ros::TransformListener tf_listener_;
+  ros_conv::TfPolicy tf_;  // detections at their stamp
+  ros_conv::NodeDiagnostics diagnostics_;
   ros::Publisher obstacles_pub_, markers_pub_;
   ros::Timer timer_, discover_timer_;
 };

@@ -18,6 +18,7 @@
 
 #include "fleet_mapping/planning/ompl_planner.h"
 #include "fleet_mapping/planning/wavefront_planner.h"
+#include "fleet_mapping/ros/tf_policy.h"
 
 namespace fleet_mapping {
 
@@ -44,9 +45,10 @@ class PlannerNode {
   std::optional<double> goal_yaw_;       // the goal's heading, on the path's last pose (none: a zero quaternion)
   std::vector<Eigen::Vector2d> path_;
   std::string map_frame_, base_frame_;
-  double tf_timeout_ = 0.2;
   tf2_ros::Buffer tf_buffer_;
   tf2_ros::TransformListener tf_listener_;
+  ros_conv::TfPolicy tf_;  // goals, the robot's latest pose
+  ros_conv::NodeDiagnostics diagnostics_;
   ros::Subscriber map_sub_, update_sub_, goal_sub_;
   ros::Publisher path_pub_, status_pub_;
   ros::Timer replan_timer_;  // replans from where the robot is: obstacles mapped late, drift

@@ -20,6 +20,7 @@
 #include "fleet_mapping/ObjectName.h"
 #include "fleet_mapping/recognition/belief_filter.h"
 #include "fleet_mapping/recognition/recogniser.h"
+#include "fleet_mapping/ros/tf_policy.h"
 
 namespace fleet_mapping {
 
@@ -57,8 +58,10 @@ class RecogniserNode {
   int selected_ = 0;
   Eigen::Vector3f selected_at_ = Eigen::Vector3f::Constant(1e9f);  // its centroid: followed into new frames
   static constexpr float kKeepSelection = 0.3f, kClickReach = 0.5f;  // m
-  tf2_ros::Buffer tf_;
-  tf2_ros::TransformListener listener_{tf_};
+  tf2_ros::Buffer tf_buffer_;
+  tf2_ros::TransformListener listener_{tf_buffer_};
+  ros_conv::TfPolicy tf_;  // clouds at their stamp, clicked points
+  ros_conv::NodeDiagnostics diagnostics_;
   ros::Subscriber cloud_sub_, left_sub_, right_sub_, click_sub_;
   ros::Publisher objects_pub_, markers_pub_, timings_pub_;
   std::vector<ros::ServiceServer> services_;
