@@ -68,8 +68,11 @@ bool readPcdHeader(std::istream& in, size_t file_size, PcdHeader& h, std::string
   std::vector<long long> v;
   for (std::string text; std::getline(in, text);) {
     if (text.size() > 65536) return why = "a header line longer than 64 KB", false;
-    for (const char ch : text)  // a header is text: PCL's reader splits a line at a NUL where we would not
-      if (static_cast<unsigned char>(ch) < 0x20 && ch != '\t' && ch != '\r') return why = "control characters in the header", false;
+    for (const char ch : text) {  // a header is ASCII text: PCL's reader splits a line at a NUL where we would not,
+      const unsigned char c = static_cast<unsigned char>(ch);  // and read freed memory on bytes above 127
+      if (c < 0x20 && ch != '\t' && ch != '\r') return why = "control characters in the header", false;
+      if (c > 0x7e) return why = "non-ASCII bytes in the header (a PCD header is ASCII text)", false;
+    }
     if (!text.empty() && text.back() == '\r') text.pop_back();  // CRLF files
     if (text.find_first_not_of(" \t") == std::string::npos || text.find('\r') != std::string::npos)
       return why = "a blank header line, or a carriage return inside one (PCL's reader misreads them)", false;

@@ -16,9 +16,7 @@ CostmapNode::CostmapNode(ros::NodeHandle nh, ros::NodeHandle pnh)
     : nh_(nh),
       pnh_(pnh),
       loader_("fleet_mapping", "fleet_mapping::costmap::Layer"),
-      tf_listener_(tf_buffer_),
-      tf_(tf_buffer_, ros_conv::readTfPolicy(ros_conv::RosParamSource(pnh), {0.0, 1.0, 0.05, false})),
-      diagnostics_("costmap", tf_, nh) {
+      tf_("costmap", nh, pnh, {0.0, 1.0, 0.05, false}) {
   const ros_conv::RosParamSource params(pnh_);
   bool track_unknown = true;
   params.read("track_unknown_space", track_unknown);
@@ -138,7 +136,11 @@ void CostmapNode::update() {
   }
   const costmap::Costmap& c = layered_->costmap();
   if (c.width() <= 0) return;  // no layer has sized it yet (no map)
-  if (!ever_published_ || !c.geometry().sameGeometry(published_)) return publishFull();
+  if (!ever_published_ || !c.geometry().sameGeometry(published_)) {
+    ROS_INFO("costmap: new size %dx%d cells of %.3f m (%.1f m x %.1f m)", c.width(), c.height(), c.resolution(),
+             c.width() * c.resolution(), c.height() * c.resolution());
+    return publishFull();
+  }
   if (!box.empty()) update_pub_.publish(ros_conv::toOccupancyGridUpdateMsg(costmap::toPatch(c, box), global_frame_, ros::Time::now()));
 }
 

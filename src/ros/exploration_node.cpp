@@ -31,9 +31,7 @@ bool startsWith(const std::string& s, const char* prefix) { return s.rfind(prefi
 ExplorationNode::ExplorationNode(ros::NodeHandle nh, ros::NodeHandle pnh)
     : nh_(nh),
       pnh_(pnh),
-      tf_listener_(tf_buffer_),
-      tf_(tf_buffer_, ros_conv::readTfPolicy(ros_conv::RosParamSource(pnh), {0.1, 3.0, 0.05, false})),
-      diagnostics_("exploration", tf_, nh) {
+      tf_("exploration", nh, pnh, {0.1, 3.0, 0.05, false}) {
   const ros_conv::RosParamSource params(pnh_);
   exploration::ExplorerSettings s = exploration::readExplorerSettings(params);
   std::vector<std::string> names;

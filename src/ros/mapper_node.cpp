@@ -20,9 +20,7 @@ namespace fleet_mapping {
 MapperNode::MapperNode(ros::NodeHandle nh, ros::NodeHandle pnh)
     : nh_(nh),
       pnh_(pnh),
-      tf_listener_(tf_buffer_),
-      tf_(tf_buffer_, ros_conv::readTfPolicy(ros_conv::RosParamSource(pnh), {0.2, 1.0, 0.05, false})),
-      diagnostics_("mapper", tf_, nh) {
+      tf_("mapper", nh, pnh, {0.2, 1.0, 0.05, false}) {
   const ros_conv::RosParamSource params(pnh_);
   mapping::MapperSettings ms = mapping::readMapperSettings(params);
   ms.robot_height = robotHeight(ms.robot_height);
@@ -45,7 +43,7 @@ MapperNode::MapperNode(ros::NodeHandle nh, ros::NodeHandle pnh)
   params.read("cloud_timeout", cloud_timeout_);
   require(cloud_timeout_ > 0.0, "~cloud_timeout", "must be > 0 s");
   last_cloud_ = ros::WallTime::now();
-  diagnostics_.add("clouds", [this](diagnostic_updater::DiagnosticStatusWrapper& s) { reportClouds(s); });
+  tf_.diagnostics().add("clouds", [this](diagnostic_updater::DiagnosticStatusWrapper& s) { reportClouds(s); });
   bool point_map = false;
   double voxel = 0.05;
   int stride = 4;

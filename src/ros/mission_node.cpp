@@ -26,9 +26,7 @@ planning::FollowerSettings readSettings(const ros_conv::RosParamSource& p, const
 
 MissionNode::MissionNode(ros::NodeHandle nh, ros::NodeHandle pnh)
     : nh_(nh),
-      tf_listener_(tf_buffer_),
-      tf_(tf_buffer_, ros_conv::readTfPolicy(ros_conv::RosParamSource(pnh), {0.0, 0.5, 0.05, false})),
-      diagnostics_("mission", tf_, nh) {
+      tf_("mission", nh, pnh, {0.0, 0.5, 0.05, false}) {
   const ros_conv::RosParamSource params(pnh);
   follower_ = std::make_unique<planning::PathFollower>(readSettings(params, nh));
   const std::string prefix = ros_conv::tfPrefixForNamespace(nh.getNamespace());

@@ -17,9 +17,7 @@ namespace fi = infrastructure;
 ObstacleNode::ObstacleNode(ros::NodeHandle nh, ros::NodeHandle pnh)
     : nh_(nh),
       pnh_(pnh),
-      tf_listener_(tf_buffer_),
-      tf_(tf_buffer_, ros_conv::readTfPolicy(ros_conv::RosParamSource(pnh), {0.05, 1.0, 0.05, false})),
-      diagnostics_("obstacles", tf_, nh) {
+      tf_("obstacles", nh, pnh, {0.05, 1.0, 0.05, false}) {
   const ros_conv::RosParamSource p(pnh_);
   std::vector<std::string> names;
   double rate = 5.0;

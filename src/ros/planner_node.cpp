@@ -15,9 +15,7 @@ namespace fleet_mapping {
 PlannerNode::PlannerNode(ros::NodeHandle nh, ros::NodeHandle pnh)
     : nh_(nh),
       pnh_(pnh),
-      tf_listener_(tf_buffer_),
-      tf_(tf_buffer_, ros_conv::readTfPolicy(ros_conv::RosParamSource(pnh), {0.2, 1.0, 0.05, false})),
-      diagnostics_("planner", tf_, nh) {
+      tf_("planner", nh, pnh, {0.2, 1.0, 0.05, false}) {
   const ros_conv::RosParamSource params(pnh_);
   settings_ = planning::readPlannerSettings(params);
   std::string which = "circumscribed";

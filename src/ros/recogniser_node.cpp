@@ -33,8 +33,7 @@ visualization_msgs::Marker box(int id, const std::string& ns, const std::string&
 RecogniserNode::RecogniserNode(ros::NodeHandle nh, ros::NodeHandle pnh)
     : nh_(nh),
       pnh_(pnh),
-      tf_(tf_buffer_, ros_conv::readTfPolicy(ros_conv::RosParamSource(pnh), {0.2, 1.0, 0.05, false})),
-      diagnostics_("recogniser", tf_, nh) {
+      tf_("recogniser", nh, pnh, {0.2, 1.0, 0.05, false}) {
   const ros_conv::RosParamSource params(pnh_);
   seg_ = recognition::readSegmentationSettings(params);
   desc_ = recognition::readDescriptorSettings(params);

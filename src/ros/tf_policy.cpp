@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "fleet_mapping/common/settings_error.h"
+#include "fleet_mapping/ros/params.h"
 
 namespace fleet_mapping {
 namespace ros_conv {
@@ -34,7 +35,7 @@ std::optional<Eigen::Isometry3d> TfPolicy::atStamp(const std::string& target, co
     return drop(&TfCounts::future, why);
   }
   if ((now - stamp).toSec() > s_.max_age) {
-    why = std::to_string((now - stamp).toSec()) + " s old";
+    why = stamp.isZero() ? "unstamped (stamp 0)" : std::to_string((now - stamp).toSec()) + " s old";
     return drop(&TfCounts::too_old, why);
   }
   std::string ignored;
@@ -128,6 +129,9 @@ void NodeDiagnostics::add(const std::string& name,
                           std::function<void(diagnostic_updater::DiagnosticStatusWrapper&)> task) {
   updater_.add(name, std::move(task));
 }
+
+NodeTf::NodeTf(const std::string& node, ros::NodeHandle nh, ros::NodeHandle pnh, TfPolicySettings defaults)
+    : TfPolicy(buffer, readTfPolicy(RosParamSource(pnh), defaults)), diagnostics_(node, *this, nh) {}
 
 }  // namespace ros_conv
 }  // namespace fleet_mapping

@@ -210,8 +210,10 @@ void readMapImage(const Reader& r, const YAML::Node& root, const Defaults& d, Wo
   }
   if (n["crop"]) {  // [column, row, width, height] in pixels from the image's top left: a part of a large plan
     const Eigen::VectorXd c = r.numbers(n, f, "crop", 4);
-    const int x = static_cast<int>(c[0]), top = static_cast<int>(c[1]), cw = static_cast<int>(c[2]), ch = static_cast<int>(c[3]);
-    if (cw <= 0 || ch <= 0 || x < 0 || top < 0 || x + cw > img.width || top + ch > img.height)
+    const bool inside = c.minCoeff() >= 0.0 && c[2] >= 1.0 && c[3] >= 1.0 && c[0] + c[2] <= img.width && c[1] + c[3] <= img.height;
+    const int x = inside ? static_cast<int>(c[0]) : 0, top = inside ? static_cast<int>(c[1]) : 0;
+    const int cw = inside ? static_cast<int>(c[2]) : 0, ch = inside ? static_cast<int>(c[3]) : 0;
+    if (!inside)
       r.fail(n["crop"], f + ".crop", "must lie inside the " + std::to_string(img.width) + " x " + std::to_string(img.height) + " image");
     img = cropGrid(img, x, img.height - top - ch, cw, ch);
   }

@@ -72,10 +72,16 @@ struct RobotFaults : ::testing::Test {
     fm_rostest::spinUntil([] { return false; }, seconds);
     return band_scans - before;
   }
+  // Spins (relaying) until `seconds` of wall time have passed since `start`.
+  void untilSecondsAfter(const ros::WallTime& start, double seconds) {
+    fm_rostest::spinUntil([&] { return (ros::WallTime::now() - start).toSec() >= seconds; }, seconds + 1.0);
+  }
+  // The node's status `name` at `level` or worse (OK: exactly OK) saying `words`, within `seconds`.
   bool diagnosed(const std::string& name, uint8_t level, const std::string& words, double seconds) {
     return fm_rostest::spinUntil([&] {
       auto it = diagnostics.find(name);
-      return it != diagnostics.end() && it->second.level == level && it->second.message.find(words) != std::string::npos;
+      if (it == diagnostics.end() || it->second.message.find(words) == std::string::npos) return false;
+      return level == diagnostic_msgs::DiagnosticStatus::OK ? it->second.level == level : it->second.level >= level;
     }, seconds);
   }
   void sendGoal(double x, double y) {
@@ -121,9 +127,13 @@ TEST_F(RobotFaults, NodesSurviveFaultsAndRestartsAndPickUp) {
     SCOPED_TRACE("TF gap");
     const int known = knownCells(listener->map);
     tf_cut = true;
-    EXPECT_TRUE(fm_rostest::spinUntil([&] { return mission.find("no fresh pose") != std::string::npos; }, 3.0)) << mission;
-    EXPECT_EQ(bandScansDuring(2.0), 0) << "clouds were placed with no odometry";
-    EXPECT_TRUE(diagnosed("robot1/mapper: TF", diagnostic_msgs::DiagnosticStatus::ERROR, "dropped", 3.0));
+    const ros::WallTime cut = ros::WallTime::now();
+    EXPECT_TRUE(fm_rostest::spinUntil([&] { return mission.find("no fresh pose") != std::string::npos; }, 2.0)) << mission;
+    EXPECT_EQ(bandScansDuring(1.0), 0) << "clouds were placed with no odometry";
+    EXPECT_TRUE(diagnosed("robot1/mapper: TF", diagnostic_msgs::DiagnosticStatus::WARN, "dropped", 2.0));
+    untilSecondsAfter(cut, 5.0);
+    const auto& tf_status = diagnostics["robot1/mapper: TF"];  // the last 1 s report fell wholly in the gap
+    EXPECT_EQ(tf_status.level, diagnostic_msgs::DiagnosticStatus::ERROR) << tf_status.message;
     tf_cut = false;
     EXPECT_GT(bandScansDuring(3.0), 0) << "the mapper did not map again after the gap";
     EXPECT_TRUE(fm_rostest::spinUntil([&] { return mission.find("no fresh pose") == std::string::npos; }, 5.0)) << mission;
@@ -133,8 +143,10 @@ TEST_F(RobotFaults, NodesSurviveFaultsAndRestartsAndPickUp) {
     SCOPED_TRACE("frozen camera");
     const int known = knownCells(listener->map);
     camera_frozen = true;
+    const ros::WallTime frozen = ros::WallTime::now();
     EXPECT_TRUE(diagnosed("robot1/mapper: clouds", diagnostic_msgs::DiagnosticStatus::WARN, "no cloud", 6.0));
-    EXPECT_EQ(bandScansDuring(4.0), 0);
+    EXPECT_EQ(bandScansDuring(2.0), 0);
+    untilSecondsAfter(frozen, 10.0);
     camera_frozen = false;
     EXPECT_GT(bandScansDuring(3.0), 0);
     EXPECT_TRUE(diagnosed("robot1/mapper: clouds", diagnostic_msgs::DiagnosticStatus::OK, "arriving", 4.0));

@@ -55,6 +55,7 @@ TEST(PcdHeader, BadHeadersAreRefusedWithTheReason) {
       {replaced(binary, "WIDTH 2", "WIDTH 999999999999"), "WIDTH"},
       {std::string(kHeader) + "binary_compressed\n" + std::string(4, '\0'), "no sizes"},
       {replaced(binary, "FIELDS x", std::string("FIELDS CO\0Sx", 12)), "control characters"},
+      {replaced(binary, "FIELDS x", "FIELDS x\x94\x94"), "non-ASCII"},  // PCL read freed memory (fuzz_pcd)
       {replaced(binary, "VERSION 0.7\n", "VERSION 0.7\n\r\r\n"), "blank header line"},
   };
   for (const auto& [text, expect] : cases) {

@@ -5,8 +5,6 @@
 // size and to each new subscriber) and <ns>/costmap_updates (map_msgs/OccupancyGridUpdate of the changed box).
 #include <pluginlib/class_loader.hpp>
 #include <ros/ros.h>
-#include <tf2_ros/buffer.h>
-#include <tf2_ros/transform_listener.h>
 
 #include <memory>
 #include <string>
@@ -33,10 +31,7 @@ class CostmapNode {
   std::string global_frame_, base_frame_;
   GridGeometry published_;
   bool ever_published_ = false;
-  tf2_ros::Buffer tf_buffer_;
-  tf2_ros::TransformListener tf_listener_;
-  ros_conv::TfPolicy tf_;  // the robot's latest pose
-  ros_conv::NodeDiagnostics diagnostics_;
+  ros_conv::NodeTf tf_;  // the robot's latest pose
   ros::Publisher costmap_pub_, update_pub_;
   ros::Timer timer_;
 };

@@ -10,8 +10,6 @@
 #include <nav_msgs/OccupancyGrid.h>
 #include <ros/ros.h>
 #include <std_msgs/String.h>
-#include <tf2_ros/buffer.h>
-#include <tf2_ros/transform_listener.h>
 
 #include <memory>
 #include <optional>
@@ -57,10 +55,7 @@ class ExplorationNode {
   OccupancyGridData map_;
   std::string map_frame_;
   bool have_map_ = false;
-  tf2_ros::Buffer tf_buffer_;
-  tf2_ros::TransformListener tf_listener_;
-  ros_conv::TfPolicy tf_;  // robots' latest poses (older than ~tf_max_age: skipped), goals
-  ros_conv::NodeDiagnostics diagnostics_;
+  ros_conv::NodeTf tf_;  // robots' latest poses (older than ~tf_max_age: skipped), goals
   ros::Subscriber map_sub_;
   ros::Publisher status_pub_, marker_pub_;
   ros::Timer timer_;

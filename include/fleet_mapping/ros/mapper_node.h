@@ -6,9 +6,7 @@
 #include <nav_msgs/LoadMap.h>
 #include <ros/ros.h>
 #include <sensor_msgs/PointCloud2.h>
-#include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_broadcaster.h>
-#include <tf2_ros/transform_listener.h>
 
 #include <memory>
 #include <mutex>
@@ -71,10 +69,7 @@ class MapperNode {
   ros::Time last_whole_;
   ros::WallTime last_resize_;
   ros::Time last_tf_stamp_;
-  tf2_ros::Buffer tf_buffer_;
-  tf2_ros::TransformListener tf_listener_;
-  ros_conv::TfPolicy tf_;  // clouds at their stamp, objects
-  ros_conv::NodeDiagnostics diagnostics_;
+  ros_conv::NodeTf tf_;  // clouds at their stamp, objects
   tf2_ros::TransformBroadcaster tf_broadcaster_;
   ros::Subscriber cloud_sub_, object_sub_;
   ros::Publisher map_pub_, update_pub_, meta_pub_, scan_pub_, objects_pub_, points_pub_;

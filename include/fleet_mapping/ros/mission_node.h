@@ -6,8 +6,6 @@
 // last heading. Params: config/mission.yaml.
 #include <nav_msgs/Path.h>
 #include <ros/ros.h>
-#include <tf2_ros/buffer.h>
-#include <tf2_ros/transform_listener.h>
 
 #include <memory>
 #include <string>
@@ -32,10 +30,7 @@ class MissionNode {
   std::string map_frame_, base_frame_, last_status_;
   double rate_ = 20.0;
   bool align_at_goal_ = false, publish_tracks_ = true, have_path_ = false;
-  tf2_ros::Buffer tf_buffer_;
-  tf2_ros::TransformListener tf_listener_;
-  ros_conv::TfPolicy tf_;  // the robot's latest pose
-  ros_conv::NodeDiagnostics diagnostics_;
+  ros_conv::NodeTf tf_;  // the robot's latest pose
   ros::Publisher left_pub_, right_pub_, twist_pub_, status_pub_;
   ros::Subscriber path_sub_;
 };

@@ -5,8 +5,6 @@
 // `obstacle_markers`. Cameras from ~cameras, or (empty list) every <camera_namespace>/*/detections topic.
 #include <ros/ros.h>
 #include <sensor_msgs/CameraInfo.h>
-#include <tf2_ros/buffer.h>
-#include <tf2_ros/transform_listener.h>
 
 #include <map>
 #include <string>
@@ -46,10 +44,7 @@ class ObstacleNode {
   std::unique_ptr<infrastructure::ObstacleTracker> tracker_;
   std::map<std::string, Camera> cameras_;
   std::map<uint32_t, Obstacle> obstacles_;  // what the map has
-  tf2_ros::Buffer tf_buffer_;
-  tf2_ros::TransformListener tf_listener_;
-  ros_conv::TfPolicy tf_;  // detections at their stamp
-  ros_conv::NodeDiagnostics diagnostics_;
+  ros_conv::NodeTf tf_;  // detections at their stamp
   ros::Publisher obstacles_pub_, markers_pub_;
   ros::Timer timer_, discover_timer_;
 };

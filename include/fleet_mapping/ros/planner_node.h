@@ -9,8 +9,6 @@
 #include <map_msgs/OccupancyGridUpdate.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <ros/ros.h>
-#include <tf2_ros/buffer.h>
-#include <tf2_ros/transform_listener.h>
 
 #include <memory>
 #include <optional>
@@ -45,10 +43,7 @@ class PlannerNode {
   std::optional<double> goal_yaw_;       // the goal's heading, on the path's last pose (none: a zero quaternion)
   std::vector<Eigen::Vector2d> path_;
   std::string map_frame_, base_frame_;
-  tf2_ros::Buffer tf_buffer_;
-  tf2_ros::TransformListener tf_listener_;
-  ros_conv::TfPolicy tf_;  // goals, the robot's latest pose
-  ros_conv::NodeDiagnostics diagnostics_;
+  ros_conv::NodeTf tf_;  // goals, the robot's latest pose
   ros::Subscriber map_sub_, update_sub_, goal_sub_;
   ros::Publisher path_pub_, status_pub_;
   ros::Timer replan_timer_;  // replans from where the robot is: obstacles mapped late, drift

@@ -11,8 +11,6 @@
 #include <sensor_msgs/PointCloud2.h>
 #include <std_msgs/Float32.h>
 #include <std_srvs/Trigger.h>
-#include <tf2_ros/buffer.h>
-#include <tf2_ros/transform_listener.h>
 
 #include <memory>
 #include <string>
@@ -58,10 +56,7 @@ class RecogniserNode {
   int selected_ = 0;
   Eigen::Vector3f selected_at_ = Eigen::Vector3f::Constant(1e9f);  // its centroid: followed into new frames
   static constexpr float kKeepSelection = 0.3f, kClickReach = 0.5f;  // m
-  tf2_ros::Buffer tf_buffer_;
-  tf2_ros::TransformListener listener_{tf_buffer_};
-  ros_conv::TfPolicy tf_;  // clouds at their stamp, clicked points
-  ros_conv::NodeDiagnostics diagnostics_;
+  ros_conv::NodeTf tf_;  // clouds at their stamp, clicked points
   ros::Subscriber cloud_sub_, left_sub_, right_sub_, click_sub_;
   ros::Publisher objects_pub_, markers_pub_, timings_pub_;
   std::vector<ros::ServiceServer> services_;

@@ -7,6 +7,7 @@
 #include <geometry_msgs/PoseStamped.h>
 #include <ros/ros.h>
 #include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_listener.h>
 
 #include <Eigen/Geometry>
 #include <functional>
@@ -83,6 +84,24 @@ class NodeDiagnostics {
  private:
   diagnostic_updater::Updater updater_;
   ros::WallTimer timer_;
+};
+
+namespace detail {
+struct TfBuffers {  // constructed before the policy that reads them
+  tf2_ros::Buffer buffer;
+  tf2_ros::TransformListener listener{buffer};
+};
+}  // namespace detail
+
+// A node's TF in one member: its buffer and listener, the policy over them (settings from ~tf_* over the node's
+// defaults) and its diagnostics.
+class NodeTf : private detail::TfBuffers, public TfPolicy {
+ public:
+  NodeTf(const std::string& node, ros::NodeHandle nh, ros::NodeHandle pnh, TfPolicySettings defaults);
+  NodeDiagnostics& diagnostics() { return diagnostics_; }
+
+ private:
+  NodeDiagnostics diagnostics_;
 };
 
 // "robot1/odom" for "/robot1/odom": tf2 takes frame names without tf1's leading '/'.
