@@ -156,11 +156,9 @@ target_include_directories(fleet_mapping_recognition PUBLIC include ${EIGEN3_INC
 target_compile_definitions(fleet_mapping_recognition PRIVATE ${PCL_DEFINITIONS})
 target_link_libraries(fleet_mapping_recognition PUBLIC fleet_mapping_common PRIVATE ${PCL_LIBRARIES})
 
-# PCD reading: the one place PCL's io is compiled in.
-add_library(fleet_mapping_pcd_io src/io/pcd_file.cpp src/io/pcd_header.cpp)
-target_include_directories(fleet_mapping_pcd_io PUBLIC include ${EIGEN3_INCLUDE_DIR} PRIVATE ${PCL_INCLUDE_DIRS})
-target_compile_definitions(fleet_mapping_pcd_io PRIVATE ${PCL_DEFINITIONS})
-target_link_libraries(fleet_mapping_pcd_io PRIVATE ${PCL_LIBRARIES})
+# PCD reading, our own (header, ascii, binary, binary_compressed): no PCL (its reader crashed under fuzzing).
+add_library(fleet_mapping_pcd_io src/io/pcd_file.cpp src/io/pcd_header.cpp src/io/lzf.cpp)
+target_include_directories(fleet_mapping_pcd_io PUBLIC include ${EIGEN3_INCLUDE_DIR})
 
 # The real VFH views described as the recogniser does: evaluation and benchmark.
 add_library(fleet_mapping_recognition_eval src/eval/vfh_views.cpp)

@@ -46,7 +46,9 @@ catkin_add_gtest(test_recognition test/unit/test_recognition.cpp)
 target_link_libraries(test_recognition fleet_mapping_recognition fleet_mapping_pcd_io GTest::gtest_main)
 
 catkin_add_gtest(test_pcd_header test/unit/test_pcd_header.cpp)
-target_link_libraries(test_pcd_header fleet_mapping_pcd_io GTest::gtest_main)
+target_link_libraries(test_pcd_header fleet_mapping_pcd_io ${PCL_LIBRARIES} GTest::gtest_main)  # PCL: the reference reader
+target_include_directories(test_pcd_header PRIVATE ${PCL_INCLUDE_DIRS} test)
+target_compile_definitions(test_pcd_header PRIVATE ${PCL_DEFINITIONS})
 
 catkin_add_gtest(test_recognition_sim test/unit/test_recognition_sim.cpp)
 target_link_libraries(test_recognition_sim fleet_mapping_recognition fleet_mapping_sim GTest::gtest_main)

@@ -1,6 +1,6 @@
 #pragma once
-// Reads the x/y/z of a PCD file (any point type, any encoding PCL reads), organisation kept. The only
-// header of the project that PCL's io stands behind; callers see plain Eigen points.
+// Reads the x/y/z of a PCD file (any point type; ascii, binary or binary_compressed), organisation kept. Read by the
+// package itself, not PCL (whose reader crashed on malformed files); callers see plain Eigen points.
 #include <Eigen/Core>
 #include <string>
 #include <vector>
