@@ -72,14 +72,14 @@ void unpackBinary(const std::vector<uint8_t>& data, const PcdHeader& h, const Xy
 }
 
 // Compressed: the uncompressed and compressed sizes (checked by the header), then LZF of the fields' columns.
-bool readCompressed(std::istream& in, size_t left, const PcdHeader& h, const XyzLayout& l, XyzCloud& out, std::string& why) {
+bool readCompressed(std::istream& in, const PcdHeader& h, const XyzLayout& l, XyzCloud& out, std::string& why) {
   uint32_t sizes[2] = {0, 0};
   in.read(reinterpret_cast<char*>(sizes), 8);
   const size_t need = h.points() * h.pointBytes();
   if (need / 132 > sizes[0])  // LZF unpacks at most ~132 bytes from one: a lie about the size, not a real file
     return why = "binary_compressed data: " + std::to_string(sizes[0]) + " bytes cannot unpack to " + std::to_string(need), false;
   std::vector<uint8_t> packed(sizes[0]), columns(need);
-  if (sizes[0] > left - 8 || !in.read(reinterpret_cast<char*>(packed.data()), sizes[0]))
+  if (!in.read(reinterpret_cast<char*>(packed.data()), sizes[0]))
     return why = "binary_compressed data: shorter than its compressed size", false;
   if (lzfDecompress(packed.data(), packed.size(), columns.data(), columns.size()) != need)
     return why = "binary_compressed data: does not unpack to " + std::to_string(need) + " bytes", false;
@@ -91,7 +91,7 @@ bool readCompressed(std::istream& in, size_t left, const PcdHeader& h, const Xyz
 
 bool readBody(std::istream& in, size_t left, const PcdHeader& h, const XyzLayout& l, XyzCloud& out, std::string& why) {
   if (h.data == "ascii") return readAscii(in, left, h, l, out, why);
-  if (h.data == "binary_compressed") return readCompressed(in, left, h, l, out, why);
+  if (h.data == "binary_compressed") return readCompressed(in, h, l, out, why);
   std::vector<uint8_t> data(h.points() * h.pointBytes());  // the header checked that the file holds it
   if (!in.read(reinterpret_cast<char*>(data.data()), static_cast<std::streamsize>(data.size())))
     return why = "binary data: shorter than the header says", false;

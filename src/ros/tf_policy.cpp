@@ -47,14 +47,9 @@ std::optional<Eigen::Isometry3d> TfPolicy::atStamp(const std::string& target, co
 
 std::optional<Eigen::Isometry3d> TfPolicy::latest(const std::string& target, const std::string& source,
                                                   std::string& why, ros::Time* stamp) {
-  std::string lookup_why;
   const std::string t_name = tf2FrameName(target), s_name = tf2FrameName(source);
-  if (!buffer_.canTransform(t_name, s_name, ros::Time(0), ros::Duration(s_.timeout), &lookup_why)) {
-    why = lookup_why;
-    return drop(&TfCounts::no_transform, why);
-  }
   try {
-    const auto t = buffer_.lookupTransform(t_name, s_name, ros::Time(0));
+    const auto t = buffer_.lookupTransform(t_name, s_name, ros::Time(0), ros::Duration(s_.timeout));
     const double age = (ros::Time::now() - t.header.stamp).toSec();
     if (!t.header.stamp.isZero() && age > s_.max_age) {  // stamp 0: static transforms only, always current
       why = "the latest " + t_name + " -> " + s_name + " is " + std::to_string(age) + " s old";

@@ -51,7 +51,6 @@ class TfPolicy {
                                                  std::string& why);
 
   TfCounts counts() const;
-  const TfPolicySettings& settings() const { return s_; }
   // The counts as a diagnostic: OK when nothing was dropped since the last report, WARN when some data was,
   // ERROR when everything asked for since then was dropped.
   void report(diagnostic_updater::DiagnosticStatusWrapper& stat);
