@@ -1,6 +1,6 @@
 # The larger world for exploration (bench_exploration): a 300 x 300 px part of the real Willow Garage floor plan
-# (../shared/data/maps/willow, map_server image at 0.05 m/px) scaled to 0.07 m/px, 21 m x 21 m: a corridor with
-# offices on both sides. Scaled 1.4x so its ~1 m doors are ~1.4 m: the tracked robot turns on the spot in a 1.19 m
+# (../shared/data/maps/willow, map_server image at 0.05 m/px) scaled to 0.09 m/px, 27 m x 27 m: a corridor with
+# offices on both sides. Scaled 1.8x so its ~1 m doors are ~1.8 m: the tracked robot turns on the spot in a 1.19 m
 # circle. Every pixel up to the map's "unknown" grey (205) is wall, so nothing outside the building is free.
 # The image is not in this repository: the world needs ../shared beside the clone (the bench says so if not).
 name: willow_offices

@@ -35,7 +35,7 @@ Outcome merge(const fm::eval::MergeCase& c) {
   Outcome o;
   o.merged = p.estimateTransforms(0);
   o.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  o.a_T_b = p.results()[1].global_T_grid;
+  o.a_T_b = p.pairs().empty() ? p.results()[1].global_T_grid : p.pairs()[0].i_T_j;  // refused: what was refused
   o.reason = p.pairs().empty() ? p.results()[1].reason : p.pairs()[0].estimate.reason;
   o.confidence = p.pairs().empty() ? 0.0 : p.pairs()[0].estimate.confidence;
   o.conflict = p.pairs().empty() ? 0.0 : p.pairs()[0].estimate.conflict;
@@ -72,15 +72,25 @@ int main(int argc, char** argv) {
     std::printf("skipped: no maps under %s\n", dir.c_str());
     return 0;
   }
-  int real_merged = 0;
+  int real_merged = 0, real_on_target = 0, real_truths = 0, wrong = 0;
   for (const auto& c : real) {
     const Outcome o = merge(c);
     real_merged += o.merged;
-    std::printf("# real %-34s %-7s yaw %7.2f deg, t (%7.2f, %7.2f) m, confidence %.2f, conflict %.2f, %.3f s: %s\n",
-                c.name.c_str(), o.merged ? "merged" : "refused", o.a_T_b.yaw / kDeg, o.a_T_b.x, o.a_T_b.y, o.confidence,
-                o.conflict, o.seconds, o.reason.c_str());
+    std::string truth = "no truth";
+    if (c.has_truth) {  // crops of one image: the offset of identical pixels
+      double rot = 0.0, trans = 0.0;
+      fm::eval::poseError(c, o.a_T_b, rot, trans);
+      const double cells = trans / c.a.resolution;
+      const bool good = rot <= 0.5 * kDeg && cells <= 2.0, bad = o.merged && (rot > 1.0 * kDeg || cells > 5.0);
+      ++real_truths, real_on_target += o.merged && good, wrong += bad;
+      char buf[96];
+      std::snprintf(buf, sizeof buf, "%s off the truth by %.2f deg, %.1f cells", bad ? "WRONG:" : "estimate", rot / kDeg, cells);
+      truth = buf;
+    }
+    std::printf("# real %-34s %-7s yaw %7.2f deg, t (%7.2f, %7.2f) m, %s, confidence %.2f, conflict %.2f, %.3f s: %s\n",
+                c.name.c_str(), o.merged ? "merged" : "refused", o.a_T_b.yaw / kDeg, o.a_T_b.x, o.a_T_b.y, truth.c_str(),
+                o.confidence, o.conflict, o.seconds, o.reason.c_str());
   }
-  int wrong = 0;
   for (const double overlap : {0.35, 0.20}) {
     int cases = 0, merged = 0, on_target = 0;
     for (const auto& src : sources(dir))
@@ -122,6 +132,7 @@ int main(int argc, char** argv) {
   wrong += negative_merges;
   std::printf("negatives_refused: %d of %d count\n", negatives - negative_merges, negatives);
   std::printf("real_pairs_merged: %d of %zu count\n", real_merged, real.size());
+  std::printf("real_pairs_within_0.5deg_2cells: %d of %d count (the pairs with a truth)\n", real_on_target, real_truths);
   std::printf("wrong_merges: %d count\n", wrong);
   return 0;
 }

@@ -1,10 +1,12 @@
 #include "fleet_mapping/eval/merge_cases.h"
 
 #include <cmath>
+#include <fstream>
+#include <map>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "fleet_mapping/common/pose_lift.h"
-#include <fstream>
-#include <opencv2/imgproc.hpp>
 
 #include "fleet_mapping/common/map_file.h"
 #include "fleet_mapping/merging/grid_image.h"
@@ -34,6 +36,39 @@ OccupancyGridData regrid(const OccupancyGridData& g, const Pose2D& P) {
       if (g.inside(sx, sy)) out.data[static_cast<size_t>(y) * out.width + x] = g.at(sx, sy);
     }
   return out;
+}
+
+// Where image b's pixels lie in image a when both are crops of one image: 64-px patches of b holding walls found
+// in a by template matching (near-identical pixels only), each voting for an offset; the winner needs 4 votes and
+// twice the runner-up's. a_pixel = b_pixel + offset.
+bool identicalPixelOffset(const cv::Mat& a, const cv::Mat& b, cv::Point& offset) {
+  std::map<std::pair<int, int>, int> votes;
+  for (int py = 0; py + 64 <= b.rows; py += 32)
+    for (int px = 0; px + 64 <= b.cols; px += 32) {
+      const cv::Mat patch = b(cv::Rect(px, py, 64, 64));
+      if (cv::countNonZero(patch < 100) < 150) continue;  // blank patches match anywhere
+      cv::Mat r;
+      cv::matchTemplate(a, patch, r, cv::TM_SQDIFF_NORMED);
+      double best;
+      cv::Point at;
+      cv::minMaxLoc(r, &best, nullptr, &at, nullptr);
+      if (best < 0.03) ++votes[{at.x - px, at.y - py}];
+    }
+  int first = 0, second = 0;
+  for (const auto& v : votes)
+    if (v.second > first) second = first, first = v.second, offset = {v.first.first, v.first.second};
+    else second = std::max(second, v.second);
+  return first >= 4 && first >= 2 * second;
+}
+
+// Truth of two image maps (origin 0, map_server rows: y up) that are crops of one image: b's frame in a's.
+void setCropTruth(MergeCase& c, const std::string& path_a, const std::string& path_b) {
+  const cv::Mat a = cv::imread(path_a, cv::IMREAD_GRAYSCALE), b = cv::imread(path_b, cv::IMREAD_GRAYSCALE);
+  cv::Point d;
+  if (a.empty() || b.empty() || !identicalPixelOffset(a, b, d)) return;
+  const double r = c.a.resolution;
+  c.has_truth = true;
+  c.a_T_b = {d.x * r, (a.rows - b.rows - d.y) * r, 0.0};
 }
 
 }  // namespace
@@ -72,7 +107,9 @@ std::vector<MergeCase> realPairs(const std::string& dir) {
     if (exists(dir + a) && exists(dir + b)) out.push_back({name, loadMapFile(dir + a), loadMapFile(dir + b), false, {}});
   };
   auto imagePair = [&](const std::string& name, const std::string& a, const std::string& b, double res) {
-    if (exists(dir + a) && exists(dir + b)) out.push_back({name, loadImageMap(dir + a, res), loadImageMap(dir + b, res), false, {}});
+    if (!exists(dir + a) || !exists(dir + b)) return;
+    out.push_back({name, loadImageMap(dir + a, res), loadImageMap(dir + b, res), false, {}});
+    if (name.rfind("radish/", 0) == 0) setCropTruth(out.back(), dir + a, dir + b);  // crops of one image
   };
   yamlPair("olin_ac109", "olin_ac109/ac109_1.yaml", "olin_ac109/ac109_2.yaml");
   imagePair("level5", "level5/level5_hokuyo.jpg", "level5/level5_vel.jpg", 0.05);

@@ -64,7 +64,8 @@ bool MergingPipeline::estimateTransforms(size_t reference) {
     for (size_t j = i + 1; j < prepared_.size(); ++j) {
       if (prepared_[i].data.empty() || prepared_[j].data.empty()) continue;
       PairRecord p{i, j, estimatePair(features[i], features[j], s_, margin), {}};
-      if (p.estimate.ok) p.i_T_j = metric(p.estimate.j_to_i, coarse[i], coarse[j]), edges.push_back({i, j, p.estimate.confidence}), edge_pair.push_back(pairs_.size());
+      p.i_T_j = metric(p.estimate.j_to_i, coarse[i], coarse[j]);
+      if (p.estimate.ok) edges.push_back({i, j, p.estimate.confidence}), edge_pair.push_back(pairs_.size());
       pairs_.push_back(p);
     }
   const SpanningTree tree = maximumSpanningTree(prepared_.size(), edges, reference);

@@ -22,7 +22,8 @@ struct MergeCase {
 MergeCase cropCase(const std::string& name, const OccupancyGridData& source, double overlap, double angle,
                    const Eigen::Vector2d& shift = Eigen::Vector2d(3.0, -2.0));
 
-// The real pairs under maps_dir (no truth); missing files are skipped.
+// The real pairs under maps_dir; missing files are skipped. The radish pairs are crops of one image: their truth
+// is the offset at which b's pixels are a's (found by template matching), when one is found.
 std::vector<MergeCase> realPairs(const std::string& maps_dir);
 
 // Image maps without a yaml: map_server's rules with free_thresh 0.05, because their unknown grey is 205,
