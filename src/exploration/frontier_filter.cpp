@@ -11,19 +11,6 @@ namespace {
 
 constexpr int kRays = 72;  // one per 5 degrees
 
-// The frontier cell nearest p within radius; false when there is none (the place is known now).
-bool nearestFrontierCell(const OccupancyGridData& g, const Eigen::Vector2d& p, double radius, Eigen::Vector2i& out) {
-  const Eigen::Vector2i c = g.cellOf(p);
-  const int r = static_cast<int>(std::ceil(radius / g.resolution));
-  double best = 1e300;
-  for (int y = c.y() - r; y <= c.y() + r; ++y)
-    for (int x = c.x() - r; x <= c.x() + r; ++x) {
-      const double d2 = static_cast<double>((x - c.x()) * (x - c.x()) + (y - c.y()) * (y - c.y()));
-      if (d2 <= r * r && d2 < best && isFrontierCell(g, x, y)) best = d2, out = {x, y};
-    }
-  return best < 1e300;
-}
-
 bool nearObstacle(const OccupancyGridData& g, const Eigen::Vector2i& c, double radius) {
   const int r = static_cast<int>(std::ceil(radius / g.resolution));
   for (int y = c.y() - r; y <= c.y() + r; ++y)
@@ -31,6 +18,21 @@ bool nearObstacle(const OccupancyGridData& g, const Eigen::Vector2i& c, double r
       if ((x - c.x()) * (x - c.x()) + (y - c.y()) * (y - c.y()) <= r * r && g.inside(x, y) && isOccupied(g.at(x, y)))
         return true;
   return false;
+}
+
+// The frontier cell nearest p within radius that is clear of obstacles by clearance; false when there is none
+// (the place is known now, or its frontier is all cramped: a point by a door's frame moves to the door's middle).
+bool nearestClearFrontierCell(const OccupancyGridData& g, const Eigen::Vector2d& p, double radius, double clearance,
+                              Eigen::Vector2i& out) {
+  const Eigen::Vector2i c = g.cellOf(p);
+  const int r = static_cast<int>(std::ceil(radius / g.resolution));
+  double best = 1e300;
+  for (int y = c.y() - r; y <= c.y() + r; ++y)
+    for (int x = c.x() - r; x <= c.x() + r; ++x) {
+      const double d2 = static_cast<double>((x - c.x()) * (x - c.x()) + (y - c.y()) * (y - c.y()));
+      if (d2 <= r * r && d2 < best && isFrontierCell(g, x, y) && !nearObstacle(g, {x, y}, clearance)) best = d2, out = {x, y};
+    }
+  return best < 1e300;
 }
 
 // Greedy clusters: each point joins the first cluster whose mean is within radius.
@@ -88,7 +90,7 @@ std::vector<Frontier> filterFrontiers(const OccupancyGridData& g, const std::vec
   if (g.width <= 0 || g.height <= 0 || g.data.size() != g.cells()) return out;
   for (const Eigen::Vector2d& mean : clusterMeans(points, s.cluster_radius)) {
     Eigen::Vector2i cell;
-    if (!nearestFrontierCell(g, mean, s.cluster_radius, cell) || nearObstacle(g, cell, s.robot_radius)) continue;
+    if (!nearestClearFrontierCell(g, mean, s.cluster_radius, s.robot_radius, cell)) continue;
     Frontier f;
     f.point = g.centreOf(cell);
     f.gain = informationGain(g, f.point, s);

@@ -133,7 +133,7 @@ TEST(RrtFrontiers, RealWillowPartlyKnownBothDetectorsFindItsEdge) {
 
 TEST(FrontierFilter, ClustersDropsKnownAndCrampedPointsAndMeasuresGain) {
   fm::OccupancyGridData g = room(5.0);
-  setRect(g, 5.0, 0.1, 5.5, 0.8, 0);  // a small known bay in the unknown half, by the south wall
+  setRect(g, 5.0, 0.1, 5.5, 0.45, 0);  // a small known bay in the unknown half, by the south wall: all cramped
   const std::vector<Eigen::Vector2d> points = {{4.95, 5.0}, {4.96, 5.2}, {4.97, 4.9},  // one cluster
                                                {2.0, 2.0},                              // known now
                                                {5.45, 0.3}};                            // too near the wall
@@ -145,6 +145,22 @@ TEST(FrontierFilter, ClustersDropsKnownAndCrampedPointsAndMeasuresGain) {
   fm::OccupancyGridData pocket = room(20.0);
   setRect(pocket, 6.0, 6.0, 6.5, 6.5, -1);
   EXPECT_NEAR(fe::informationGain(pocket, {5.9, 6.25}, {}), 0.25, 0.1) << "a 0.5 m x 0.5 m pocket";
+}
+
+// A detector's point by a door's frame stands for the door: it moves along the frontier to where the robot fits;
+// a door too narrow for the robot has no such place.
+TEST(FrontierFilter, APointByADoorFrameMovesToTheDoorsClearPart) {
+  auto doorway = [](double from, double to) {
+    fm::OccupancyGridData g = room(5.0);
+    setRect(g, 4.9, 0.1, 5.0, from, 100), setRect(g, 4.9, to, 5.0, 9.9, 100);  // a wall with a door into the unknown
+    return g;
+  };
+  const auto wide = fe::filterFrontiers(doorway(4.2, 5.8), {{4.97, 4.35}});  // 1.6 m door, 0.15 m from its frame
+  ASSERT_EQ(wide.size(), 1u);
+  EXPECT_NEAR(wide[0].point.x(), 4.975, 0.05);
+  EXPECT_GE(wide[0].point.y(), 4.2 + 0.45) << "clear of the frame by the robot's radius";
+  EXPECT_LE(wide[0].point.y(), 5.8 - 0.45);
+  EXPECT_TRUE(fe::filterFrontiers(doorway(4.6, 5.4), {{4.97, 4.75}}).empty()) << "a 0.8 m door for a 0.9 m robot";
 }
 
 TEST(TravelDistance, GoesRoundWallsNeverThroughThemOrCorners) {

@@ -1,7 +1,7 @@
 #pragma once
 // Frontier points from the detectors -> frontiers worth a robot's trip: points within cluster_radius are one
-// (their mean, moved to the nearest frontier cell within cluster_radius: none there means it is known now);
-// points on or too near an obstacle for the robot (its inflated radius) are dropped; each frontier's information
+// (their mean, moved to the nearest frontier cell within cluster_radius that is clear of obstacles by the robot's
+// inflated radius: none there means it is known now, or too cramped for the robot); each frontier's information
 // gain is the unknown area the depth camera would see from it: unknown cells within sensor_range in the best
 // camera_fov wide sector, rays stopping at obstacles. Frontiers below min_gain are dropped.
 #include <vector>
@@ -13,7 +13,8 @@ namespace exploration {
 
 struct FilterSettings {
   double cluster_radius = 0.5;  // m
-  double robot_radius = 0.45;   // m: the inflated radius; a frontier nearer an obstacle is dropped
+  double robot_radius = 0.45;   // m: the inflated radius; a frontier point nearer an obstacle moves to the nearest
+                                // frontier cell of its cluster that is clear, and is dropped when there is none
   double sensor_range = 3.0;    // m: the depth camera's useful range
   double camera_fov_deg = 60.0; // its horizontal field of view
   double min_gain = 0.05;       // m2
