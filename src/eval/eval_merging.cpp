@@ -26,6 +26,22 @@ struct Outcome {
   double confidence = 0.0, conflict = 0.0;
 };
 
+// An estimate against a case's truth: on target within 0.5 deg and 2 cells; a merge beyond 1 deg or 5 cells is wrong.
+struct Judgement {
+  double rotation_deg = 0.0, cells = 0.0;
+  bool on_target = false, wrong = false;
+};
+
+Judgement judge(const fm::eval::MergeCase& c, const Outcome& o) {
+  double rot = 0.0, trans = 0.0;
+  fm::eval::poseError(c, o.a_T_b, rot, trans);
+  Judgement j;
+  j.rotation_deg = rot / kDeg, j.cells = trans / c.a.resolution;
+  j.on_target = o.merged && j.rotation_deg <= 0.5 && j.cells <= 2.0;
+  j.wrong = o.merged && (j.rotation_deg > 1.0 || j.cells > 5.0);
+  return j;
+}
+
 fm::merging::MergeSettings g_settings;  // defaults; --confidence C to explore the threshold
 
 Outcome merge(const fm::eval::MergeCase& c) {
@@ -78,13 +94,11 @@ int main(int argc, char** argv) {
     real_merged += o.merged;
     std::string truth = "no truth";
     if (c.has_truth) {  // crops of one image: the offset of identical pixels
-      double rot = 0.0, trans = 0.0;
-      fm::eval::poseError(c, o.a_T_b, rot, trans);
-      const double cells = trans / c.a.resolution;
-      const bool good = rot <= 0.5 * kDeg && cells <= 2.0, bad = o.merged && (rot > 1.0 * kDeg || cells > 5.0);
-      ++real_truths, real_on_target += o.merged && good, wrong += bad;
+      const Judgement j = judge(c, o);
+      ++real_truths, real_on_target += j.on_target, wrong += j.wrong;
       char buf[96];
-      std::snprintf(buf, sizeof buf, "%s off the truth by %.2f deg, %.1f cells", bad ? "WRONG:" : "estimate", rot / kDeg, cells);
+      std::snprintf(buf, sizeof buf, "%s off the truth by %.2f deg, %.1f cells", j.wrong ? "WRONG:" : "estimate",
+                    j.rotation_deg, j.cells);
       truth = buf;
     }
     std::printf("# real %-34s %-7s yaw %7.2f deg, t (%7.2f, %7.2f) m, %s, confidence %.2f, conflict %.2f, %.3f s: %s\n",
@@ -97,15 +111,12 @@ int main(int argc, char** argv) {
       for (int deg = 0; deg <= 180; deg += 30) {
         const auto c = fm::eval::cropCase(src.name, src.grid, overlap, deg * kDeg);
         const Outcome o = merge(c);
-        double rot = 0.0, trans = 0.0;
-        fm::eval::poseError(c, o.a_T_b, rot, trans);
-        const double cells = trans / c.a.resolution;
-        const bool good = o.merged && rot <= 0.5 * kDeg && cells <= 2.0, bad = o.merged && (rot > 1.0 * kDeg || cells > 5.0);
-        ++cases, merged += o.merged, on_target += good, wrong += bad;
+        const Judgement j = judge(c, o);
+        ++cases, merged += o.merged, on_target += j.on_target, wrong += j.wrong;
         std::printf("# crop %-7s overlap %2.0f %% rot %3d deg: %-7s rotation error %6.3f deg, translation error %6.2f cells, "
                     "confidence %.2f, conflict %.2f, %.3f s%s%s\n", src.name.c_str(), 100 * overlap, deg,
-                    o.merged ? "merged" : "refused", rot / kDeg, cells, o.confidence, o.conflict, o.seconds,
-                    bad ? " WRONG" : "", o.merged ? "" : (": " + o.reason).c_str());
+                    o.merged ? "merged" : "refused", j.rotation_deg, j.cells, o.confidence, o.conflict, o.seconds,
+                    j.wrong ? " WRONG" : "", o.merged ? "" : (": " + o.reason).c_str());
       }
     const int pct = static_cast<int>(std::lround(100 * overlap));
     std::printf("crops_%d_merged: %d of %d count\n", pct, merged, cases);

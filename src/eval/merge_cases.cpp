@@ -6,9 +6,8 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "fleet_mapping/common/pose_lift.h"
-
 #include "fleet_mapping/common/map_file.h"
+#include "fleet_mapping/common/pose_lift.h"
 #include "fleet_mapping/merging/grid_image.h"
 
 namespace fleet_mapping {

@@ -25,7 +25,8 @@ struct GridResult {
 struct PairRecord {
   size_t i = 0, j = 0;
   PairEstimate estimate;
-  Pose2D i_T_j;  // grid j's frame in grid i's frame, metres: the estimate, also when it was refused
+  Pose2D i_T_j;  // grid j's frame in grid i's frame, metres: the estimate, also when it was refused (from the
+                 // identity pixel transform when no transform was fitted at all)
 };
 
 class MergingPipeline {
