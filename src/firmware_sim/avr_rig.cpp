@@ -112,7 +112,7 @@ struct AvrRig::Impl {
       uint8_t b = to_avr.front();
       to_avr.pop_front();
       corrupt(b, ++count.to_avr);
-      count.last_to_avr_s = static_cast<double>(avr->cycle) / s.frequency;
+      count.last_to_avr_s = simNow();  // the clock stopped_since uses (bootloader time included)
       avr_raise_irq(in, b);
     }
   }

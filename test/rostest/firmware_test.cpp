@@ -24,7 +24,9 @@ struct Watch {
     outputs = nh.subscribe<std_msgs::Float64MultiArray>("robot1/firmware_sim/outputs", 50, [this](const auto& m) {
       if (m->data.size() < 8) return;
       avr_s = m->data[0], duty_l = m->data[1], duty_r = m->data[2], last_host_s = m->data[6], ++samples;
-      // the rig timed the stop itself (to 1 ms of AVR time): a late sample here does not move it
+      // the rig timed the stop itself (to 1 ms of AVR time): a late sample here does not move it; a stop the motors
+      // came out of again (a fail-safe stop while the bridge still sends, on a loaded machine) is forgotten
+      if (watch_stop && m->data[7] < 0.0) stop_s = -1;
       if (watch_stop && stop_s < 0 && m->data[7] >= 0.0) stop_s = m->data[7], stop_last_host_s = last_host_s;
     });
     diag = nh.subscribe<diagnostic_msgs::DiagnosticArray>("/diagnostics", 10, [this](const auto& m) {
@@ -152,6 +154,7 @@ TEST(Firmware, ItDrivesThroughTheBridgeAndSurvivesLineFaults) {
   w.watch_stop = true;  // every output sample is looked at in its callback, in order
   ASSERT_EQ(std::system("rosnode kill /robot1/serial_bridge > /dev/null 2>&1"), 0);
   fm_rostest::spinUntil([&] { return w.stop_s >= 0; }, 5.0);
+  fm_rostest::spinUntil([] { return false; }, 1.0);  // the stop that lasts: the motors stay still with no bridge
   const double stopped_at = w.stop_s, last = w.stop_last_host_s;
   ASSERT_GE(stopped_at, 0) << "the motors kept going";
   std::printf("bridge killed while the mission was '%s': its last byte at AVR time %.3f s, motors stopped %.0f ms later (simulated)\n", w.mission_status.c_str(), last, (stopped_at - last) * 1e3);
