@@ -18,6 +18,7 @@ const CostSet kLethalSources = costSet({kLethal});  // what inflation measures f
 void InflationSettings::validate() const {
   require(std::isfinite(inflation_radius) && inflation_radius >= 0.0, "inflation_radius", "must be >= 0 m");
   require(std::isfinite(cost_scaling_factor) && cost_scaling_factor >= 0.0, "cost_scaling_factor", "must be >= 0");
+  require(!(inflate_unknown && keep_unknown), "keep_unknown", "cannot be set with inflate_unknown");
 }
 
 InflationLayer::InflationLayer(const InflationSettings& s) : s_(s) { s_.validate(); }
@@ -132,9 +133,10 @@ void InflationLayer::foldInAdded(const CellBox& near) {
 }
 
 void InflationLayer::writeCosts(Costmap& master, const CellBox& box) const {
-  // The kernel's last entry is 0: farther cells clamp onto it. Unknown cells take a cost from threshold up.
+  // The kernel's last entry is 0: farther cells clamp onto it. Unknown cells take a cost from threshold up (the
+  // kernel never reaches kNoInformation: kept, they take none).
   const int32_t last = static_cast<int32_t>(kernel_.size()) - 1;
-  const uint8_t threshold = s_.inflate_unknown ? 1 : kInscribed;
+  const uint8_t threshold = s_.keep_unknown ? kNoInformation : s_.inflate_unknown ? 1 : kInscribed;
   const uint8_t* kernel = kernel_.data();  // locals: the byte stores below could alias members
   const int w = box.width();
   for (int y = box.y0; y < box.y1; ++y) {

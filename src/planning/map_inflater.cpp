@@ -13,6 +13,7 @@ MapInflater::MapInflater(const PlannerSettings& s) : layered_(true) {
   fc::InflationSettings inflation;
   inflation.inflation_radius = s.robot_radius + s.clearance;
   inflation.cost_scaling_factor = s.cost_scaling_factor;
+  inflation.keep_unknown = !s.unknown_traversable;  // unknown_clearance measures from every unseen cell
   static_ = std::make_shared<fc::StaticLayer>(map);
   inflation_ = std::make_shared<fc::InflationLayer>(inflation);
   layered_.addLayer(static_, "static");

@@ -162,6 +162,28 @@ TEST(Wavefront, UnknownClearanceKeepsTheFootprintOutOfUnseenSpace) {
   EXPECT_GE(nearest(clear), s.robot_radius);
 }
 
+// Unseen cells within the robot's radius of a wall (a pillar seen from one side: its face, its unseen inside) are
+// still unseen space to unknown_clearance, not the wall's inflation: the office run's robot, planned round the
+// pillar's unseen side 0.2 m from it, pushed into it for 6 s.
+TEST(Wavefront, UnknownClearanceCountsUnseenCellsInAWallsInflation) {
+  auto g = grid(80, 60);
+  wallX(g, 40, 0, 28);  // the seen face; behind it five columns nobody has seen, then free space
+  for (int x = 41; x <= 45; ++x) wallX(g, x, 0, 28, -1);
+  fp::PlannerSettings s = settings();
+  s.robot_radius = 0.25, s.clearance = 0.0;  // five cells: the face's inscribed zone covers the unseen ones
+  s.unknown_traversable = false;
+  s.unknown_clearance = s.robot_radius;
+  const fp::Plan plan = fp::WavefrontPlanner(s).plan(g, {0.5, 0.5}, {2.9, 0.5});  // down the unseen side
+  ASSERT_TRUE(plan.ok()) << plan.message;
+  double nearest = 1e9;  // from the path to the unseen cells' centres
+  for (size_t i = 1; i < plan.path.size(); ++i)
+    for (double t = 0; t <= 1.0; t += 0.01) {
+      const Eigen::Vector2d p = plan.path[i - 1] + t * (plan.path[i] - plan.path[i - 1]);
+      nearest = std::min(nearest, (p - Eigen::Vector2d(2.275, std::min(p.y(), 1.375))).norm());
+    }
+  EXPECT_GE(nearest, s.robot_radius - 1e-9);
+}
+
 TEST(Wavefront, FindsTheWayRoundFarFromTheDirectLine) {
   auto g = grid(200, 200);
   wallX(g, 100, 0, 180);  // the only way round is 4.5 m up

@@ -17,6 +17,8 @@ struct InflationSettings {
   double inflation_radius = 0.55;    // m (costmap_2d's default)
   double cost_scaling_factor = 10.0; // 1/m
   bool inflate_unknown = false;      // unknown cells take inflated costs too (else only inscribed and above)
+  bool keep_unknown = false;         // unknown cells take no cost at all (a planner keeping clear of unseen space
+                                     // measures from every unseen cell, those by a wall too)
   void validate() const;             // throws SettingsError naming the field
 };
 
