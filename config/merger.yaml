@@ -25,6 +25,7 @@ weak_max_conflict: 0.1
 min_inliers: 12
 max_conflict: 0.3                 # share of walls landing in the other map's open space
 conflict_margin: 0.15             # m a wall may be off and still agree
+evidence_range: 1.0               # m: a wall in the other map's open space conflicts only this near that map's walls (<= 0: anywhere)
 min_overlap_walls: 50             # cells
 occupied_threshold: 50
 crop_padding: 32                  # cells of unknown kept round each map's known area

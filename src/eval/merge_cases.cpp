@@ -99,14 +99,15 @@ OccupancyGridData loadImageMap(const std::string& path, double resolution) {
   return loadMapImage(path, rules);
 }
 
-std::vector<MergeCase> realPairs(const std::string& dir) {
+std::vector<MergeCase> realPairs(const std::string& dir, const std::string& only) {
   std::vector<MergeCase> out;
   auto exists = [](const std::string& p) { return std::ifstream(p).good(); };
+  auto wanted = [&](const std::string& name) { return only.empty() || name == only; };
   auto yamlPair = [&](const std::string& name, const std::string& a, const std::string& b) {
-    if (exists(dir + a) && exists(dir + b)) out.push_back({name, loadMapFile(dir + a), loadMapFile(dir + b), false, {}});
+    if (wanted(name) && exists(dir + a) && exists(dir + b)) out.push_back({name, loadMapFile(dir + a), loadMapFile(dir + b), false, {}});
   };
   auto imagePair = [&](const std::string& name, const std::string& a, const std::string& b, double res) {
-    if (!exists(dir + a) || !exists(dir + b)) return;
+    if (!wanted(name) || !exists(dir + a) || !exists(dir + b)) return;
     out.push_back({name, loadImageMap(dir + a, res), loadImageMap(dir + b, res), false, {}});
     if (name.rfind("radish/", 0) == 0) setCropTruth(out.back(), dir + a, dir + b);  // crops of one image
   };

@@ -31,6 +31,7 @@ MergeSettings readMergeSettings(const ParamSource& p) {
   p.read("min_inliers", s.min_inliers);
   p.read("max_conflict", s.max_conflict);
   p.read("conflict_margin", s.conflict_margin);
+  p.read("evidence_range", s.evidence_range);
   p.read("min_overlap_walls", s.min_overlap_walls);
   p.read("occupied_threshold", s.occupied_threshold);
   p.read("composition", s.composition);

@@ -24,6 +24,7 @@ void MergeSettings::validate() const {
   require(min_inliers >= 3, "min_inliers", "must be >= 3");
   require(max_conflict > 0.0 && max_conflict <= 1.0, "max_conflict", "must be in (0, 1]");
   require(conflict_margin >= 0.0, "conflict_margin", "must be >= 0 m");
+  require(std::isfinite(evidence_range), "evidence_range", "must be finite (<= 0: anywhere)");
   require(min_overlap_walls >= 0, "min_overlap_walls", "must be >= 0 cells");
   require(occupied_threshold >= 1 && occupied_threshold <= 100, "occupied_threshold", "must be in 1..100");
   require(composition == "mean" || composition == "median" || composition == "max", "composition",

@@ -58,12 +58,13 @@ bool MergingPipeline::estimateTransforms(size_t reference) {
       coarse[k] = maxPooled(prepared_[k], factor), features[k] = detectFeatures(cellImage(coarse[k]), s_);
   pairs_.clear();
   const int margin = std::max(1, static_cast<int>(std::lround(s_.conflict_margin / (resolution_ * factor))));
+  const int evidence = s_.evidence_range > 0.0 ? std::max(margin + 1, static_cast<int>(std::lround(s_.evidence_range / (resolution_ * factor)))) : 0;
   std::vector<PairEdge> edges;
   std::vector<size_t> edge_pair;
   for (size_t i = 0; i < prepared_.size(); ++i)
     for (size_t j = i + 1; j < prepared_.size(); ++j) {
       if (prepared_[i].data.empty() || prepared_[j].data.empty()) continue;
-      PairRecord p{i, j, estimatePair(features[i], features[j], s_, margin), {}};
+      PairRecord p{i, j, estimatePair(features[i], features[j], s_, margin, evidence), {}};
       p.i_T_j = metric(p.estimate.j_to_i, coarse[i], coarse[j]);
       if (p.estimate.ok) edges.push_back({i, j, p.estimate.confidence}), edge_pair.push_back(pairs_.size());
       pairs_.push_back(p);

@@ -1,7 +1,6 @@
 // The merging core on real maps from ../shared/data (skipped when absent) and on hand-made grids.
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -173,6 +172,26 @@ TEST(Merging, MapsWhoseWallsCrossTheOthersRoomsAreRefused) {
   const Estimate e = estimate(c);
   EXPECT_FALSE(e.merged) << "merged although its walls cross the other's rooms";
   EXPECT_NE(e.reason.find("open space"), std::string::npos) << e.reason;
+}
+
+// fr079's freeform crops (crops of one real map, white outside what was mapped): each crop's walls land in the
+// other's filled-in white, far from its walls, which is no evidence against the match; within evidence_range of
+// the other's walls the crops agree. Placed at the offset of their identical pixels.
+TEST(Merging, WallsLandingInAFilledInOutsideDoNotRefuseAMatch) {
+  REQUIRE_DATA(data("radish_crops/fr079_freeform_crop3.jpg"));
+  const auto pairs = fm::eval::realPairs(data(""), "radish/fr079_freeform_crop3_4");
+  ASSERT_EQ(pairs.size(), 1u);
+  const auto c = pairs.begin();
+  ASSERT_TRUE(c->has_truth) << "no identical-pixel offset found";
+  const Estimate e = estimate(*c);
+  EXPECT_TRUE(e.merged) << e.reason;
+  EXPECT_LE(e.rotation, 0.5 * kDeg);
+  EXPECT_LE(e.translation_cells, 2.0);
+  mg::MergeSettings anywhere;
+  anywhere.evidence_range = 0.0;  // every wall in the other's open space counts: 43 % conflict
+  const Estimate old = estimate(*c, anywhere);
+  EXPECT_FALSE(old.merged);
+  EXPECT_NE(old.reason.find("open space"), std::string::npos) << old.reason;
 }
 
 TEST(Merging, DifferentBuildingsAreNotMerged) {

@@ -23,8 +23,9 @@ MergeCase cropCase(const std::string& name, const OccupancyGridData& source, dou
                    const Eigen::Vector2d& shift = Eigen::Vector2d(3.0, -2.0));
 
 // The real pairs under maps_dir; missing files are skipped. The radish pairs are crops of one image: their truth
-// is the offset at which b's pixels are a's (found by template matching), when one is found.
-std::vector<MergeCase> realPairs(const std::string& maps_dir);
+// is the offset at which b's pixels are a's (found by template matching), when one is found. With `only`, just
+// the pair of that name.
+std::vector<MergeCase> realPairs(const std::string& maps_dir, const std::string& only = "");  // only: that one
 
 // Image maps without a yaml: map_server's rules with free_thresh 0.05, because their unknown grey is 205,
 // 229 or 127 with JPEG smear (map_server's 0.196 would call 205 free).

@@ -21,6 +21,9 @@ struct MergeSettings {
   int min_inliers = 12;
   double max_conflict = 0.3;          // share of one grid's walls landing in the other's open space
   double conflict_margin = 0.15;      // m (at least one cell) a wall may be off and still agree: maps of two runs bend
+  double evidence_range = 1.0;        // m: a wall in the other grid's open space conflicts only this near that grid's
+                                      // own walls (open space far from all walls is often filled in: fr079's
+                                      // freeform crops are white outside what was mapped); <= 0: anywhere
   int min_overlap_walls = 50;         // wall cells in the overlap needed to confirm a merge
   int occupied_threshold = 50;        // cells at or above are walls (0..100)
   std::string composition = "mean";   // mean | median | max: how cells of several grids combine

@@ -31,16 +31,18 @@ struct PairEstimate {
   std::string reason;                       // why it was refused, or "ok"
 };
 
-// margin_cells: MergeSettings::conflict_margin at the grids' resolution.
-PairEstimate estimatePair(const GridFeatures& i, const GridFeatures& j, const MergeSettings& s, int margin_cells);
+// margin_cells, evidence_cells: MergeSettings::conflict_margin and evidence_range at the grids' resolution.
+PairEstimate estimatePair(const GridFeatures& i, const GridFeatures& j, const MergeSettings& s, int margin_cells,
+                          int evidence_cells = 0);
 
 // Closed-form least-squares rotation + translation taking src onto dst (at least 2 points).
 cv::Matx23d fitRigid(const std::vector<cv::Point2f>& src, const std::vector<cv::Point2f>& dst);
 
-// Walls of `moved` (warped by moved_to_fixed) landing in open space of `fixed` farther than margin cells
-// from its walls: that count, and the number of moved walls landing on known cells of fixed.
+// Walls of `moved` (warped by moved_to_fixed) landing in open space of `fixed` farther than margin cells from its
+// walls and, when evidence_cells > 0, no farther than that from them: that count, and the number of moved walls
+// landing on known cells of fixed.
 void wallConflicts(const cv::Mat& fixed, const cv::Mat& moved, const cv::Matx23d& moved_to_fixed,
-                   int occupied_threshold, int margin_cells, int& conflicts, int& overlap);
+                   int occupied_threshold, int margin_cells, int evidence_cells, int& conflicts, int& overlap);
 
 }  // namespace merging
 }  // namespace fleet_mapping
