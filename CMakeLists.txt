@@ -127,6 +127,9 @@ add_library(fleet_mapping_merging
   src/merging/merge_settings.cpp
   src/merging/grid_image.cpp
   src/merging/pair_estimator.cpp
+  src/merging/correlative_search.cpp
+  src/merging/wall_agreement.cpp
+  src/merging/search_estimate.cpp
   src/merging/transform_graph.cpp
   src/merging/grid_composer.cpp
   src/merging/merging_pipeline.cpp
@@ -292,7 +295,7 @@ fm_data_program(bench_recogniser src/bench/bench_recogniser.cpp fleet_mapping_re
 # ---- evaluation programs ----
 fm_data_program(eval_mapping src/eval/eval_mapping.cpp fleet_mapping_eval)
 fm_data_program(bench_exploration src/bench/bench_exploration.cpp fleet_mapping_eval)
-fm_data_program(eval_merging src/eval/eval_merging.cpp fleet_mapping_merge_eval)
+fm_data_program(eval_merging src/eval/eval_merging.cpp fleet_mapping_merge_eval fleet_mapping_eval)
 fm_data_program(eval_recogniser src/eval/eval_recogniser.cpp fleet_mapping_recognition_eval)
 fm_data_program(eval_triangulation src/eval/eval_triangulation.cpp fleet_mapping_infrastructure)
 

@@ -27,5 +27,11 @@ max_conflict: 0.3                 # share of walls landing in the other map's op
 conflict_margin: 0.15             # m a wall may be off and still agree
 evidence_range: 1.0               # m: a wall in the other map's open space conflicts only this near that map's walls (<= 0: anywhere)
 min_overlap_walls: 50             # cells
+search: true                      # a pair ORB cannot place: the correlative search (wall spectra + correlation)
+search_cell: 0.2                  # m: its coarse cell
+search_hypotheses: 4
+min_hit_share: 0.8                # a searched placement: walls on walls both ways, at most weak_max_conflict in
+surface_cells: 2                  # open space, 4x min_overlap_walls and min_overlap_share of one map's walls;
+min_overlap_share: 0.25           # refused when another place agrees over half as much (ambiguous)
 occupied_threshold: 50
 crop_padding: 32                  # cells of unknown kept round each map's known area

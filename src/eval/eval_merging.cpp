@@ -9,8 +9,13 @@
 #include <fstream>
 
 #include "fleet_mapping/common/map_file.h"
+#include "fleet_mapping/common/param_source.h"
+#include "fleet_mapping/common/text_file.h"
+#include "fleet_mapping/eval/mapping_run.h"
 #include "fleet_mapping/eval/merge_cases.h"
 #include "fleet_mapping/merging/merging_pipeline.h"
+#include "fleet_mapping/sim/sim_params.h"
+#include "fleet_mapping/sim/world_loader.h"
 
 namespace fm = fleet_mapping;
 
@@ -78,6 +83,24 @@ std::vector<Source> sources(const std::string& dir) {
   return out;
 }
 
+// The demo's two maps without ROS: robot1 along config/demo_route.yaml with the drift of config/sim.yaml (its mapper
+// correcting it), robot2 turning on the spot (config/demo_route_robot2.yaml), each map in its own start frame as on
+// the robots; the truth is the simulator's spawn poses.
+fm::eval::MergeCase simDemoCase() {
+  const std::string root = FM_SOURCE_DIR;
+  const fm::sim::World world = fm::sim::loadWorldFile(root + "/config/worlds/office.yaml");
+  fm::eval::MappingRunOptions o;
+  o.urdf_xml = fm::readTextFile(root + "/urdf/tracked_robot.urdf");
+  o.sim = fm::sim::readSimSettings(fm::YamlParamSource::fromFile(root + "/config/sim.yaml"));
+  auto mapOf = [&](const std::string& robot, const std::string& route) {
+    o.robot = robot, o.route = fm::sim::readRoute(fm::YamlParamSource::fromFile(root + "/config/" + route));
+    return fm::eval::regridded(fm::eval::runMappingInSim(world, o).mapper.occupancy(), world.findRobot(robot)->pose);
+  };
+  const fm::Pose2D s1 = world.findRobot("robot1")->pose, s2 = world.findRobot("robot2")->pose;
+  return {"sim_demo robot1 + robot2", mapOf("robot1", "demo_route.yaml"), mapOf("robot2", "demo_route_robot2.yaml"), true,
+          fm::compose(fm::inverse(s1), s2)};
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -89,6 +112,17 @@ int main(int argc, char** argv) {
     return 0;
   }
   int real_merged = 0, real_on_target = 0, real_truths = 0, wrong = 0;
+  {  // the demo's maps: 5 cm and 1 deg is the goal (issue 15)
+    const fm::eval::MergeCase c = simDemoCase();
+    const Outcome o = merge(c);
+    double rot = 0.0, trans = 0.0;
+    fm::eval::poseError(c, o.a_T_b, rot, trans);
+    const bool wrong_here = o.merged && (rot > 1.0 * kDeg || trans > 0.25);
+    wrong += wrong_here;
+    std::printf("# sim %s: %s, off the truth by %.2f deg, %.3f m, %.3f s: %s\n", c.name.c_str(),
+                o.merged ? (wrong_here ? "MERGED WRONG" : "merged") : "refused", rot / kDeg, trans, o.seconds, o.reason.c_str());
+    std::printf("sim_demo_within_5cm_1deg: %d bool\n", o.merged && rot <= 1.0 * kDeg && trans <= 0.05);
+  }
   for (const auto& c : real) {
     const Outcome o = merge(c);
     real_merged += o.merged;

@@ -14,7 +14,6 @@ namespace fleet_mapping {
 namespace eval {
 namespace {
 
-// The grid g (frame S) re-gridded in frame F with S_T_F = P: a canvas holding all of it, origin at F's zero.
 OccupancyGridData regrid(const OccupancyGridData& g, const Pose2D& P) {
   const double r = g.resolution;
   const Pose2D F_T_S = inverse(P);
@@ -71,6 +70,8 @@ void setCropTruth(MergeCase& c, const std::string& path_a, const std::string& pa
 }
 
 }  // namespace
+
+OccupancyGridData regridded(const OccupancyGridData& g, const Pose2D& P) { return regrid(g, P); }
 
 MergeCase cropCase(const std::string& name, const OccupancyGridData& source, double overlap, double angle,
                    const Eigen::Vector2d& shift) {

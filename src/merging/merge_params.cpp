@@ -32,6 +32,12 @@ MergeSettings readMergeSettings(const ParamSource& p) {
   p.read("max_conflict", s.max_conflict);
   p.read("conflict_margin", s.conflict_margin);
   p.read("evidence_range", s.evidence_range);
+  p.read("search", s.search);
+  p.read("search_cell", s.search_cell);
+  p.read("search_hypotheses", s.search_hypotheses);
+  p.read("min_hit_share", s.min_hit_share);
+  p.read("surface_cells", s.surface_cells);
+  p.read("min_overlap_share", s.min_overlap_share);
   p.read("min_overlap_walls", s.min_overlap_walls);
   p.read("occupied_threshold", s.occupied_threshold);
   p.read("composition", s.composition);

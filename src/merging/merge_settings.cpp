@@ -23,6 +23,11 @@ void MergeSettings::validate() const {
   require(weak_max_conflict >= 0.0 && weak_max_conflict <= 1.0, "weak_max_conflict", "must be in [0, 1]");
   require(min_inliers >= 3, "min_inliers", "must be >= 3");
   require(max_conflict > 0.0 && max_conflict <= 1.0, "max_conflict", "must be in (0, 1]");
+  require(std::isfinite(search_cell) && search_cell > 0.0, "search_cell", "must be > 0 m");
+  require(search_hypotheses >= 1 && search_hypotheses <= 50, "search_hypotheses", "must be in [1, 50]");
+  require(min_hit_share > 0.0 && min_hit_share <= 1.0, "min_hit_share", "must be in (0, 1]");
+  require(surface_cells >= 0, "surface_cells", "must be >= 0");
+  require(min_overlap_share >= 0.0 && min_overlap_share <= 1.0, "min_overlap_share", "must be in [0, 1]");
   require(conflict_margin >= 0.0, "conflict_margin", "must be >= 0 m");
   require(std::isfinite(evidence_range), "evidence_range", "must be finite (<= 0: anywhere)");
   require(min_overlap_walls >= 0, "min_overlap_walls", "must be >= 0 cells");

@@ -65,6 +65,11 @@ bool MergingPipeline::estimateTransforms(size_t reference) {
     for (size_t j = i + 1; j < prepared_.size(); ++j) {
       if (prepared_[i].data.empty() || prepared_[j].data.empty()) continue;
       PairRecord p{i, j, estimatePair(features[i], features[j], s_, margin, evidence), {}};
+      if (!p.estimate.ok && s_.search) {  // keypoints failed: placements that do not need them
+        const PairEstimate searched = searchPair(features[i].cells, features[j].cells, resolution_ * factor, s_, margin, evidence);
+        if (searched.ok) p.estimate = searched;
+        else p.estimate.reason += "; " + searched.reason;
+      }
       p.i_T_j = metric(p.estimate.j_to_i, coarse[i], coarse[j]);
       if (p.estimate.ok) edges.push_back({i, j, p.estimate.confidence}), edge_pair.push_back(pairs_.size());
       pairs_.push_back(p);

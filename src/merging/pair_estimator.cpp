@@ -7,6 +7,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "fleet_mapping/merging/grid_image.h"
+#include "fleet_mapping/merging/wall_agreement.h"
 
 namespace fleet_mapping {
 namespace merging {
@@ -79,28 +80,6 @@ cv::Matx23d fitRigid(const std::vector<cv::Point2f>& src, const std::vector<cv::
   return {c, -s, cd.x - (c * cs.x - s * cs.y), s, c, cd.y - (s * cs.x + c * cs.y)};
 }
 
-// Cells within radius of a nonzero cell of mask.
-cv::Mat dilatedBy(const cv::Mat& mask, int radius) {
-  cv::Mat out;
-  const int k = 2 * radius + 1;
-  cv::dilate(mask, out, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(k, k)));
-  return out;
-}
-
-void wallConflicts(const cv::Mat& fixed, const cv::Mat& moved, const cv::Matx23d& moved_to_fixed,
-                   int occupied_threshold, int margin_cells, int evidence_cells, int& conflicts, int& overlap) {
-  cv::Mat warped;
-  cv::warpAffine(moved, warped, cv::Mat(moved_to_fixed), fixed.size(), cv::INTER_NEAREST, cv::BORDER_CONSTANT,
-                 cv::Scalar(kUnknownCell));
-  const uint8_t occ = static_cast<uint8_t>(occupied_threshold);
-  cv::Mat moved_walls = (warped >= occ) & (warped != kUnknownCell);
-  cv::Mat fixed_known = fixed != kUnknownCell, fixed_walls = (fixed >= occ) & fixed_known;
-  const cv::Mat near_walls = dilatedBy(fixed_walls, margin_cells);
-  overlap = cv::countNonZero(moved_walls & fixed_known);
-  const cv::Mat open = fixed_known & ~near_walls;
-  conflicts = cv::countNonZero(moved_walls & (evidence_cells > 0 ? open & dilatedBy(fixed_walls, evidence_cells) : open));
-}
-
 PairEstimate estimatePair(const GridFeatures& i, const GridFeatures& j, const MergeSettings& s, int margin_cells,
                           int evidence_cells) {
   PairEstimate e;
@@ -120,13 +99,12 @@ PairEstimate estimatePair(const GridFeatures& i, const GridFeatures& j, const Me
   const bool weak = e.confidence < s.confidence_threshold;
   if (e.inliers < s.min_inliers || e.confidence < s.weak_confidence)
     return e.reason = format("confidence %.2f (%.0f inliers) below the threshold", e.confidence, e.inliers), e;
-  int c1 = 0, o1 = 0, c2 = 0, o2 = 0;
   cv::Matx23d inv;
   cv::invertAffineTransform(e.j_to_i, inv);
-  wallConflicts(i.cells, j.cells, e.j_to_i, s.occupied_threshold, margin_cells, evidence_cells, c1, o1);
-  wallConflicts(j.cells, i.cells, inv, s.occupied_threshold, margin_cells, evidence_cells, c2, o2);
-  e.overlap_walls = std::min(o1, o2);
-  e.conflict = std::max(o1 > 0 ? double(c1) / o1 : 0.0, o2 > 0 ? double(c2) / o2 : 0.0);
+  const AgreementRule rule{s.occupied_threshold, margin_cells, evidence_cells, 0};
+  const Agreement ji = agreementOf(i.cells, j.cells, e.j_to_i, rule), ij = agreementOf(j.cells, i.cells, inv, rule);
+  e.overlap_walls = std::min(ji.overlap, ij.overlap);
+  e.conflict = std::max(ji.conflictShare(), ij.conflictShare());
   if (e.overlap_walls < (weak ? 4 : 1) * s.min_overlap_walls)
     return e.reason = format("only %.0f wall cells overlap: too little to confirm the match", e.overlap_walls), e;
   if (e.conflict > (weak ? s.weak_max_conflict : s.max_conflict))

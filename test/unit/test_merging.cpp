@@ -8,10 +8,13 @@
 
 #include "fleet_mapping/common/map_file.h"
 #include "fleet_mapping/eval/merge_cases.h"
+#include "fleet_mapping/common/pose_lift.h"
+#include "fleet_mapping/merging/correlative_search.h"
 #include "fleet_mapping/merging/grid_composer.h"
 #include "fleet_mapping/merging/grid_image.h"
 #include "fleet_mapping/merging/merging_pipeline.h"
 #include "fleet_mapping/merging/transform_graph.h"
+#include "fleet_mapping/merging/wall_agreement.h"
 
 namespace fm = fleet_mapping;
 namespace mg = fleet_mapping::merging;
@@ -74,7 +77,7 @@ TEST(Merging, KnownPosesComposeExactlyWithinOneCell) {
   // Wall cells of the merged map lie within one cell of a wall of the source (a's frame = source frame);
   // b was re-gridded rotated (nearest cell) before and is rotated back now, so a few may be off by two.
   const fm::OccupancyGridData truth = mg::cropToKnown(willow(), 0);
-  cv::Mat walls = mg::cellImage(truth) >= 50 & mg::cellImage(truth) != mg::kUnknownCell, near, near2;
+  cv::Mat walls = (mg::cellImage(truth) >= 50) & (mg::cellImage(truth) != mg::kUnknownCell), near, near2;
   cv::dilate(walls, near, cv::Mat::ones(3, 3, CV_8U));
   cv::dilate(walls, near2, cv::Mat::ones(5, 5, CV_8U));
   int checked = 0, off = 0, off2 = 0;
@@ -192,6 +195,81 @@ TEST(Merging, WallsLandingInAFilledInOutsideDoNotRefuseAMatch) {
   const Estimate old = estimate(*c, anywhere);
   EXPECT_FALSE(old.merged);
   EXPECT_NE(old.reason.find("open space"), std::string::npos) << old.reason;
+}
+
+// The pipeline's view of a case's grids: cropped to what is known, as cell images (5 cm maps: no pooling).
+struct CellPair {
+  fm::OccupancyGridData a, b;
+  cv::Mat ca, cb;
+};
+CellPair cellPair(const fm::eval::MergeCase& c) {
+  CellPair p{mg::cropToKnown(c.a, 32), mg::cropToKnown(c.b, 32), {}, {}};
+  p.ca = mg::cellImage(p.a), p.cb = mg::cellImage(p.b);
+  return p;
+}
+// How far (cells) a pixel transform b -> a puts b's centre from where the case's truth puts it, and its yaw error.
+void pixelError(const fm::eval::MergeCase& c, const CellPair& p, const cv::Matx23d& T, double& cells, double& deg) {
+  const double r = p.a.resolution;
+  const Eigen::Vector2d q(0.5 * p.b.width, 0.5 * p.b.height);
+  const Eigen::Vector2d truth = (fm::transformPoint(c.a_T_b, p.b.origin + r * (q + Eigen::Vector2d(0.5, 0.5))) - p.a.origin) / r -
+                                Eigen::Vector2d(0.5, 0.5);
+  cells = (Eigen::Vector2d(T(0, 0) * q.x() + T(0, 1) * q.y() + T(0, 2), T(1, 0) * q.x() + T(1, 1) * q.y() + T(1, 2)) - truth).norm();
+  deg = std::abs(std::remainder(std::atan2(T(1, 0), T(0, 0)) - c.a_T_b.yaw, 2 * M_PI)) / kDeg;
+}
+
+// The correlative search (no keypoints) finds a rotated crop pair of a real map; refined, it is on the truth.
+TEST(CorrelativeSearch, FindsARotatedCropPairAndTheRefinementPutsItOnTheTruth) {
+  REQUIRE_DATA(data("willow/navigation_stage_willow-full-0.05.pgm"));
+  const auto c = fm::eval::cropCase("willow", willow(), 0.35, 150 * kDeg);
+  const CellPair p = cellPair(c);
+  const auto hyps = mg::correlativeSearch(p.ca, p.cb, p.a.resolution);
+  ASSERT_FALSE(hyps.empty());
+  double cells = 0, deg = 0;
+  pixelError(c, p, hyps.front().j_to_i, cells, deg);
+  EXPECT_LE(deg, 2.5) << "the best hypothesis is another place";
+  EXPECT_LE(cells, 6.0);
+  // Moved off by 1.5 deg (about where b's centre lands) and (3, -2) cells, the refinement brings it back.
+  const cv::Matx23d& T = hyps.front().j_to_i;
+  const double cx = T(0, 0) * 0.5 * p.b.width + T(0, 1) * 0.5 * p.b.height + T(0, 2);
+  const double cy = T(1, 0) * 0.5 * p.b.width + T(1, 1) * 0.5 * p.b.height + T(1, 2);
+  const double d = 1.5 * kDeg, cs = std::cos(d), sn = std::sin(d);
+  const cv::Matx33d R(cs, -sn, cx - cs * cx + sn * cy + 3.0, sn, cs, cy - sn * cx - cs * cy - 2.0, 0, 0, 1);
+  const cv::Matx33d off = R * cv::Matx33d(T(0, 0), T(0, 1), T(0, 2), T(1, 0), T(1, 1), T(1, 2), 0, 0, 1);
+  pixelError(c, p, mg::refineAlignment(p.ca, p.cb, cv::Matx23d(off.val), 50), cells, deg);
+  EXPECT_LE(deg, 0.5);
+  EXPECT_LE(cells, 2.0);
+}
+
+// searchPair places a pair by the search alone when one place agrees, and refuses it when two places agree about
+// as well (a room that fits two identical rooms of the other map).
+TEST(CorrelativeSearch, OnePlaceThatAgreesIsAcceptedTwoAreAmbiguous) {
+  REQUIRE_DATA(data("willow/navigation_stage_willow-full-0.05.pgm"));
+  const auto c = fm::eval::cropCase("willow", willow(), 0.35, 150 * kDeg);
+  const CellPair p = cellPair(c);
+  const mg::MergeSettings s;
+  const mg::PairEstimate e = mg::searchPair(p.ca, p.cb, p.a.resolution, s, 3, 20);
+  ASSERT_TRUE(e.ok) << e.reason;
+  double cells = 0, deg = 0;
+  pixelError(c, p, e.j_to_i, cells, deg);
+  EXPECT_LE(deg, 0.5);
+  EXPECT_LE(cells, 2.0);
+  // Two copies of one walled room side by side in i, the room alone in j: it fits either copy.
+  cv::Mat room(60, 80, CV_8U, cv::Scalar(0));
+  cv::rectangle(room, cv::Rect(5, 5, 70, 50), cv::Scalar(100), 1);
+  cv::rectangle(room, cv::Rect(20, 5, 1, 40), cv::Scalar(100), cv::FILLED);  // an inner wall: no symmetry of its own
+  cv::Mat twice(60, 160, CV_8U, cv::Scalar(0));
+  room.copyTo(twice(cv::Rect(0, 0, 80, 60))), room.copyTo(twice(cv::Rect(80, 0, 80, 60)));
+  mg::MergeSettings small = s;
+  small.min_overlap_walls = 10;
+  const mg::PairEstimate two = mg::searchPair(twice, room, 0.05, small, 1, 20);
+  EXPECT_FALSE(two.ok) << two.reason;
+  EXPECT_NE(two.reason.find("ambiguous"), std::string::npos) << two.reason;
+  cv::Mat once(60, 160, CV_8U, cv::Scalar(0));
+  room.copyTo(once(cv::Rect(0, 0, 80, 60)));
+  const mg::PairEstimate one = mg::searchPair(once, room, 0.05, small, 1, 20);
+  EXPECT_TRUE(one.ok) << one.reason;
+  EXPECT_NEAR(one.j_to_i(0, 2), 0.0, 1.0);
+  EXPECT_NEAR(one.j_to_i(1, 2), 0.0, 1.0);
 }
 
 TEST(Merging, DifferentBuildingsAreNotMerged) {

@@ -17,6 +17,9 @@ struct MergeCase {
   Pose2D a_T_b;  // b's frame in a's frame (the truth), metres
 };
 
+// Grid g (in frame S) re-gridded in frame F, with S_T_F = P: a canvas holding all of it, origin at F's zero.
+OccupancyGridData regridded(const OccupancyGridData& g, const Pose2D& P);
+
 // Splits the known area of `source` along its longer side into two crops sharing `overlap` of each crop's
 // area, then re-grids the second in a frame rotated by angle (rad) about its centre and moved by `shift` (m).
 MergeCase cropCase(const std::string& name, const OccupancyGridData& source, double overlap, double angle,

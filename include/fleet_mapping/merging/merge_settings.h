@@ -25,6 +25,13 @@ struct MergeSettings {
                                       // own walls (open space far from all walls is often filled in: fr079's
                                       // freeform crops are white outside what was mapped); <= 0: anywhere
   int min_overlap_walls = 50;         // wall cells in the overlap needed to confirm a merge
+  bool search = true;                 // a pair ORB cannot place: the correlative search's hypotheses (see searchPair)
+  double search_cell = 0.2;           // m: its coarse cell (larger on big grids: at most 256 cells a side)
+  int search_hypotheses = 4;
+  double min_hit_share = 0.8;         // a searched placement: this share of each grid's walls on the other's, both
+                                      // ways, at most weak_max_conflict in open space, 4x min_overlap_walls overlap
+  int surface_cells = 2;              // there walls are cells this near a free cell (a filled-in solid is no wall)
+  double min_overlap_share = 0.25;    // and of one grid's walls at least this share in the overlap
   int occupied_threshold = 50;        // cells at or above are walls (0..100)
   std::string composition = "mean";   // mean | median | max: how cells of several grids combine
 

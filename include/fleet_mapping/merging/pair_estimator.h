@@ -2,7 +2,7 @@
 // One pair of grids: ORB features matched by Hamming distance with a ratio test, a similarity transform by
 // RANSAC (OpenCV's estimateAffinePartial2D) whose scale must be 1 within max_scale_error, a rigid refit on
 // its inliers, m-explore's confidence, and a check that the walls of each grid land on walls (or unknown)
-// of the other. Transforms are in pixels: q_i = R q_j + t for pixel q_j of grid j.
+// of the other (wall_agreement.h). Transforms are in pixels: q_i = R q_j + t for pixel q_j of grid j.
 #include <opencv2/core.hpp>
 #include <string>
 #include <vector>
@@ -35,14 +35,15 @@ struct PairEstimate {
 PairEstimate estimatePair(const GridFeatures& i, const GridFeatures& j, const MergeSettings& s, int margin_cells,
                           int evidence_cells = 0);
 
+// A pair ORB could not place: the correlative search's hypotheses (correlative_search.h), each refined
+// (wall_agreement.h) and scored both ways on walls a sensor saw (surface_cells); placed when one agrees (at least
+// min_hit_share of each grid's overlapping walls on the other's, at most weak_max_conflict in its open space, 4x
+// min_overlap_walls of overlap, both ways) and no other hypothesis that agrees lies elsewhere (ambiguous: refused).
+PairEstimate searchPair(const cv::Mat& cells_i, const cv::Mat& cells_j, double metres_per_cell, const MergeSettings& s,
+                        int margin_cells, int evidence_cells);
+
 // Closed-form least-squares rotation + translation taking src onto dst (at least 2 points).
 cv::Matx23d fitRigid(const std::vector<cv::Point2f>& src, const std::vector<cv::Point2f>& dst);
-
-// Walls of `moved` (warped by moved_to_fixed) landing in open space of `fixed` farther than margin cells from its
-// walls and, when evidence_cells > 0, no farther than that from them: that count, and the number of moved walls
-// landing on known cells of fixed.
-void wallConflicts(const cv::Mat& fixed, const cv::Mat& moved, const cv::Matx23d& moved_to_fixed,
-                   int occupied_threshold, int margin_cells, int evidence_cells, int& conflicts, int& overlap);
 
 }  // namespace merging
 }  // namespace fleet_mapping
