@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <opencv2/imgproc.hpp>
 
 #include "fleet_mapping/merging/grid_image.h"
 #include "fleet_mapping/merging/transform_graph.h"
+#include "fleet_mapping/merging/wall_agreement.h"
 
 namespace fleet_mapping {
 namespace merging {
@@ -46,35 +48,55 @@ Pose2D MergingPipeline::metric(const cv::Matx23d& A, const OccupancyGridData& gi
   return {t.x(), t.y(), yaw};
 }
 
+cv::Matx23d MergingPipeline::pixels(const Pose2D& i_T_j, const OccupancyGridData& gi, const OccupancyGridData& gj) const {
+  // metric()'s inverse: A t = (t - o_i - h + R (o_j + h)) / r.
+  const double r = gi.resolution, c = std::cos(i_T_j.yaw), s = std::sin(i_T_j.yaw);
+  const Eigen::Vector2d h(0.5 * r, 0.5 * r), oj = gj.origin + h;
+  const Eigen::Vector2d t = (Eigen::Vector2d(i_T_j.x, i_T_j.y) - gi.origin - h + Eigen::Vector2d(c * oj.x() - s * oj.y(), s * oj.x() + c * oj.y())) / r;
+  return {c, -s, t.x(), s, c, t.y()};
+}
+
+void MergingPipeline::prepareEstimation() {
+  // Fine grids are estimated on a max-pooled copy (walls kept): ORB needs walls thicker than a pixel.
+  const int factor = std::max(1, static_cast<int>(std::floor(s_.estimation_resolution / resolution_ + 1e-9)));
+  coarse_.assign(prepared_.size(), {});
+  features_.assign(prepared_.size(), {});
+  for (size_t k = 0; k < prepared_.size(); ++k)
+    if (!prepared_[k].data.empty())
+      coarse_[k] = maxPooled(prepared_[k], factor), features_[k] = detectFeatures(cellImage(coarse_[k]), s_);
+  coarse_resolution_ = resolution_ * factor;
+  margin_ = std::max(1, static_cast<int>(std::lround(s_.conflict_margin / coarse_resolution_)));
+  evidence_ = s_.evidence_range > 0.0 ? std::max(margin_ + 1, static_cast<int>(std::lround(s_.evidence_range / coarse_resolution_))) : 0;
+}
+
+PairRecord MergingPipeline::estimate(size_t i, size_t j) const {
+  PairRecord p{i, j, estimatePair(features_[i], features_[j], s_, margin_, evidence_), {}};
+  if (!p.estimate.ok && s_.search) {  // keypoints failed: placements that do not need them
+    const PairEstimate searched = searchPair(features_[i].cells, features_[j].cells, coarse_resolution_, s_, margin_, evidence_);
+    if (searched.ok) p.estimate = searched;
+    else p.estimate.reason += "; " + searched.reason;
+  }
+  p.i_T_j = metric(p.estimate.j_to_i, coarse_[i], coarse_[j]);
+  return p;
+}
+
 bool MergingPipeline::estimateTransforms(size_t reference) {
   pairs_.clear();
   if (!(resolution_ > 0.0)) return false;  // no usable grid was fed: each says why already
-  // Fine grids are estimated on a max-pooled copy (walls kept): ORB needs walls thicker than a pixel.
-  const int factor = std::max(1, static_cast<int>(std::floor(s_.estimation_resolution / resolution_ + 1e-9)));
-  std::vector<OccupancyGridData> coarse(prepared_.size());
-  std::vector<GridFeatures> features(prepared_.size());
-  for (size_t k = 0; k < prepared_.size(); ++k)
-    if (!prepared_[k].data.empty())
-      coarse[k] = maxPooled(prepared_[k], factor), features[k] = detectFeatures(cellImage(coarse[k]), s_);
-  pairs_.clear();
-  const int margin = std::max(1, static_cast<int>(std::lround(s_.conflict_margin / (resolution_ * factor))));
-  const int evidence = s_.evidence_range > 0.0 ? std::max(margin + 1, static_cast<int>(std::lround(s_.evidence_range / (resolution_ * factor)))) : 0;
+  prepareEstimation();
   std::vector<PairEdge> edges;
   std::vector<size_t> edge_pair;
   for (size_t i = 0; i < prepared_.size(); ++i)
     for (size_t j = i + 1; j < prepared_.size(); ++j) {
       if (prepared_[i].data.empty() || prepared_[j].data.empty()) continue;
-      PairRecord p{i, j, estimatePair(features[i], features[j], s_, margin, evidence), {}};
-      if (!p.estimate.ok && s_.search) {  // keypoints failed: placements that do not need them
-        const PairEstimate searched = searchPair(features[i].cells, features[j].cells, resolution_ * factor, s_, margin, evidence);
-        if (searched.ok) p.estimate = searched;
-        else p.estimate.reason += "; " + searched.reason;
-      }
-      p.i_T_j = metric(p.estimate.j_to_i, coarse[i], coarse[j]);
-      if (p.estimate.ok) edges.push_back({i, j, p.estimate.confidence}), edge_pair.push_back(pairs_.size());
-      pairs_.push_back(p);
+      pairs_.push_back(estimate(i, j));
+      if (pairs_.back().estimate.ok) edges.push_back({i, j, pairs_.back().estimate.confidence}), edge_pair.push_back(pairs_.size() - 1);
     }
-  const SpanningTree tree = maximumSpanningTree(prepared_.size(), edges, reference);
+  placeAlongTree(maximumSpanningTree(prepared_.size(), edges, reference), edge_pair);
+  return mergedCount() >= 2;
+}
+
+void MergingPipeline::placeAlongTree(const SpanningTree& tree, const std::vector<size_t>& edge_pair) {
   for (size_t k = 0; k < prepared_.size(); ++k) {
     GridResult& r = results_[k];
     if (prepared_[k].data.empty()) continue;
@@ -84,18 +106,41 @@ bool MergingPipeline::estimateTransforms(size_t reference) {
   for (size_t g : tree.order) {
     GridResult& r = results_[g];
     if (prepared_[g].data.empty()) continue;
-    r.merged = true;
     if (g == tree.root) {
-      r.global_T_grid = {}, r.reason = "global frame";
+      r.merged = true, r.global_T_grid = {}, r.reason = "global frame";
+      continue;
+    }
+    const size_t parent = static_cast<size_t>(tree.parent[g]);
+    if (!results_[parent].merged) {
+      r.reason = "left out with grid " + std::to_string(parent) + ", which placed it";
       continue;
     }
     const PairRecord& p = pairs_[edge_pair[tree.via[g]]];
-    const Pose2D parent_T_g = p.i == static_cast<size_t>(tree.parent[g]) ? p.i_T_j : inverse(p.i_T_j);
-    r.global_T_grid = compose(results_[tree.parent[g]].global_T_grid, parent_T_g);
+    r.global_T_grid = compose(results_[parent].global_T_grid, p.i == parent ? p.i_T_j : inverse(p.i_T_j));
     r.confidence = p.estimate.confidence;
-    r.reason = "placed from grid " + std::to_string(tree.parent[g]);
+    r.reason = contradiction(g, parent);
+    r.merged = r.reason.empty();
+    if (r.merged) r.reason = "placed from grid " + std::to_string(parent);
   }
-  return mergedCount() >= 2;
+}
+
+std::string MergingPipeline::contradiction(size_t g, size_t parent) const {
+  // The cycle check: placed from its parent, g must agree with every other grid placed so far that it overlaps.
+  const AgreementRule rule{s_.occupied_threshold, margin_, evidence_, 0};
+  for (size_t k = 0; k < results_.size(); ++k) {
+    if (k == g || k == parent || !results_[k].merged) continue;
+    const Pose2D k_T_g = compose(inverse(results_[k].global_T_grid), results_[g].global_T_grid);
+    const cv::Matx23d T = pixels(k_T_g, coarse_[k], coarse_[g]);
+    cv::Matx23d inv;
+    cv::invertAffineTransform(T, inv);
+    const Agreement gk = agreementOf(features_[k].cells, features_[g].cells, T, rule);
+    const Agreement kg = agreementOf(features_[g].cells, features_[k].cells, inv, rule);
+    const double conflict = std::max(gk.conflictShare(), kg.conflictShare());
+    if (std::min(gk.overlap, kg.overlap) >= s_.min_overlap_walls && conflict > s_.max_conflict)
+      return "placed from grid " + std::to_string(parent) + " it contradicts grid " + std::to_string(k) + ": " +
+             std::to_string(static_cast<int>(std::lround(100.0 * conflict))) + " % of the walls land in the other's open space";
+  }
+  return "";
 }
 
 void MergingPipeline::setTransforms(const std::vector<std::optional<Pose2D>>& poses) {

@@ -163,6 +163,34 @@ TEST(Merging, ThreeGridsChainThroughTheSpanningTree) {
   }
 }
 
+// The cycle check: a third strip that overlaps both others, with walls drawn across the rooms of the part only the
+// first strip shares. Its pair with the second is right and confident, so the spanning tree places it from there;
+// placed so, it contradicts the first strip and is left out (merged without the check).
+TEST(Merging, APlacementThatContradictsAnotherPlacedGridIsLeftOut) {
+  REQUIRE_DATA(data("willow/navigation_stage_willow-full-0.05.pgm"));
+  const auto known = mg::cropToKnown(willow(), 0);
+  const int W = known.width;
+  auto strip = [&](int x0, int w) { return fm::cropGrid(known, x0, 0, w, known.height); };
+  fm::OccupancyGridData third = strip(W / 4, W / 2);
+  for (int y = 6; y < third.height; y += 10)  // a wall every 0.5 m across the free cells of its first 15 % of W
+    for (int x = 0; x < W * 15 / 100; ++x)
+      if (third.at(x, y) == 0) third.data[static_cast<size_t>(y) * third.width + x] = 100;
+  mg::MergingPipeline p{mg::MergeSettings{}};
+  p.feed({strip(0, W * 6 / 10), strip(W * 4 / 10, W * 6 / 10), third});
+  ASSERT_TRUE(p.estimateTransforms(0));
+  ASSERT_TRUE(p.results()[1].merged) << p.results()[1].reason;
+  for (const auto& pr : p.pairs()) {
+    if (pr.i == 1 && pr.j == 2) {
+      EXPECT_TRUE(pr.estimate.ok) << "the third strip's pair with the second: " << pr.estimate.reason;
+    }
+    if (pr.i == 0 && pr.j == 2) {
+      EXPECT_FALSE(pr.estimate.ok) << "its pair with the first should be refused already";
+    }
+  }
+  EXPECT_FALSE(p.results()[2].merged) << p.results()[2].reason;
+  EXPECT_NE(p.results()[2].reason.find("contradicts grid 0"), std::string::npos) << p.results()[2].reason;
+}
+
 // Two maps of one place that disagree (the second has walls across the first's rooms, as after a refit or a
 // wrong map): the features still match, but the walls landing in the other's open space refuse the pair.
 TEST(Merging, MapsWhoseWallsCrossTheOthersRoomsAreRefused) {

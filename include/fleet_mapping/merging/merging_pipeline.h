@@ -11,6 +11,7 @@
 #include "fleet_mapping/merging/grid_composer.h"
 #include "fleet_mapping/merging/merge_settings.h"
 #include "fleet_mapping/merging/pair_estimator.h"
+#include "fleet_mapping/merging/transform_graph.h"
 
 namespace fleet_mapping {
 namespace merging {
@@ -34,8 +35,10 @@ class MergingPipeline {
   explicit MergingPipeline(const MergeSettings& s);
   // The grids; unusable ones are left out with the reason. Fixes the common resolution.
   void feed(const std::vector<OccupancyGridData>& grids);
-  // Unknown initial poses: pairwise ORB estimates, the largest connected component, its maximum spanning
-  // tree walked from `reference` (or the component's first grid). True when two or more grids are merged.
+  // Unknown initial poses: pairwise ORB estimates (the correlative search where ORB fails), the largest connected
+  // component, its maximum spanning tree walked from `reference` (or the component's first grid); a grid whose
+  // placement contradicts another placed grid it overlaps (more than max_conflict of the walls in the other's open
+  // space) is left out, and so are the grids placed through it. True when two or more grids are merged.
   bool estimateTransforms(size_t reference = 0);
   // Known initial poses: each grid's frame in the global frame; nullopt (or not finite, or beyond 10 km) leaves a grid out.
   void setTransforms(const std::vector<std::optional<Pose2D>>& global_T_grid);
@@ -50,8 +53,13 @@ class MergingPipeline {
   size_t mergedCount() const;
 
  private:
-  // A pixel transform between the two grids -> metres (j's frame in i's frame).
+  // A pixel transform between the two grids -> metres (j's frame in i's frame), and back.
   Pose2D metric(const cv::Matx23d& j_to_i, const OccupancyGridData& gi, const OccupancyGridData& gj) const;
+  cv::Matx23d pixels(const Pose2D& i_T_j, const OccupancyGridData& gi, const OccupancyGridData& gj) const;
+  void prepareEstimation();                          // coarse_, features_ and the check's cell counts
+  PairRecord estimate(size_t i, size_t j) const;     // ORB, then the correlative search
+  void placeAlongTree(const SpanningTree& tree, const std::vector<size_t>& edge_pair);
+  std::string contradiction(size_t grid, size_t parent) const;  // "" when it agrees with every placed grid
   std::string bestRefusal(size_t grid) const;                             // why its best pair failed
 
   MergeSettings s_;
@@ -59,6 +67,10 @@ class MergingPipeline {
   std::vector<OccupancyGridData> prepared_;  // cropped to the known area at resolution_; empty: unusable
   std::vector<GridResult> results_;
   std::vector<PairRecord> pairs_;
+  std::vector<OccupancyGridData> coarse_;  // what pairs are estimated on (max-pooled to estimation_resolution)
+  std::vector<GridFeatures> features_;
+  double coarse_resolution_ = 0.0;
+  int margin_ = 1, evidence_ = 0;          // conflict_margin, evidence_range in coarse cells
 };
 
 }  // namespace merging
