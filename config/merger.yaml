@@ -33,5 +33,6 @@ search_hypotheses: 4
 min_hit_share: 0.8                # a searched placement: walls on walls both ways, at most weak_max_conflict in
 surface_cells: 2                  # open space, 4x min_overlap_walls and min_overlap_share of one map's walls;
 min_overlap_share: 0.25           # refused when another place agrees over half as much (ambiguous)
+min_wall_across: 1.5              # m of agreeing wall across the weakest direction, both ways
 occupied_threshold: 50
 crop_padding: 32                  # cells of unknown kept round each map's known area

@@ -38,6 +38,7 @@ MergeSettings readMergeSettings(const ParamSource& p) {
   p.read("min_hit_share", s.min_hit_share);
   p.read("surface_cells", s.surface_cells);
   p.read("min_overlap_share", s.min_overlap_share);
+  p.read("min_wall_across", s.min_wall_across);
   p.read("min_overlap_walls", s.min_overlap_walls);
   p.read("occupied_threshold", s.occupied_threshold);
   p.read("composition", s.composition);

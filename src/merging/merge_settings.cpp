@@ -28,6 +28,7 @@ void MergeSettings::validate() const {
   require(min_hit_share > 0.0 && min_hit_share <= 1.0, "min_hit_share", "must be in (0, 1]");
   require(surface_cells >= 0, "surface_cells", "must be >= 0");
   require(min_overlap_share >= 0.0 && min_overlap_share <= 1.0, "min_overlap_share", "must be in [0, 1]");
+  require(std::isfinite(min_wall_across) && min_wall_across >= 0.0, "min_wall_across", "must be >= 0 m");
   require(conflict_margin >= 0.0, "conflict_margin", "must be >= 0 m");
   require(std::isfinite(evidence_range), "evidence_range", "must be finite (<= 0: anywhere)");
   require(min_overlap_walls >= 0, "min_overlap_walls", "must be >= 0 cells");

@@ -16,7 +16,25 @@ MergingPipeline::MergingPipeline(const MergeSettings& s) : s_(s) { s_.validate()
 constexpr double kMaxMergedCells = double(1 << 26);  // one grid resampled to the merged resolution (64 M cells)
 constexpr double kMaxPoseMetres = 1e4;                // a known pose farther out is a mistake, not a building
 
-void MergingPipeline::feed(const std::vector<OccupancyGridData>& grids) {
+namespace {
+
+// FNV-1a over a grid's geometry and cells: equal for a grid fed again unchanged.
+uint64_t fingerprintOf(const OccupancyGridData& g) {
+  uint64_t h = 1469598103934665603ull;
+  auto mix = [&h](const void* p, size_t n) {
+    const auto* b = static_cast<const uint8_t*>(p);
+    for (size_t k = 0; k < n; ++k) h = (h ^ b[k]) * 1099511628211ull;
+  };
+  const double geometry[5] = {double(g.width), double(g.height), g.resolution, g.origin.x(), g.origin.y()};
+  mix(geometry, sizeof geometry);
+  mix(g.data.data(), g.data.size());
+  return h;
+}
+
+}  // namespace
+
+void MergingPipeline::feed(const std::vector<OccupancyGridData>& grids, const std::vector<std::string>& ids) {
+  ids_ = ids.size() == grids.size() ? ids : std::vector<std::string>(grids.size());
   prepared_.assign(grids.size(), {});
   results_.assign(grids.size(), {});
   pairs_.clear();
@@ -34,8 +52,19 @@ void MergingPipeline::feed(const std::vector<OccupancyGridData>& grids) {
                            " cells of " + std::to_string(grids[k].resolution) + " m make more than 2^26 cells at the merged resolution";
       continue;
     }
-    prepared_[k] = resampled(cropToKnown(grids[k], s_.crop_padding), resolution_);
     results_[k].reason = "not estimated yet";
+    if (ids_[k].empty()) {
+      prepared_[k] = resampled(cropToKnown(grids[k], s_.crop_padding), resolution_);
+      continue;
+    }
+    CachedGrid& c = cache_[ids_[k]];
+    const uint64_t f = fingerprintOf(grids[k]);
+    if (c.fingerprint != f || c.resolution != resolution_ || c.prepared.data.empty()) {
+      c.fingerprint = f, c.resolution = resolution_, ++c.version;
+      c.prepared = resampled(cropToKnown(grids[k], s_.crop_padding), resolution_);
+      c.coarse = {}, c.features = {};
+    }
+    prepared_[k] = c.prepared;
   }
 }
 
@@ -61,12 +90,40 @@ void MergingPipeline::prepareEstimation() {
   const int factor = std::max(1, static_cast<int>(std::floor(s_.estimation_resolution / resolution_ + 1e-9)));
   coarse_.assign(prepared_.size(), {});
   features_.assign(prepared_.size(), {});
-  for (size_t k = 0; k < prepared_.size(); ++k)
-    if (!prepared_[k].data.empty())
-      coarse_[k] = maxPooled(prepared_[k], factor), features_[k] = detectFeatures(cellImage(coarse_[k]), s_);
+  for (size_t k = 0; k < prepared_.size(); ++k) {
+    if (prepared_[k].data.empty()) continue;
+    CachedGrid* c = ids_[k].empty() ? nullptr : &cache_[ids_[k]];
+    if (c && !c->coarse.data.empty() && c->coarse.resolution == resolution_ * factor) {
+      coarse_[k] = c->coarse, features_[k] = c->features;
+      continue;
+    }
+    coarse_[k] = maxPooled(prepared_[k], factor), features_[k] = detectFeatures(cellImage(coarse_[k]), s_);
+    if (c) c->coarse = coarse_[k], c->features = features_[k];
+  }
   coarse_resolution_ = resolution_ * factor;
   margin_ = std::max(1, static_cast<int>(std::lround(s_.conflict_margin / coarse_resolution_)));
   evidence_ = s_.evidence_range > 0.0 ? std::max(margin_ + 1, static_cast<int>(std::lround(s_.evidence_range / coarse_resolution_))) : 0;
+}
+
+PairRecord MergingPipeline::cachedEstimate(size_t i, size_t j) {
+  if (ids_[i].empty() || ids_[j].empty()) return estimate(i, j);
+  const unsigned vi = cache_[ids_[i]].version, vj = cache_[ids_[j]].version;
+  auto found = pair_cache_.find({ids_[i], ids_[j]});
+  if (found != pair_cache_.end()) {
+    CachedPair& c = found->second;
+    if (c.version_i == vi && c.version_j == vj) {
+      ++reused_pairs_, c.record.i = i, c.record.j = j;
+      return c.record;
+    }
+    PairRecord kept = c.record;
+    if (kept.estimate.ok && keptStillAgrees(i, j, kept)) {  // accepted once: stays unless the walls now disagree
+      ++kept_pairs_, c = {vi, vj, kept};
+      return kept;
+    }
+  }
+  const PairRecord fresh = estimate(i, j);
+  pair_cache_[{ids_[i], ids_[j]}] = {vi, vj, fresh};
+  return fresh;
 }
 
 PairRecord MergingPipeline::estimate(size_t i, size_t j) const {
@@ -80,8 +137,23 @@ PairRecord MergingPipeline::estimate(size_t i, size_t j) const {
   return p;
 }
 
+bool MergingPipeline::keptStillAgrees(size_t i, size_t j, PairRecord& record) const {
+  const cv::Matx23d T = pixels(record.i_T_j, coarse_[i], coarse_[j]);
+  cv::Matx23d inv;
+  cv::invertAffineTransform(T, inv);
+  const AgreementRule rule{s_.occupied_threshold, margin_, evidence_, 0};
+  const Agreement ji = agreementOf(features_[i].cells, features_[j].cells, T, rule);
+  const Agreement ij = agreementOf(features_[j].cells, features_[i].cells, inv, rule);
+  const double conflict = std::max(ji.conflictShare(), ij.conflictShare());
+  if (std::min(ji.overlap, ij.overlap) < s_.min_overlap_walls || conflict > s_.max_conflict) return false;
+  record.i = i, record.j = j, record.estimate.j_to_i = T, record.estimate.conflict = conflict;
+  record.estimate.overlap_walls = std::min(ji.overlap, ij.overlap);
+  return true;
+}
+
 bool MergingPipeline::estimateTransforms(size_t reference) {
   pairs_.clear();
+  reused_pairs_ = kept_pairs_ = 0;
   if (!(resolution_ > 0.0)) return false;  // no usable grid was fed: each says why already
   prepareEstimation();
   std::vector<PairEdge> edges;
@@ -89,7 +161,7 @@ bool MergingPipeline::estimateTransforms(size_t reference) {
   for (size_t i = 0; i < prepared_.size(); ++i)
     for (size_t j = i + 1; j < prepared_.size(); ++j) {
       if (prepared_[i].data.empty() || prepared_[j].data.empty()) continue;
-      pairs_.push_back(estimate(i, j));
+      pairs_.push_back(cachedEstimate(i, j));
       if (pairs_.back().estimate.ok) edges.push_back({i, j, pairs_.back().estimate.confidence}), edge_pair.push_back(pairs_.size() - 1);
     }
   placeAlongTree(maximumSpanningTree(prepared_.size(), edges, reference), edge_pair);

@@ -17,8 +17,9 @@ struct Judged {
   Agreement ij, ji;  // j's walls on i, i's walls on j
 };
 
-bool agrees(const Judged& h, const MergeSettings& s) {
+bool agrees(const Judged& h, const MergeSettings& s, double metres_per_cell) {
   return std::min(h.ij.hitShare(), h.ji.hitShare()) >= s.min_hit_share &&
+         std::min(h.ij.across, h.ji.across) * metres_per_cell >= s.min_wall_across &&
          std::max(h.ij.conflictShare(), h.ji.conflictShare()) <= s.weak_max_conflict &&
          std::min(h.ij.overlap, h.ji.overlap) >= 4 * s.min_overlap_walls &&
          std::max(h.ij.overlapShare(), h.ji.overlapShare()) >= s.min_overlap_share;
@@ -33,11 +34,11 @@ bool elsewhere(const cv::Matx23d& a, const cv::Matx23d& b, const cv::Point2d& ce
   return std::abs(dyaw) > 2.0 * M_PI / 180.0 || std::hypot(pa.x - pb.x, pa.y - pb.y) > 2.0 * margin_cells;
 }
 
-std::string summary(const char* what, const Judged& h) {
+std::string summary(const char* what, const Judged& h, double m) {
   char buf[200];
-  std::snprintf(buf, sizeof buf, "%s (hits %.2f / %.2f, open space %.2f / %.2f, overlap %d / %d walls, %.0f / %.0f %%)",
-                what, h.ij.hitShare(), h.ji.hitShare(), h.ij.conflictShare(), h.ji.conflictShare(), h.ij.overlap, h.ji.overlap,
-                100.0 * h.ij.overlapShare(), 100.0 * h.ji.overlapShare());
+  std::snprintf(buf, sizeof buf, "%s (hits %.2f / %.2f, open space %.2f / %.2f, overlap %d / %d walls, %.0f / %.0f %%, "
+                "%.1f / %.1f m across)", what, h.ij.hitShare(), h.ji.hitShare(), h.ij.conflictShare(), h.ji.conflictShare(),
+                h.ij.overlap, h.ji.overlap, 100.0 * h.ij.overlapShare(), 100.0 * h.ji.overlapShare(), h.ij.across * m, h.ji.across * m);
   return buf;
 }
 
@@ -64,20 +65,20 @@ PairEstimate searchPair(const cv::Mat& cells_i, const cv::Mat& cells_j, double m
   auto overlap = [](const Judged& h) { return std::min(h.ij.overlap, h.ji.overlap); };
   const Judged* best = nullptr;
   for (const Judged& h : judged)
-    if (agrees(h, s) && (!best || overlap(h) > overlap(*best))) best = &h;
+    if (agrees(h, s, metres_per_cell) && (!best || overlap(h) > overlap(*best))) best = &h;
   const cv::Point2d centre(0.5 * cells_j.cols, 0.5 * cells_j.rows);
   for (const Judged& h : judged)
-    if (best && &h != best && agrees(h, s) && 2 * overlap(h) > overlap(*best) &&
+    if (best && &h != best && agrees(h, s, metres_per_cell) && 2 * overlap(h) > overlap(*best) &&
         elsewhere(best->j_to_i, h.j_to_i, centre, margin_cells))
-      return e.j_to_i = best->j_to_i, e.reason = summary("search: two places agree, ambiguous", *best), e;
+      return e.j_to_i = best->j_to_i, e.reason = summary("search: two places agree, ambiguous", *best, metres_per_cell), e;
   const Judged& top = best ? *best : judged.front();
   e.j_to_i = top.j_to_i;
   e.overlap_walls = std::min(top.ij.overlap, top.ji.overlap);
   e.conflict = std::max(top.ij.conflictShare(), top.ji.conflictShare());
   e.confidence = std::min(top.ij.hitShare(), top.ji.hitShare());  // the spanning tree's weight
-  if (!best) return e.reason = summary("search: no placement agrees", top), e;
+  if (!best) return e.reason = summary("search: no placement agrees", top, metres_per_cell), e;
   e.ok = true;
-  e.reason = summary("ok, by the correlative search", top);
+  e.reason = summary("ok, by the correlative search", top, metres_per_cell);
   return e;
 }
 

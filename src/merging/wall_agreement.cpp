@@ -73,6 +73,29 @@ cv::Matx23d nudged(const cv::Matx23d& T, double dyaw, double dx, double dy, cons
   return {M(0, 0), M(0, 1), M(0, 2), M(1, 0), M(1, 1), M(1, 2)};
 }
 
+// The smaller eigenvalue of the scatter of wall normals at cells: each cell's local structure tensor (gradients of
+// the blurred mask, smoothed: a one-cell wall has no gradient on its centre line, but both flanks' squares add up)
+// scaled to unit trace, so each wall cell counts once, summed.
+double weakestNormalSpread(const cv::Mat& walls, const cv::Mat& cells) {
+  cv::Mat f, gx, gy;
+  walls.convertTo(f, CV_32F, 1.0 / 255.0);
+  cv::GaussianBlur(f, f, cv::Size(5, 5), 1.0);
+  cv::Sobel(f, gx, CV_32F, 1, 0, 3);
+  cv::Sobel(f, gy, CV_32F, 0, 1, 3);
+  cv::Mat jxx = gx.mul(gx), jxy = gx.mul(gy), jyy = gy.mul(gy);
+  for (cv::Mat* m : {&jxx, &jxy, &jyy}) cv::GaussianBlur(*m, *m, cv::Size(7, 7), 1.5);
+  std::vector<cv::Point> at;
+  cv::findNonZero(cells, at);
+  double xx = 0.0, xy = 0.0, yy = 0.0;
+  for (const cv::Point& p : at) {
+    const double a = jxx.at<float>(p), b = jxy.at<float>(p), c = jyy.at<float>(p), t = a + c;
+    if (t < 1e-9) continue;
+    xx += a / t, xy += b / t, yy += c / t;
+  }
+  const double tr = xx + yy, det = xx * yy - xy * xy;
+  return 0.5 * tr - std::sqrt(std::max(0.0, 0.25 * tr * tr - det));
+}
+
 }  // namespace
 
 Agreement agreementOf(const cv::Mat& fixed, const cv::Mat& moved, const cv::Matx23d& moved_to_fixed, const AgreementRule& r) {
@@ -86,6 +109,7 @@ Agreement agreementOf(const cv::Mat& fixed, const cv::Mat& moved, const cv::Matx
   cv::Mat open = on_known & ~near;
   if (r.evidence_cells > 0) open &= dist <= r.evidence_cells;
   Agreement a;
+  a.across = weakestNormalSpread(moved_walls, on_known & near);
   a.walls = cv::countNonZero(moved_walls);
   a.overlap = cv::countNonZero(on_known);
   a.hits = cv::countNonZero(on_known & near);

@@ -51,12 +51,26 @@ MergeNode::MergeNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pn
   status_pub_ = pnh_.advertise<std_msgs::String>("status", 1, true);
   save_srv_ = pnh_.advertiseService("save_map", &MergeNode::onSave, this);
   discover_timer_ = nh_.createTimer(ros::Duration(1.0 / node_.discovery_rate), [this](const ros::TimerEvent&) { discover(); });
-  estimate_timer_ = nh_.createTimer(ros::Duration(1.0 / node_.estimation_rate), [this](const ros::TimerEvent&) { estimate(); });
   merge_timer_ = nh_.createTimer(ros::Duration(1.0 / node_.merging_rate), [this](const ros::TimerEvent&) { compose(); });
   tf_timer_ = nh_.createTimer(ros::Duration(1.0 / node_.tf_rate), [this](const ros::TimerEvent&) { publishTf(); });
   ROS_INFO("map_merge: robots' maps matching '%s', %s initial poses, merged map in '%s'",
            node_.map_topic_pattern.c_str(), node_.known_init_poses ? "known" : "unknown", node_.world_frame.c_str());
   discover();
+  estimator_ = std::make_unique<merging::MergingPipeline>(settings_);
+  if (!node_.known_init_poses) worker_ = std::thread([this] { estimationLoop(); });
+}
+
+MergeNode::~MergeNode() {
+  stop_ = true;
+  if (worker_.joinable()) worker_.join();
+}
+
+void MergeNode::estimationLoop() {
+  while (!stop_ && ros::ok()) {
+    const ros::WallTime next = ros::WallTime::now() + ros::WallDuration(1.0 / node_.estimation_rate);
+    estimate();
+    while (!stop_ && ros::ok() && ros::WallTime::now() < next) ros::WallDuration(0.05).sleep();
+  }
 }
 
 void MergeNode::discover() {
@@ -65,6 +79,7 @@ void MergeNode::discover() {
     ROS_WARN_THROTTLE(10.0, "map_merge: cannot list topics from the master");
     return;
   }
+  std::lock_guard<std::mutex> lock(mutex_);
   std::map<std::string, std::string> found;  // robot -> topic
   for (const auto& t : topics) {
     std::smatch m;
@@ -97,16 +112,18 @@ void MergeNode::discover() {
     }
     ROS_INFO("map_merge: %s joined (%s)", name.c_str(), topic.c_str());
   }
-  publishStatus();
+  publishStatusLocked();
 }
 
 void MergeNode::onMap(const std::string& robot, const nav_msgs::OccupancyGrid::ConstPtr& msg) {
+  OccupancyGridData grid;
+  std::string why;
+  const bool good = ros_conv::fromOccupancyGridMsg(*msg, grid, why);
+  std::lock_guard<std::mutex> lock(mutex_);
   auto it = robots_.find(robot);
   if (it == robots_.end()) return;
   Robot& r = it->second;
-  OccupancyGridData grid;
-  std::string why;
-  if (!ros_conv::fromOccupancyGridMsg(*msg, grid, why)) {
+  if (!good) {
     r.status = "bad map message: " + why + " (the last good map is kept)";
     ROS_WARN_THROTTLE(5.0, "map_merge: %s: %s", robot.c_str(), r.status.c_str());
     return;
@@ -118,6 +135,7 @@ void MergeNode::onMap(const std::string& robot, const nav_msgs::OccupancyGrid::C
 
 // A patch of a robot's map (the mapper sends its changed tiles): into the map it has, when it fits.
 void MergeNode::onMapUpdate(const std::string& robot, const map_msgs::OccupancyGridUpdate::ConstPtr& msg) {
+  std::lock_guard<std::mutex> lock(mutex_);
   auto it = robots_.find(robot);
   if (it == robots_.end() || !it->second.have_grid) return;  // the whole map comes first
   std::string why;
@@ -134,23 +152,31 @@ std::vector<std::string> MergeNode::usableRobots() const {
 
 void MergeNode::estimate() {
   if (node_.known_init_poses) return;
-  const std::vector<std::string> names = usableRobots();
-  if (names.empty()) return;
-  if (reference_.empty() || !robots_.count(reference_)) reference_ = names.front();
-  const auto ref_it = std::find(names.begin(), names.end(), reference_);
-  if (ref_it == names.end()) return;  // the reference robot has no map yet: nothing can be placed in its frame
-  const size_t ref = static_cast<size_t>(ref_it - names.begin());
+  std::vector<std::string> names;
   std::vector<OccupancyGridData> grids;
-  for (const auto& name : names) grids.push_back(robots_[name].grid);
-  merging::MergingPipeline p(settings_);
-  p.feed(grids);
+  size_t ref = 0;
+  {  // a snapshot: the maps keep arriving while this thread estimates
+    std::lock_guard<std::mutex> lock(mutex_);
+    names = usableRobots();
+    if (names.empty()) return;
+    if (reference_.empty() || !robots_.count(reference_)) reference_ = names.front();
+    const auto ref_it = std::find(names.begin(), names.end(), reference_);
+    if (ref_it == names.end()) return;  // the reference robot has no map yet: nothing can be placed in its frame
+    ref = static_cast<size_t>(ref_it - names.begin());
+    for (const auto& name : names) grids.push_back(robots_[name].grid);
+  }
+  merging::MergingPipeline& p = *estimator_;
+  p.feed(grids, names);
   p.estimateTransforms(ref);
+  std::lock_guard<std::mutex> lock(mutex_);
   // Placements count only in the reference robot's frame (the pipeline roots the largest component).
   const bool in_reference_frame = p.results()[ref].merged && p.results()[ref].reason == "global frame";
   for (size_t k = 0; k < names.size(); ++k) {
-    Robot& r = robots_[names[k]];
+    auto it = robots_.find(names[k]);
+    if (it == robots_.end()) continue;  // left while this ran
+    Robot& r = it->second;
     const auto& res = p.results()[k];
-    const std::string why = in_reference_frame ? res.reason : "not connected to " + reference_ + "'s map";
+    const std::string why = in_reference_frame ? res.reason : "not connected to " + names[ref] + "'s map";
     if (in_reference_frame && res.merged) {  // the grid frame is the robot's map frame: placed as it is
       const Pose2D& t = res.global_T_grid;
       if (!r.world_T_map || std::hypot(t.x - r.world_T_map->x, t.y - r.world_T_map->y) > 0.05 ||
@@ -162,13 +188,16 @@ void MergeNode::estimate() {
       r.status = (r.world_T_map ? "kept the last good estimate; now: " : "not merged: ") + why;
     }
   }
-  publishStatus();
+  publishStatusLocked();
 }
 
 void MergeNode::compose() {
   std::vector<OccupancyGridData> grids;
   std::vector<std::optional<Pose2D>> poses;
-  for (const auto& name : usableRobots()) grids.push_back(robots_[name].grid), poses.push_back(robots_[name].world_T_map);
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (const auto& name : usableRobots()) grids.push_back(robots_[name].grid), poses.push_back(robots_[name].world_T_map);
+  }
   if (grids.empty()) return;
   merging::MergingPipeline p(settings_);
   p.feed(grids);
@@ -179,17 +208,19 @@ void MergeNode::compose() {
     return;
   }
   map_pub_.publish(ros_conv::toOccupancyGridMsg(merged, node_.world_frame, ros::Time::now()));
-  overlay_ = merging::drawOverlay(p.placedGrids(), merged, settings_.occupied_threshold);
-  merged_ = std::move(merged);
+  cv::Mat overlay = merging::drawOverlay(p.placedGrids(), merged, settings_.occupied_threshold);
+  std::lock_guard<std::mutex> lock(mutex_);
+  overlay_ = overlay, merged_ = std::move(merged);
 }
 
 void MergeNode::publishTf() {
   const ros::Time now = ros::Time::now();
+  std::lock_guard<std::mutex> lock(mutex_);
   for (const auto& [name, r] : robots_)
     if (r.world_T_map && r.have_grid) tf_.sendTransform(ros_conv::toTransform(*r.world_T_map, node_.world_frame, r.map_frame, now));
 }
 
-void MergeNode::publishStatus() {
+void MergeNode::publishStatusLocked() {
   std::ostringstream ss;
   for (const auto& [name, r] : robots_)
     ss << name << ": " << r.status << (r.confidence > 0.0 ? " (confidence " + std::to_string(r.confidence) + ")" : "") << "\n";
@@ -200,6 +231,7 @@ void MergeNode::publishStatus() {
 
 bool MergeNode::onSave(SaveMap::Request& req, SaveMap::Response& res) {
   res.success = false;
+  std::lock_guard<std::mutex> lock(mutex_);
   if (merged_.data.empty()) return res.message = "no merged map yet", true;
   try {
     res.message = saveMapFile(merged_, req.path);

@@ -163,6 +163,36 @@ TEST(Merging, ThreeGridsChainThroughTheSpanningTree) {
   }
 }
 
+// Online use (ids): fed again unchanged nothing is estimated again; a grid that grew keeps its placed pairs while the
+// walls still agree; one whose walls now cross the other's rooms is estimated again and refused.
+TEST(Merging, FedAgainItReusesPairsKeepsAgreeingOnesAndDropsContradictedOnes) {
+  REQUIRE_DATA(data("willow/navigation_stage_willow-full-0.05.pgm"));
+  const auto known = mg::cropToKnown(willow(), 0);
+  const int W = known.width;
+  auto strip = [&](int x0, int w) { return fm::cropGrid(known, x0, 0, w, known.height); };
+  const std::vector<std::string> ids = {"robot1", "robot2"};
+  mg::MergingPipeline p{mg::MergeSettings{}};
+  p.feed({strip(0, W * 6 / 10), strip(W * 4 / 10, W * 5 / 10)}, ids);
+  ASSERT_TRUE(p.estimateTransforms(0)) << p.results()[1].reason;
+  EXPECT_EQ(p.reusedPairs(), 0u);
+  p.feed({strip(0, W * 6 / 10), strip(W * 4 / 10, W * 5 / 10)}, ids);
+  ASSERT_TRUE(p.estimateTransforms(0));
+  EXPECT_EQ(p.reusedPairs(), 1u);
+  p.feed({strip(0, W * 6 / 10), strip(W * 4 / 10, W * 6 / 10)}, ids);  // robot2's map grew by 10 % of W
+  ASSERT_TRUE(p.estimateTransforms(0));
+  EXPECT_EQ(p.keptPairs(), 1u);
+  EXPECT_NEAR(p.results()[1].global_T_grid.x, 0.0, 0.1);
+  EXPECT_NEAR(p.results()[1].global_T_grid.yaw, 0.0, 0.5 * kDeg);
+  fm::OccupancyGridData crossed = strip(W * 4 / 10, W * 6 / 10);
+  for (int y = 6; y < crossed.height; y += 10)  // walls across its rooms: the kept transform no longer agrees
+    for (int x = 0; x < crossed.width; ++x)
+      if (crossed.at(x, y) == 0) crossed.data[static_cast<size_t>(y) * crossed.width + x] = 100;
+  p.feed({strip(0, W * 6 / 10), crossed}, ids);
+  p.estimateTransforms(0);
+  EXPECT_EQ(p.keptPairs(), 0u);
+  EXPECT_FALSE(p.results()[1].merged) << p.results()[1].reason;
+}
+
 // The cycle check: a third strip that overlaps both others, with walls drawn across the rooms of the part only the
 // first strip shares. Its pair with the second is right and confident, so the spanning tree places it from there;
 // placed so, it contradicts the first strip and is left out (merged without the check).

@@ -32,6 +32,8 @@ struct MergeSettings {
                                       // ways, at most weak_max_conflict in open space, 4x min_overlap_walls overlap
   int surface_cells = 2;              // there walls are cells this near a free cell (a filled-in solid is no wall)
   double min_overlap_share = 0.25;    // and of one grid's walls at least this share in the overlap
+  double min_wall_across = 1.5;       // m of agreeing wall across the weakest direction, both ways (a straight
+                                      // corridor or one room corner pins nothing down: small early maps fit anywhere)
   int occupied_threshold = 50;        // cells at or above are walls (0..100)
   std::string composition = "mean";   // mean | median | max: how cells of several grids combine
 

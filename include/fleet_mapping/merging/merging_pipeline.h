@@ -2,6 +2,7 @@
 // Map merging in three calls, as m-explore's MergingPipeline: feed the grids, estimate (or set) where each
 // grid's frame lies in the global frame, compose the merged grid. Metres and radians throughout; a grid
 // left out says why. A wrong merge is worse than none: doubtful pairs are refused.
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -33,8 +34,11 @@ struct PairRecord {
 class MergingPipeline {
  public:
   explicit MergingPipeline(const MergeSettings& s);
-  // The grids; unusable ones are left out with the reason. Fixes the common resolution.
-  void feed(const std::vector<OccupancyGridData>& grids);
+  // The grids; unusable ones are left out with the reason. Fixes the common resolution. With ids (one per grid,
+  // e.g. robot names) the pipeline keeps what it computed across feeds: a grid fed again unchanged is not prepared
+  // again, a pair of unchanged grids not estimated again, and a placed pair one of whose grids changed keeps its
+  // transform while the grids still agree under it (new evidence against it: estimated again).
+  void feed(const std::vector<OccupancyGridData>& grids, const std::vector<std::string>& ids = {});
   // Unknown initial poses: pairwise ORB estimates (the correlative search where ORB fails), the largest connected
   // component, its maximum spanning tree walked from `reference` (or the component's first grid); a grid whose
   // placement contradicts another placed grid it overlaps (more than max_conflict of the walls in the other's open
@@ -51,6 +55,8 @@ class MergingPipeline {
   const std::vector<PairRecord>& pairs() const { return pairs_; }
   double resolution() const { return resolution_; }
   size_t mergedCount() const;
+  size_t reusedPairs() const { return reused_pairs_; }  // last estimate: unchanged pairs not estimated again
+  size_t keptPairs() const { return kept_pairs_; }      // and placed pairs kept after a grid changed
 
  private:
   // A pixel transform between the two grids -> metres (j's frame in i's frame), and back.
@@ -58,6 +64,7 @@ class MergingPipeline {
   cv::Matx23d pixels(const Pose2D& i_T_j, const OccupancyGridData& gi, const OccupancyGridData& gj) const;
   void prepareEstimation();                          // coarse_, features_ and the check's cell counts
   PairRecord estimate(size_t i, size_t j) const;     // ORB, then the correlative search
+  PairRecord cachedEstimate(size_t i, size_t j);     // from the cache when it can (see feed)
   void placeAlongTree(const SpanningTree& tree, const std::vector<size_t>& edge_pair);
   std::string contradiction(size_t grid, size_t parent) const;  // "" when it agrees with every placed grid
   std::string bestRefusal(size_t grid) const;                             // why its best pair failed
@@ -67,6 +74,22 @@ class MergingPipeline {
   std::vector<OccupancyGridData> prepared_;  // cropped to the known area at resolution_; empty: unusable
   std::vector<GridResult> results_;
   std::vector<PairRecord> pairs_;
+  struct CachedGrid {
+    uint64_t fingerprint = 0;
+    double resolution = 0.0;
+    unsigned version = 0;  // counts its changes
+    OccupancyGridData prepared, coarse;
+    GridFeatures features;
+  };
+  struct CachedPair {
+    unsigned version_i = 0, version_j = 0;
+    PairRecord record;
+  };
+  bool keptStillAgrees(size_t i, size_t j, PairRecord& record) const;  // a placed pair re-checked on changed grids
+  std::vector<std::string> ids_;                    // of the grids fed last ("" without ids)
+  std::map<std::string, CachedGrid> cache_;
+  std::map<std::pair<std::string, std::string>, CachedPair> pair_cache_;
+  size_t reused_pairs_ = 0, kept_pairs_ = 0;       // last estimate: pairs taken from the cache, placed pairs kept
   std::vector<OccupancyGridData> coarse_;  // what pairs are estimated on (max-pooled to estimation_resolution)
   std::vector<GridFeatures> features_;
   double coarse_resolution_ = 0.0;

@@ -13,6 +13,9 @@ struct Agreement {
   int overlap = 0;    // of them, on fixed known cells
   int hits = 0;       // of them, within the margin of a fixed wall
   int conflicts = 0;  // of them, in fixed open space (see above)
+  double across = 0.0;  // how well the hits pin the transform down: the smaller eigenvalue of the scatter of their
+                        // unit wall normals, in cells: wall across the weakest direction (0: one straight wall,
+                        // that slides along itself; a room's corner: the shorter of its two walls)
   double hitShare() const { return overlap > 0 ? static_cast<double>(hits) / overlap : 0.0; }
   double conflictShare() const { return overlap > 0 ? static_cast<double>(conflicts) / overlap : 0.0; }
   double overlapShare() const { return walls > 0 ? static_cast<double>(overlap) / walls : 0.0; }

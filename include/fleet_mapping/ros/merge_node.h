@@ -2,16 +2,22 @@
 // ROS face of the map merger: finds robots at run time (every OccupancyGrid topic matching the pattern),
 // estimates where each robot's map frame lies (or takes known initial poses), and publishes the merged
 // /map, TF world_frame -> <robot>/map for each merged robot, and a status line per robot. The last good
-// transform of a robot is kept when a new estimate fails; a robot whose topic goes away is dropped.
+// transform of a robot is kept when a new estimate fails; a robot whose topic goes away is dropped. Estimation runs
+// on its own thread with one pipeline kept across rounds (each robot's prepared map and features, its pairs'
+// estimates: only maps that changed are estimated again), so callbacks and the TF timer never wait for it.
 #include <map_msgs/OccupancyGridUpdate.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <ros/ros.h>
 #include <tf2_ros/transform_broadcaster.h>
 
+#include <atomic>
 #include <map>
+#include <memory>
+#include <mutex>
 #include <optional>
 #include <regex>
 #include <string>
+#include <thread>
 
 #include "fleet_mapping/SaveMap.h"
 #include "fleet_mapping/merging/merge_params.h"
@@ -22,6 +28,7 @@ namespace fleet_mapping {
 class MergeNode {
  public:
   MergeNode(ros::NodeHandle nh, ros::NodeHandle pnh);  // throws SettingsError on bad params
+  ~MergeNode();
 
  private:
   struct Robot {
@@ -37,10 +44,11 @@ class MergeNode {
   void discover();
   void onMap(const std::string& robot, const nav_msgs::OccupancyGrid::ConstPtr& msg);
   void onMapUpdate(const std::string& robot, const map_msgs::OccupancyGridUpdate::ConstPtr& msg);
+  void estimationLoop();  // the worker thread
   void estimate();
   void compose();
   void publishTf();
-  void publishStatus();
+  void publishStatusLocked();  // with mutex_ held
   // ~save_map: <path>.{pgm,yaml} (map_server) and <path>_overlay.png, each robot's walls in its own colour.
   bool onSave(SaveMap::Request& req, SaveMap::Response& res);
   std::vector<std::string> usableRobots() const;  // with a grid, in name order
@@ -56,7 +64,11 @@ class MergeNode {
   OccupancyGridData merged_;
   cv::Mat overlay_;
   tf2_ros::TransformBroadcaster tf_;
-  ros::Timer discover_timer_, estimate_timer_, merge_timer_, tf_timer_;
+  ros::Timer discover_timer_, merge_timer_, tf_timer_;
+  std::mutex mutex_;  // robots_, reference_, merged_, overlay_ between the spinner and the estimation thread
+  std::unique_ptr<merging::MergingPipeline> estimator_;  // the estimation thread's only
+  std::atomic<bool> stop_{false};
+  std::thread worker_;
 };
 
 }  // namespace fleet_mapping
