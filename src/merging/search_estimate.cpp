@@ -17,12 +17,16 @@ struct Judged {
   Agreement ij, ji;  // j's walls on i, i's walls on j
 };
 
-bool agrees(const Judged& h, const MergeSettings& s, double metres_per_cell) {
+// All but the walls across (measured only for a placement that passes the rest).
+bool agreesBarAcross(const Judged& h, const MergeSettings& s) {
   return std::min(h.ij.hitShare(), h.ji.hitShare()) >= s.min_hit_share &&
-         std::min(h.ij.across, h.ji.across) * metres_per_cell >= s.min_wall_across &&
          std::max(h.ij.conflictShare(), h.ji.conflictShare()) <= s.weak_max_conflict &&
          std::min(h.ij.overlap, h.ji.overlap) >= 4 * s.min_overlap_walls &&
          std::max(h.ij.overlapShare(), h.ji.overlapShare()) >= s.min_overlap_share;
+}
+
+bool agrees(const Judged& h, const MergeSettings& s, double metres_per_cell) {
+  return agreesBarAcross(h, s) && std::min(h.ij.across, h.ji.across) * metres_per_cell >= s.min_wall_across;
 }
 
 // Two placements of one grid more than 2 deg or two conflict margins (at the grid's centre) apart: another place,
@@ -56,6 +60,11 @@ PairEstimate searchPair(const cv::Mat& cells_i, const cv::Mat& cells_j, double m
     cv::Matx23d inv;
     cv::invertAffineTransform(j.j_to_i, inv);
     j.ij = agreementOf(cells_i, cells_j, j.j_to_i, rule), j.ji = agreementOf(cells_j, cells_i, inv, rule);
+    if (agreesBarAcross(j, s)) {
+      AgreementRule measured = rule;
+      measured.measure_across = true;
+      j.ij = agreementOf(cells_i, cells_j, j.j_to_i, measured), j.ji = agreementOf(cells_j, cells_i, inv, measured);
+    }
     judged.push_back(j);
   }
   PairEstimate e;

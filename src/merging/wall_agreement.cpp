@@ -109,7 +109,7 @@ Agreement agreementOf(const cv::Mat& fixed, const cv::Mat& moved, const cv::Matx
   cv::Mat open = on_known & ~near;
   if (r.evidence_cells > 0) open &= dist <= r.evidence_cells;
   Agreement a;
-  a.across = weakestNormalSpread(moved_walls, on_known & near);
+  if (r.measure_across) a.across = weakestNormalSpread(moved_walls, on_known & near);
   a.walls = cv::countNonZero(moved_walls);
   a.overlap = cv::countNonZero(on_known);
   a.hits = cv::countNonZero(on_known & near);

@@ -26,6 +26,7 @@ struct AgreementRule {
   int margin_cells = 3;    // a wall this near a wall agrees
   int evidence_cells = 0;  // > 0: open space counts only this near the fixed grid's walls
   int surface_cells = 0;   // > 0: walls are only cells this near a known free cell (a filled-in solid is no wall)
+  bool measure_across = false;  // Agreement::across too (blurs and gradients of the whole image: not cheap)
 };
 
 // cells: images of one resolution (0..100, kUnknownCell); q_fixed = T q_moved in pixels.
