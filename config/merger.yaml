@@ -19,6 +19,7 @@ match_ratio: 0.8                  # Lowe's ratio test
 ransac_threshold: 2.0             # cells
 ransac_iterations: 5000
 max_scale_error: 0.03             # a similarity fit further from scale 1 is a wrong match
+max_scale_estimate: 0.0           # > 0: maps of uncertain resolution: a scale within 1 +- this is estimated
 confidence_threshold: 1.0         # inliers / (8 + 0.3 matches)
 weak_confidence: 0.5              # down to this only when the walls agree as well as weak_max_conflict
 weak_max_conflict: 0.1

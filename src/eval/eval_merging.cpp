@@ -47,7 +47,7 @@ Judgement judge(const fm::eval::MergeCase& c, const Outcome& o) {
   return j;
 }
 
-fm::merging::MergeSettings g_settings;  // defaults; --confidence C to explore the threshold
+fm::merging::MergeSettings g_settings;  // defaults; --confidence C, --estimate-scale F to explore
 
 Outcome merge(const fm::eval::MergeCase& c) {
   fm::merging::MergingPipeline p{g_settings};
@@ -105,6 +105,7 @@ fm::eval::MergeCase simDemoCase() {
 
 int main(int argc, char** argv) {
   if (argc == 3 && std::string(argv[1]) == "--confidence") g_settings.confidence_threshold = std::atof(argv[2]);
+  if (argc == 3 && std::string(argv[1]) == "--estimate-scale") g_settings.max_scale_estimate = std::atof(argv[2]);
   const std::string dir = std::string(FM_SOURCE_DIR) + "/../shared/data/maps/";
   const auto real = fm::eval::realPairs(dir);
   if (real.empty()) {

@@ -32,6 +32,7 @@ MergeSettings readMergeSettings(const ParamSource& p) {
   p.read("max_conflict", s.max_conflict);
   p.read("conflict_margin", s.conflict_margin);
   p.read("evidence_range", s.evidence_range);
+  p.read("max_scale_estimate", s.max_scale_estimate);
   p.read("search", s.search);
   p.read("search_cell", s.search_cell);
   p.read("search_hypotheses", s.search_hypotheses);

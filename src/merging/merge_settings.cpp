@@ -23,6 +23,8 @@ void MergeSettings::validate() const {
   require(weak_max_conflict >= 0.0 && weak_max_conflict <= 1.0, "weak_max_conflict", "must be in [0, 1]");
   require(min_inliers >= 3, "min_inliers", "must be >= 3");
   require(max_conflict > 0.0 && max_conflict <= 1.0, "max_conflict", "must be in (0, 1]");
+  require(std::isfinite(max_scale_estimate) && max_scale_estimate >= 0.0 && max_scale_estimate < 0.5, "max_scale_estimate",
+          "must be in [0, 0.5)");
   require(std::isfinite(search_cell) && search_cell > 0.0, "search_cell", "must be > 0 m");
   require(search_hypotheses >= 1 && search_hypotheses <= 50, "search_hypotheses", "must be in [1, 50]");
   require(min_hit_share > 0.0 && min_hit_share <= 1.0, "min_hit_share", "must be in (0, 1]");

@@ -36,6 +36,7 @@ uint64_t fingerprintOf(const OccupancyGridData& g) {
 void MergingPipeline::feed(const std::vector<OccupancyGridData>& grids, const std::vector<std::string>& ids) {
   ids_ = ids.size() == grids.size() ? ids : std::vector<std::string>(grids.size());
   prepared_.assign(grids.size(), {});
+  scaled_.clear();
   results_.assign(grids.size(), {});
   pairs_.clear();
   resolution_ = s_.resolution;
@@ -69,20 +70,23 @@ void MergingPipeline::feed(const std::vector<OccupancyGridData>& grids, const st
 }
 
 Pose2D MergingPipeline::metric(const cv::Matx23d& A, const OccupancyGridData& gi, const OccupancyGridData& gj) const {
-  // p_i = o_i + r (A q_j + h) with q_j = (p_j - o_j) / r - h, h the half-cell: a rotation and a translation.
+  // p_i = o_i + r (A q_j + h) with q_j = (p_j - o_j) / r - h, h the half-cell, A = k R: a rotation and a
+  // translation of j's points scaled by k (k = 1 unless a scale was estimated).
   const double r = gi.resolution, yaw = std::atan2(A(1, 0), A(0, 0)), c = std::cos(yaw), s = std::sin(yaw);
-  const Eigen::Vector2d h(0.5 * r, 0.5 * r), oj = gj.origin + h;
+  const double k = std::hypot(A(0, 0), A(1, 0));
+  const Eigen::Vector2d h(0.5 * r, 0.5 * r), oj = k * (gj.origin + h);
   const Eigen::Vector2d t = gi.origin + r * Eigen::Vector2d(A(0, 2), A(1, 2)) + h -
                             Eigen::Vector2d(c * oj.x() - s * oj.y(), s * oj.x() + c * oj.y());
   return {t.x(), t.y(), yaw};
 }
 
-cv::Matx23d MergingPipeline::pixels(const Pose2D& i_T_j, const OccupancyGridData& gi, const OccupancyGridData& gj) const {
-  // metric()'s inverse: A t = (t - o_i - h + R (o_j + h)) / r.
+cv::Matx23d MergingPipeline::pixels(const Pose2D& i_T_j, const OccupancyGridData& gi, const OccupancyGridData& gj,
+                                    double k) const {
+  // metric()'s inverse: A t = (t - o_i - h + k R (o_j + h)) / r, A = k R.
   const double r = gi.resolution, c = std::cos(i_T_j.yaw), s = std::sin(i_T_j.yaw);
-  const Eigen::Vector2d h(0.5 * r, 0.5 * r), oj = gj.origin + h;
+  const Eigen::Vector2d h(0.5 * r, 0.5 * r), oj = k * (gj.origin + h);
   const Eigen::Vector2d t = (Eigen::Vector2d(i_T_j.x, i_T_j.y) - gi.origin - h + Eigen::Vector2d(c * oj.x() - s * oj.y(), s * oj.x() + c * oj.y())) / r;
-  return {c, -s, t.x(), s, c, t.y()};
+  return {k * c, -k * s, t.x(), k * s, k * c, t.y()};
 }
 
 void MergingPipeline::prepareEstimation() {
@@ -134,11 +138,12 @@ PairRecord MergingPipeline::estimate(size_t i, size_t j) const {
     else p.estimate.reason += "; " + searched.reason;
   }
   p.i_T_j = metric(p.estimate.j_to_i, coarse_[i], coarse_[j]);
+  p.j_scale = p.estimate.scaled ? p.estimate.scale : 1.0;
   return p;
 }
 
 bool MergingPipeline::keptStillAgrees(size_t i, size_t j, PairRecord& record) const {
-  const cv::Matx23d T = pixels(record.i_T_j, coarse_[i], coarse_[j]);
+  const cv::Matx23d T = pixels(record.i_T_j, coarse_[i], coarse_[j], record.j_scale);
   cv::Matx23d inv;
   cv::invertAffineTransform(T, inv);
   const AgreementRule rule{s_.occupied_threshold, margin_, evidence_, 0};
@@ -188,12 +193,24 @@ void MergingPipeline::placeAlongTree(const SpanningTree& tree, const std::vector
       continue;
     }
     const PairRecord& p = pairs_[edge_pair[tree.via[g]]];
-    r.global_T_grid = compose(results_[parent].global_T_grid, p.i == parent ? p.i_T_j : inverse(p.i_T_j));
+    // g's scaled points in the parent's (scaled) frame: the pair's transform, or its inverse (scale 1 / j_scale).
+    const double k = p.i == parent ? p.j_scale : 1.0 / p.j_scale;
+    Pose2D parent_T_g = p.i == parent ? p.i_T_j : inverse(p.i_T_j);
+    if (p.i != parent) parent_T_g.x *= k, parent_T_g.y *= k;
+    const double ps = results_[parent].scale;
+    r.scale = ps * k;
+    r.global_T_grid = compose(results_[parent].global_T_grid, {ps * parent_T_g.x, ps * parent_T_g.y, parent_T_g.yaw});
     r.confidence = p.estimate.confidence;
     r.reason = contradiction(g, parent);
     r.merged = r.reason.empty();
     if (r.merged) r.reason = "placed from grid " + std::to_string(parent);
   }
+  scaled_.assign(prepared_.size(), {});
+  for (size_t k = 0; k < prepared_.size(); ++k)
+    if (results_[k].merged && results_[k].scale != 1.0) {  // its cells at the estimated scale, for composition
+      scaled_[k] = prepared_[k];
+      scaled_[k].resolution *= results_[k].scale, scaled_[k].origin *= results_[k].scale;
+    }
 }
 
 std::string MergingPipeline::contradiction(size_t g, size_t parent) const {
@@ -201,8 +218,10 @@ std::string MergingPipeline::contradiction(size_t g, size_t parent) const {
   const AgreementRule rule{s_.occupied_threshold, margin_, evidence_, 0};
   for (size_t k = 0; k < results_.size(); ++k) {
     if (k == g || k == parent || !results_[k].merged) continue;
-    const Pose2D k_T_g = compose(inverse(results_[k].global_T_grid), results_[g].global_T_grid);
-    const cv::Matx23d T = pixels(k_T_g, coarse_[k], coarse_[g]);
+    // g's points in k's unscaled frame: k_T_g's translation over k's scale, g's points scaled by scale_g / scale_k.
+    Pose2D k_T_g = compose(inverse(results_[k].global_T_grid), results_[g].global_T_grid);
+    k_T_g.x /= results_[k].scale, k_T_g.y /= results_[k].scale;
+    const cv::Matx23d T = pixels(k_T_g, coarse_[k], coarse_[g], results_[g].scale / results_[k].scale);
     cv::Matx23d inv;
     cv::invertAffineTransform(T, inv);
     const Agreement gk = agreementOf(features_[k].cells, features_[g].cells, T, rule);
@@ -216,6 +235,7 @@ std::string MergingPipeline::contradiction(size_t g, size_t parent) const {
 }
 
 void MergingPipeline::setTransforms(const std::vector<std::optional<Pose2D>>& poses) {
+  scaled_.clear();
   for (size_t k = 0; k < prepared_.size(); ++k) {
     if (prepared_[k].data.empty()) continue;
     GridResult& r = results_[k];
@@ -247,7 +267,7 @@ std::vector<PlacedGrid> MergingPipeline::placedGrids(std::vector<size_t>* indice
   std::vector<PlacedGrid> placed;
   for (size_t k = 0; k < prepared_.size(); ++k)
     if (results_[k].merged) {
-      placed.push_back({&prepared_[k], results_[k].global_T_grid});
+      placed.push_back({k < scaled_.size() && !scaled_[k].data.empty() ? &scaled_[k] : &prepared_[k], results_[k].global_T_grid});
       if (indices) indices->push_back(k);
     }
   return placed;

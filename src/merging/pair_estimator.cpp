@@ -92,9 +92,18 @@ PairEstimate estimatePair(const GridFeatures& i, const GridFeatures& j, const Me
                                                 static_cast<size_t>(s.ransac_iterations), 0.995, 10);
   if (A.empty()) return e.reason = "no transform fits the matches", e;
   e.scale = std::hypot(A.at<double>(0, 0), A.at<double>(1, 0));
-  if (!std::isfinite(e.scale) || std::abs(e.scale - 1.0) > s.max_scale_error)
-    return e.reason = format("scale %.3f: grids of one resolution differ by rotation and translation only", e.scale), e;
-  e.j_to_i = refineRigid(cv::Matx23d(A), pj, pi, s.ransac_threshold, e.inliers);
+  const bool scaled = s.max_scale_estimate > 0.0 && std::abs(e.scale - 1.0) > s.max_scale_error;
+  if (!std::isfinite(e.scale) || std::abs(e.scale - 1.0) > std::max(s.max_scale_error, s.max_scale_estimate))
+    return e.reason = format(s.max_scale_estimate > 0.0 ? "scale %.3f: beyond the estimated scale's bound"
+                                                       : "scale %.3f: grids of one resolution differ by rotation and translation only",
+                             e.scale), e;
+  e.scaled = scaled;
+  if (scaled) {  // the similarity fit stands (its scale is j's resolution over i's)
+    e.j_to_i = cv::Matx23d(A);
+    e.inliers = static_cast<int>(inliersOf(e.j_to_i, pj, pi, s.ransac_threshold).size());
+  } else {
+    e.j_to_i = refineRigid(cv::Matx23d(A), pj, pi, s.ransac_threshold, e.inliers);
+  }
   e.confidence = e.inliers / (8.0 + 0.3 * e.matches);
   const bool weak = e.confidence < s.confidence_threshold;
   if (e.inliers < s.min_inliers || e.confidence < s.weak_confidence)

@@ -30,7 +30,7 @@ struct Args {
 
 int usage(const char* why) {
   std::fprintf(stderr, "merge_maps: %s\nusage: merge_maps MAP MAP... -o OUT.yaml [--reference N] [--composition "
-               "mean|median|max] [--confidence C] [--max-conflict F] [--estimation-resolution M] [--image-resolution M] [--known X,Y,YAW ...(one per map)]\n", why);
+               "mean|median|max] [--confidence C] [--max-conflict F] [--estimate-scale F] [--estimation-resolution M] [--image-resolution M] [--known X,Y,YAW ...(one per map)]\n", why);
   return 2;
 }
 
@@ -47,6 +47,7 @@ bool parse(int argc, char** argv, Args& a) {
     }
     else if (arg == "--estimation-resolution" && has_value) a.settings.estimation_resolution = std::atof(argv[++k]);
     else if (arg == "--max-conflict" && has_value) a.settings.max_conflict = std::atof(argv[++k]);
+    else if (arg == "--estimate-scale" && has_value) a.settings.max_scale_estimate = std::atof(argv[++k]);
     else if (arg == "--image-resolution" && has_value) a.image_resolution = std::atof(argv[++k]);
     else if (arg == "--known" && has_value) {
       fm::Pose2D p;
@@ -71,6 +72,7 @@ std::string transformsYaml(const Args& a, const fm::merging::MergingPipeline& p)
     const auto& r = p.results()[k];
     ss << "  - file: \"" << a.inputs[k] << "\"\n    merged: " << (r.merged ? "true" : "false") << "\n";
     if (r.merged) ss << "    pose: [" << r.global_T_grid.x << ", " << r.global_T_grid.y << ", " << r.global_T_grid.yaw << "]\n";
+    if (r.merged && r.scale != 1.0) ss << "    scale: " << r.scale << "  # its metres are this many merged metres\n";
     ss << "    confidence: " << r.confidence << "\n    reason: \"" << r.reason << "\"\n";
   }
   ss << "pairs:  # every pair tried (unknown poses)\n";

@@ -108,6 +108,39 @@ TEST(Merging, AScaledGridIsRefusedNotMergedAtAWrongScale) {
   EXPECT_NE(e.reason.find("scale"), std::string::npos) << e.reason;
 }
 
+// An image map whose resolution is a guess (6 % off): refused by default, placed with max_scale_estimate at the
+// scale its walls say, and composed there (b's centre where the truth puts it).
+TEST(Merging, AGridOfUncertainResolutionIsPlacedAtItsEstimatedScale) {
+  REQUIRE_DATA(data("willow/navigation_stage_willow-full-0.05.pgm"));
+  auto c = fm::eval::cropCase("willow", willow(), 0.35, 20 * kDeg);
+  const Eigen::Vector2d centre = c.b.origin + 0.5 * c.b.resolution * Eigen::Vector2d(c.b.width, c.b.height);
+  const Eigen::Vector2d truth = fm::transformPoint(c.a_T_b, centre);  // b's centre in a's frame
+  cv::Mat grown;  // b's picture 6 % larger, labelled with the same resolution: its metres are 1 / 1.06 of a's
+  cv::resize(mg::cellImage(c.b), grown, cv::Size(), 1.06, 1.06, cv::INTER_NEAREST);
+  c.b = mg::gridFromCellImage(grown, c.b.resolution, c.b.origin);
+  EXPECT_FALSE(estimate(c).merged) << "a 6 % scale is refused by default";
+  mg::MergeSettings s;
+  s.max_scale_estimate = 0.1;
+  mg::MergingPipeline p(s);
+  p.feed({c.a, c.b});
+  ASSERT_TRUE(p.estimateTransforms(0)) << p.results()[1].reason;
+  const mg::GridResult& r = p.results()[1];
+  EXPECT_NEAR(r.scale, 1.0 / 1.06, 0.005);
+  EXPECT_NEAR(r.global_T_grid.yaw, 20 * kDeg, 0.5 * kDeg);
+  // b's centre pixel, now 1.06 times as far from b's origin, lands where the truth puts the original centre.
+  const Eigen::Vector2d grown_centre = c.b.origin + 1.06 * (centre - c.b.origin);
+  const Eigen::Vector2d placed = fm::transformPoint(r.global_T_grid, r.scale * grown_centre);
+  EXPECT_LT((placed - truth).norm(), 2.0 * c.a.resolution) << placed.transpose() << " vs " << truth.transpose();
+  const fm::OccupancyGridData merged = p.composeGrids();
+  EXPECT_FALSE(merged.data.empty());
+  // Rooted at b instead, a is placed through the pair's inverse: at scale 1.06, a's point where b's grown frame has it.
+  ASSERT_TRUE(p.estimateTransforms(1));
+  const mg::GridResult& ra = p.results()[0];
+  EXPECT_NEAR(ra.scale, 1.06, 0.006);
+  const Eigen::Vector2d in_grown_b = c.b.origin + 1.06 * (centre - c.b.origin);
+  EXPECT_LT((fm::transformPoint(ra.global_T_grid, ra.scale * truth) - in_grown_b).norm(), 2.0 * 1.06 * c.a.resolution);
+}
+
 TEST(Merging, GridsOfAnotherResolutionAreResampled) {
   REQUIRE_DATA(data("willow/navigation_stage_willow-full-0.05.pgm"));
   auto c = fm::eval::cropCase("willow", willow(), 0.35, 30 * kDeg);

@@ -15,6 +15,8 @@ struct MergeSettings {
   double ransac_threshold = 2.0;      // cells: a match further off the transform is an outlier
   int ransac_iterations = 5000;
   double max_scale_error = 0.03;      // |scale - 1| of the similarity fit above which a pair is refused
+  double max_scale_estimate = 0.0;    // > 0: grids of uncertain resolution (images without a yaml): a fit's scale
+                                      // within 1 +- this is estimated (the grid placed at that scale), else refused
   double confidence_threshold = 1.0;  // inliers / (8 + 0.3 * matches), as m-explore's map_merge
   double weak_confidence = 0.5;       // below the threshold down to this, a pair is kept only when the walls
   double weak_max_conflict = 0.1;     // confirm it this well (and 4x min_overlap_walls overlap)

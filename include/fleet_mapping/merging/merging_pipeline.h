@@ -19,7 +19,8 @@ namespace merging {
 
 struct GridResult {
   bool merged = false;
-  Pose2D global_T_grid;     // the grid's frame in the global frame
+  Pose2D global_T_grid;     // the grid's frame in the global frame, its points first scaled by `scale`
+  double scale = 1.0;       // the grid's metres are this many global metres (1 unless a scale was estimated)
   double confidence = 0.0;  // of the match that placed it (the root and known poses: 0)
   std::string reason;       // "global frame", "placed from grid 2", "known pose", or why it was left out
 };
@@ -28,7 +29,8 @@ struct PairRecord {
   size_t i = 0, j = 0;
   PairEstimate estimate;
   Pose2D i_T_j;  // grid j's frame in grid i's frame, metres: the estimate, also when it was refused (from the
-                 // identity pixel transform when no transform was fitted at all)
+                 // identity pixel transform when no transform was fitted at all); j's points first scaled by j_scale
+  double j_scale = 1.0;
 };
 
 class MergingPipeline {
@@ -61,7 +63,7 @@ class MergingPipeline {
  private:
   // A pixel transform between the two grids -> metres (j's frame in i's frame), and back.
   Pose2D metric(const cv::Matx23d& j_to_i, const OccupancyGridData& gi, const OccupancyGridData& gj) const;
-  cv::Matx23d pixels(const Pose2D& i_T_j, const OccupancyGridData& gi, const OccupancyGridData& gj) const;
+  cv::Matx23d pixels(const Pose2D& i_T_j, const OccupancyGridData& gi, const OccupancyGridData& gj, double j_scale = 1.0) const;
   void prepareEstimation();                          // coarse_, features_ and the check's cell counts
   PairRecord estimate(size_t i, size_t j) const;     // ORB, then the correlative search
   PairRecord cachedEstimate(size_t i, size_t j);     // from the cache when it can (see feed)
@@ -90,6 +92,7 @@ class MergingPipeline {
   std::map<std::string, CachedGrid> cache_;
   std::map<std::pair<std::string, std::string>, CachedPair> pair_cache_;
   size_t reused_pairs_ = 0, kept_pairs_ = 0;       // last estimate: pairs taken from the cache, placed pairs kept
+  std::vector<OccupancyGridData> scaled_;  // a placed grid at its estimated scale (empty at scale 1)
   std::vector<OccupancyGridData> coarse_;  // what pairs are estimated on (max-pooled to estimation_resolution)
   std::vector<GridFeatures> features_;
   double coarse_resolution_ = 0.0;

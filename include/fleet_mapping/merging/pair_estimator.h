@@ -25,6 +25,7 @@ struct PairEstimate {
   int matches = 0, inliers = 0;
   double confidence = 0.0;
   double scale = 0.0;     // of the similarity fit, before the rigid refit
+  bool scaled = false;    // j_to_i keeps that scale (max_scale_estimate): j's cells are scale times i's
   double conflict = 0.0;  // the larger share of walls landing in open space, both ways
   int overlap_walls = 0;
   cv::Matx23d j_to_i = cv::Matx23d::eye();  // pixels of j -> pixels of i (rigid)
