@@ -14,7 +14,7 @@ struct SearchSettings {
   double cell = 0.1;           // m: the coarse copy's cell (raised so neither side exceeds max_side cells)
   int max_side = 256;          // cells
   int rotation_peaks = 3;      // orientation-spectrum peaks tried (each twice: theta, theta + 180 deg)
-  double rotation_spread_deg = 2.0;  // tried round each peak, in 1 deg steps
+  double rotation_spread_deg = 1.0;  // tried round each peak, in 1 deg steps
   int hypotheses = 4;          // kept, best score first, distinct by > 3 deg or > 3 coarse cells
   double open_penalty = 1.0;   // field value in i's open space far from its walls (as -open_penalty)
   int occupied_threshold = 50;
