@@ -51,6 +51,18 @@ TEST(RobotModel, BadDescriptionsGiveClearErrors) {
   }
 }
 
+// Found by fuzz_urdf: a description ending in a truncated multi-byte character made TinyXML read past the string
+// (ASan: heap-buffer-overflow in TiXmlBase::ReadName); it is refused before it reaches urdfdom.
+TEST(RobotModel, ADescriptionThatIsNotUtf8IsRefused) {
+  try {
+    fr::parseRobotModel(urdf() + "<a \xe4\xe4");
+    FAIL() << "expected an error";
+  } catch (const fr::RobotModelError& e) {
+    EXPECT_NE(std::string(e.what()).find("UTF-8"), std::string::npos) << e.what();
+  }
+  EXPECT_NO_THROW(fr::parseRobotModel("<!-- caf\xc3\xa9 -->" + urdf()));  // well-formed UTF-8 is fine
+}
+
 // Found by fuzz_urdf: a joint whose parent is its own child made the walk to base_link run for ever.
 TEST(RobotModel, JointsInALoopAreAnErrorNotAHang) {
   const std::string loop = R"(<robot name="r">
