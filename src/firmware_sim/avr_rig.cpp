@@ -107,7 +107,7 @@ struct AvrRig::Impl {
       for (ssize_t i = 0; i < n; ++i) to_avr.push_back(buf[i]);
     }
     avr_irq_t* in = avr_io_getirq(avr, AVR_IOCTL_UART_GETIRQ('0'), UART_IRQ_INPUT);
-    if (avr->cycle / static_cast<double>(s.frequency) + held_s < hold_until_s) to_avr.clear();  // the bootloader ignores it
+    if (simNow() < hold_until_s) to_avr.clear();  // the bootloader ignores it
     while (xon && !to_avr.empty()) {
       uint8_t b = to_avr.front();
       to_avr.pop_front();

@@ -144,15 +144,10 @@ PairRecord MergingPipeline::estimate(size_t i, size_t j) const {
 
 bool MergingPipeline::keptStillAgrees(size_t i, size_t j, PairRecord& record) const {
   const cv::Matx23d T = pixels(record.i_T_j, coarse_[i], coarse_[j], record.j_scale);
-  cv::Matx23d inv;
-  cv::invertAffineTransform(T, inv);
-  const AgreementRule rule{s_.occupied_threshold, margin_, evidence_, 0};
-  const Agreement ji = agreementOf(features_[i].cells, features_[j].cells, T, rule);
-  const Agreement ij = agreementOf(features_[j].cells, features_[i].cells, inv, rule);
-  const double conflict = std::max(ji.conflictShare(), ij.conflictShare());
-  if (std::min(ji.overlap, ij.overlap) < s_.min_overlap_walls || conflict > s_.max_conflict) return false;
-  record.i = i, record.j = j, record.estimate.j_to_i = T, record.estimate.conflict = conflict;
-  record.estimate.overlap_walls = std::min(ji.overlap, ij.overlap);
+  const MutualAgreement a = mutualAgreement(features_[i].cells, features_[j].cells, T, {s_.occupied_threshold, margin_, evidence_, 0});
+  if (a.overlap() < s_.min_overlap_walls || a.conflictShare() > s_.max_conflict) return false;
+  record.i = i, record.j = j, record.estimate.j_to_i = T, record.estimate.conflict = a.conflictShare();
+  record.estimate.overlap_walls = a.overlap();
   return true;
 }
 
@@ -222,12 +217,9 @@ std::string MergingPipeline::contradiction(size_t g, size_t parent) const {
     Pose2D k_T_g = compose(inverse(results_[k].global_T_grid), results_[g].global_T_grid);
     k_T_g.x /= results_[k].scale, k_T_g.y /= results_[k].scale;
     const cv::Matx23d T = pixels(k_T_g, coarse_[k], coarse_[g], results_[g].scale / results_[k].scale);
-    cv::Matx23d inv;
-    cv::invertAffineTransform(T, inv);
-    const Agreement gk = agreementOf(features_[k].cells, features_[g].cells, T, rule);
-    const Agreement kg = agreementOf(features_[g].cells, features_[k].cells, inv, rule);
-    const double conflict = std::max(gk.conflictShare(), kg.conflictShare());
-    if (std::min(gk.overlap, kg.overlap) >= s_.min_overlap_walls && conflict > s_.max_conflict)
+    const MutualAgreement a = mutualAgreement(features_[k].cells, features_[g].cells, T, rule);
+    const double conflict = a.conflictShare();
+    if (a.overlap() >= s_.min_overlap_walls && conflict > s_.max_conflict)
       return "placed from grid " + std::to_string(parent) + " it contradicts grid " + std::to_string(k) + ": " +
              std::to_string(static_cast<int>(std::lround(100.0 * conflict))) + " % of the walls land in the other's open space";
   }

@@ -108,12 +108,9 @@ PairEstimate estimatePair(const GridFeatures& i, const GridFeatures& j, const Me
   const bool weak = e.confidence < s.confidence_threshold;
   if (e.inliers < s.min_inliers || e.confidence < s.weak_confidence)
     return e.reason = format("confidence %.2f (%.0f inliers) below the threshold", e.confidence, e.inliers), e;
-  cv::Matx23d inv;
-  cv::invertAffineTransform(e.j_to_i, inv);
-  const AgreementRule rule{s.occupied_threshold, margin_cells, evidence_cells, 0};
-  const Agreement ji = agreementOf(i.cells, j.cells, e.j_to_i, rule), ij = agreementOf(j.cells, i.cells, inv, rule);
-  e.overlap_walls = std::min(ji.overlap, ij.overlap);
-  e.conflict = std::max(ji.conflictShare(), ij.conflictShare());
+  const MutualAgreement a = mutualAgreement(i.cells, j.cells, e.j_to_i, {s.occupied_threshold, margin_cells, evidence_cells, 0});
+  e.overlap_walls = a.overlap();
+  e.conflict = a.conflictShare();
   if (e.overlap_walls < (weak ? 4 : 1) * s.min_overlap_walls)
     return e.reason = format("only %.0f wall cells overlap: too little to confirm the match", e.overlap_walls), e;
   if (e.conflict > (weak ? s.weak_max_conflict : s.max_conflict))

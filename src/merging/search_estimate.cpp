@@ -14,35 +14,32 @@ namespace {
 
 struct Judged {
   cv::Matx23d j_to_i;
-  Agreement ij, ji;  // j's walls on i, i's walls on j
+  MutualAgreement a;
 };
 
 // All but the walls across (measured only for a placement that passes the rest).
-bool agreesBarAcross(const Judged& h, const MergeSettings& s) {
-  return std::min(h.ij.hitShare(), h.ji.hitShare()) >= s.min_hit_share &&
-         std::max(h.ij.conflictShare(), h.ji.conflictShare()) <= s.weak_max_conflict &&
-         std::min(h.ij.overlap, h.ji.overlap) >= 4 * s.min_overlap_walls &&
-         std::max(h.ij.overlapShare(), h.ji.overlapShare()) >= s.min_overlap_share;
+bool agreesBarAcross(const MutualAgreement& a, const MergeSettings& s) {
+  return a.hitShare() >= s.min_hit_share && a.conflictShare() <= s.weak_max_conflict &&
+         a.overlap() >= 4 * s.min_overlap_walls && std::max(a.on_i.overlapShare(), a.on_j.overlapShare()) >= s.min_overlap_share;
 }
 
 bool agrees(const Judged& h, const MergeSettings& s, double metres_per_cell) {
-  return agreesBarAcross(h, s) && std::min(h.ij.across, h.ji.across) * metres_per_cell >= s.min_wall_across;
+  return agreesBarAcross(h.a, s) && std::min(h.a.on_i.across, h.a.on_j.across) * metres_per_cell >= s.min_wall_across;
 }
 
 // Two placements of one grid more than 2 deg or two conflict margins (at the grid's centre) apart: another place,
 // not the same one refined to a slightly different optimum.
 bool elsewhere(const cv::Matx23d& a, const cv::Matx23d& b, const cv::Point2d& centre, int margin_cells) {
   const double dyaw = std::remainder(std::atan2(a(1, 0), a(0, 0)) - std::atan2(b(1, 0), b(0, 0)), 2.0 * M_PI);
-  const cv::Point2d pa(a(0, 0) * centre.x + a(0, 1) * centre.y + a(0, 2), a(1, 0) * centre.x + a(1, 1) * centre.y + a(1, 2));
-  const cv::Point2d pb(b(0, 0) * centre.x + b(0, 1) * centre.y + b(0, 2), b(1, 0) * centre.x + b(1, 1) * centre.y + b(1, 2));
-  return std::abs(dyaw) > 2.0 * M_PI / 180.0 || std::hypot(pa.x - pb.x, pa.y - pb.y) > 2.0 * margin_cells;
+  return std::abs(dyaw) > 2.0 * M_PI / 180.0 || cv::norm(applied(a, centre) - applied(b, centre)) > 2.0 * margin_cells;
 }
 
-std::string summary(const char* what, const Judged& h, double m) {
+std::string summary(const char* what, const MutualAgreement& a, double m) {
   char buf[200];
   std::snprintf(buf, sizeof buf, "%s (hits %.2f / %.2f, open space %.2f / %.2f, overlap %d / %d walls, %.0f / %.0f %%, "
-                "%.1f / %.1f m across)", what, h.ij.hitShare(), h.ji.hitShare(), h.ij.conflictShare(), h.ji.conflictShare(),
-                h.ij.overlap, h.ji.overlap, 100.0 * h.ij.overlapShare(), 100.0 * h.ji.overlapShare(), h.ij.across * m, h.ji.across * m);
+                "%.1f / %.1f m across)", what, a.on_i.hitShare(), a.on_j.hitShare(), a.on_i.conflictShare(), a.on_j.conflictShare(),
+                a.on_i.overlap, a.on_j.overlap, 100.0 * a.on_i.overlapShare(), 100.0 * a.on_j.overlapShare(), a.on_i.across * m,
+                a.on_j.across * m);
   return buf;
 }
 
@@ -57,13 +54,11 @@ PairEstimate searchPair(const cv::Mat& cells_i, const cv::Mat& cells_j, double m
   for (const SearchHypothesis& h : correlativeSearch(cells_i, cells_j, metres_per_cell, ss)) {
     Judged j;
     j.j_to_i = refineAlignment(cells_i, cells_j, h.j_to_i, s.occupied_threshold);
-    cv::Matx23d inv;
-    cv::invertAffineTransform(j.j_to_i, inv);
-    j.ij = agreementOf(cells_i, cells_j, j.j_to_i, rule), j.ji = agreementOf(cells_j, cells_i, inv, rule);
-    if (agreesBarAcross(j, s)) {
+    j.a = mutualAgreement(cells_i, cells_j, j.j_to_i, rule);
+    if (agreesBarAcross(j.a, s)) {
       AgreementRule measured = rule;
       measured.measure_across = true;
-      j.ij = agreementOf(cells_i, cells_j, j.j_to_i, measured), j.ji = agreementOf(cells_j, cells_i, inv, measured);
+      j.a = mutualAgreement(cells_i, cells_j, j.j_to_i, measured);
     }
     judged.push_back(j);
   }
@@ -71,23 +66,22 @@ PairEstimate searchPair(const cv::Mat& cells_i, const cv::Mat& cells_j, double m
   e.scale = 1.0;
   if (judged.empty()) return e.reason = "search: no walls to search with", e;
   // The agreeing placement with the largest overlap; another place agreeing over half as much makes it ambiguous.
-  auto overlap = [](const Judged& h) { return std::min(h.ij.overlap, h.ji.overlap); };
   const Judged* best = nullptr;
   for (const Judged& h : judged)
-    if (agrees(h, s, metres_per_cell) && (!best || overlap(h) > overlap(*best))) best = &h;
+    if (agrees(h, s, metres_per_cell) && (!best || h.a.overlap() > best->a.overlap())) best = &h;
   const cv::Point2d centre(0.5 * cells_j.cols, 0.5 * cells_j.rows);
   for (const Judged& h : judged)
-    if (best && &h != best && agrees(h, s, metres_per_cell) && 2 * overlap(h) > overlap(*best) &&
+    if (best && &h != best && agrees(h, s, metres_per_cell) && 2 * h.a.overlap() > best->a.overlap() &&
         elsewhere(best->j_to_i, h.j_to_i, centre, margin_cells))
-      return e.j_to_i = best->j_to_i, e.reason = summary("search: two places agree, ambiguous", *best, metres_per_cell), e;
+      return e.j_to_i = best->j_to_i, e.reason = summary("search: two places agree, ambiguous", best->a, metres_per_cell), e;
   const Judged& top = best ? *best : judged.front();
   e.j_to_i = top.j_to_i;
-  e.overlap_walls = std::min(top.ij.overlap, top.ji.overlap);
-  e.conflict = std::max(top.ij.conflictShare(), top.ji.conflictShare());
-  e.confidence = std::min(top.ij.hitShare(), top.ji.hitShare());  // the spanning tree's weight
-  if (!best) return e.reason = summary("search: no placement agrees", top, metres_per_cell), e;
+  e.overlap_walls = top.a.overlap();
+  e.conflict = top.a.conflictShare();
+  e.confidence = top.a.hitShare();  // the spanning tree's weight
+  if (!best) return e.reason = summary("search: no placement agrees", top.a, metres_per_cell), e;
   e.ok = true;
-  e.reason = summary("ok, by the correlative search", top, metres_per_cell);
+  e.reason = summary("ok, by the correlative search", top.a, metres_per_cell);
   return e;
 }
 

@@ -35,9 +35,6 @@ struct Chamfer {
   static constexpr double kCap = 5.0;
   cv::Mat dist, known;
   std::vector<cv::Point2d> all, walls;
-  cv::Point2d moved(const cv::Matx23d& T, const cv::Point2d& p) const {
-    return {T(0, 0) * p.x + T(0, 1) * p.y + T(0, 2), T(1, 0) * p.x + T(1, 1) * p.y + T(1, 2)};
-  }
   bool onKnown(const cv::Point2d& q) const {
     const int x = static_cast<int>(std::lround(q.x)), y = static_cast<int>(std::lround(q.y));
     return x >= 0 && y >= 0 && x < known.cols && y < known.rows && known.at<uint8_t>(y, x);
@@ -45,7 +42,7 @@ struct Chamfer {
   void choose(const cv::Matx23d& T) {
     walls.clear();
     for (const auto& p : all)
-      if (onKnown(moved(T, p))) walls.push_back(p);
+      if (onKnown(applied(T, p))) walls.push_back(p);
   }
   double at(double x, double y) const {
     const int x0 = static_cast<int>(std::floor(x)), y0 = static_cast<int>(std::floor(y));
@@ -58,7 +55,7 @@ struct Chamfer {
   double operator()(const cv::Matx23d& T) const {
     double sum = 0.0;
     for (const cv::Point2d& p : walls) {
-      const cv::Point2d q = moved(T, p);
+      const cv::Point2d q = applied(T, p);
       sum += at(q.x, q.y);
     }
     return walls.empty() ? kCap : sum / static_cast<double>(walls.size());
@@ -117,6 +114,13 @@ Agreement agreementOf(const cv::Mat& fixed, const cv::Mat& moved, const cv::Matx
   return a;
 }
 
+MutualAgreement mutualAgreement(const cv::Mat& cells_i, const cv::Mat& cells_j, const cv::Matx23d& j_to_i,
+                                const AgreementRule& r) {
+  cv::Matx23d inv;
+  cv::invertAffineTransform(j_to_i, inv);
+  return {agreementOf(cells_i, cells_j, j_to_i, r), agreementOf(cells_j, cells_i, inv, r)};
+}
+
 cv::Matx23d refineAlignment(const cv::Mat& fixed, const cv::Mat& moved, const cv::Matx23d& moved_to_fixed,
                             int occupied_threshold) {
   Chamfer f;
@@ -129,7 +133,7 @@ cv::Matx23d refineAlignment(const cv::Mat& fixed, const cv::Mat& moved, const cv
   for (size_t k = 0; k < px.size(); k += stride) f.all.emplace_back(px[k].x, px[k].y);
   f.choose(moved_to_fixed);
   if (f.walls.empty()) return moved_to_fixed;
-  for (const auto& p : f.walls) c += f.moved(moved_to_fixed, p);
+  for (const auto& p : f.walls) c += applied(moved_to_fixed, p);
   c *= 1.0 / static_cast<double>(f.walls.size());
   cv::Matx23d best = moved_to_fixed;
   double score = 0.0;

@@ -3,6 +3,7 @@
 // grid's known cells, how many land near its walls (hits) and how many in its open space (conflicts: farther than
 // a margin from its walls, and within an evidence range of them when one is given). And a local refinement that
 // moves the transform to bring the moved walls nearest the fixed ones (sub-cell, sub-degree).
+#include <algorithm>
 #include <opencv2/core.hpp>
 
 namespace fleet_mapping {
@@ -31,6 +32,21 @@ struct AgreementRule {
 
 // cells: images of one resolution (0..100, kUnknownCell); q_fixed = T q_moved in pixels.
 Agreement agreementOf(const cv::Mat& fixed, const cv::Mat& moved, const cv::Matx23d& moved_to_fixed, const AgreementRule& r);
+
+// Both ways under one transform: j's walls on i (under j_to_i) and i's walls on j (under its inverse).
+struct MutualAgreement {
+  Agreement on_i, on_j;
+  int overlap() const { return std::min(on_i.overlap, on_j.overlap); }
+  double hitShare() const { return std::min(on_i.hitShare(), on_j.hitShare()); }
+  double conflictShare() const { return std::max(on_i.conflictShare(), on_j.conflictShare()); }
+};
+MutualAgreement mutualAgreement(const cv::Mat& cells_i, const cv::Mat& cells_j, const cv::Matx23d& j_to_i,
+                                const AgreementRule& r);
+
+// T applied to a point.
+inline cv::Point2d applied(const cv::Matx23d& T, const cv::Point2d& p) {
+  return {T(0, 0) * p.x + T(0, 1) * p.y + T(0, 2), T(1, 0) * p.x + T(1, 1) * p.y + T(1, 2)};
+}
 
 // Moves T (rotation about the moved walls' centre, translation) by descending the mean distance, capped at
 // 5 cells, from the moved walls on fixed known cells to the fixed walls: steps of 1 cell / 1 deg halved to 1/8.
