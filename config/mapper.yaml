@@ -27,6 +27,7 @@ matcher:                    # drift correction: scan-to-map matching, publishes 
   ambiguity: 0.02           # m: a direction whose near-best candidates spread more is left to odometry
   min_map_cells: 50
   max_range: 6.0            # m: scan points matched (mapping stops at max_range)
+  search_block: 16          # cells: branch and bound over blocks of translations, then 1/4 of them ... (1: score every candidate)
 # node
 publish_rate: 1.0           # Hz (wall clock), when changed: the changed tiles on map_updates
 publish_updates: true       # false: the whole map every time instead (readers that ignore map_updates)

@@ -59,9 +59,11 @@ void benchOffice(const std::string& path) {
   std::printf("office1_sensor_height_estimated: %.2f m\n", h);
   fm::mapping::MapperSettings ms;
   ms.robot_height = 0.34;  // the URDF's
-  for (bool matching : {false, true}) {
+  // Without matching, with it, and with every candidate scored (the branch and bound's baseline).
+  for (int matching : {0, 1, 2}) {
     fm::mapping::MatcherSettings mt;
-    mt.enabled = matching;
+    mt.enabled = matching > 0;
+    if (matching == 2) mt.search_block = 1;
     fm::mapping::Mapper mapper(ms, mt);
     std::vector<double> ms_per_frame;
     for (int i = 0; i < 60; ++i) {
@@ -69,8 +71,9 @@ void benchOffice(const std::string& path) {
       mapper.insert(fm::PointView::of(cloud.points), T);
       if (i > 0) ms_per_frame.push_back(msSince(t0));  // the first one only creates tiles
     }
-    std::printf(matching ? "office1_per_frame_ms_median_with_matching: %.2f ms\n"
-                         : "office1_per_frame_ms_median: %.2f ms\n", median(ms_per_frame));
+    const char* names[] = {"office1_per_frame_ms_median", "office1_per_frame_ms_median_with_matching",
+                           "office1_per_frame_ms_median_with_exhaustive_matching"};
+    std::printf("%s: %.2f ms\n", names[matching], median(ms_per_frame));
   }
   std::vector<double> band;
   for (int i = 0; i < 30; ++i) {

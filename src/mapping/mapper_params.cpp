@@ -43,6 +43,7 @@ MatcherSettings readMatcherSettings(const ParamSource& p, const std::string& ns)
   p.read(ns + "ambiguity", m.ambiguity);
   p.read(ns + "min_map_cells", m.min_map_cells);
   p.read(ns + "max_range", m.max_range);
+  p.read(ns + "search_block", m.search_block);
   m.validate();
   return m;
 }

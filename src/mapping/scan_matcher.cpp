@@ -1,6 +1,7 @@
 #include "fleet_mapping/mapping/scan_matcher.h"
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
@@ -19,6 +20,7 @@ void MatcherSettings::validate() const {
   require(prior_weight >= 0.0, "prior_weight", "must be >= 0");
   require(ambiguity > 0.0, "ambiguity", "must be > 0 m");
   require(max_range > 0.0, "max_range", "must be > 0 m");
+  require(search_block >= 1 && search_block <= 64, "search_block", "must be in [1, 64] cells");
 }
 
 ScanMatcher::ScanMatcher(const MatcherSettings& s) : s_(s) { s_.validate(); }
@@ -35,26 +37,17 @@ struct ScoreField {
     const int lx = ix - x0, ly = iy - y0;
     return lx >= 0 && ly >= 0 && lx < w && ly < h && known.at<uint8_t>(ly, lx);
   }
-  float at(int ix, int iy) const {
-    const int lx = ix - x0, ly = iy - y0;
-    return (lx < 0 || ly < 0 || lx >= w || ly >= h) ? 0.0f : score.at<float>(ly, lx);
-  }
 };
 
 ScoreField buildField(const TiledGrid& grid, int x0, int y0, int x1, int y1, int occupied_above, double sigma) {
   ScoreField f;
   f.x0 = x0, f.y0 = y0, f.w = x1 - x0, f.h = y1 - y0;
-  cv::Mat free_mask(f.h, f.w, CV_8U, cv::Scalar(255));
-  f.known = cv::Mat::zeros(f.h, f.w, CV_8U);
-  for (int y = 0; y < f.h; ++y) {
-    uint8_t* row = free_mask.ptr<uint8_t>(y);
-    uint8_t* known = f.known.ptr<uint8_t>(y);
-    for (int x = 0; x < f.w; ++x) {
-      const int8_t v = grid.value(x0 + x, y0 + y);
-      known[x] = v != TiledGrid::kUnknown;
-      if (known[x] && v > occupied_above) row[x] = 0, ++f.occupied;
-    }
-  }
+  cv::Mat cells(f.h, f.w, CV_8S);
+  grid.readWindow(x0, y0, f.w, f.h, cells.ptr<int8_t>());
+  cv::Mat occupied = cells > occupied_above;  // never unknown: kUnknown is the lowest value
+  f.known = cells != TiledGrid::kUnknown;
+  f.occupied = static_cast<size_t>(cv::countNonZero(occupied));
+  const cv::Mat free_mask = ~occupied;
   // A point in unknown space says nothing: "known" reaches a few sigma past the mapped cells.
   const int grow = static_cast<int>(std::ceil(3.0 * sigma / grid.resolution()));
   cv::dilate(f.known, f.known, cv::Mat::ones(2 * grow + 1, 2 * grow + 1, CV_8U));
@@ -66,16 +59,156 @@ ScoreField buildField(const TiledGrid& grid, int x0, int y0, int x1, int y1, int
   return f;
 }
 
-// Candidates are stored angle-major, then ty, then tx: the same translation at the neighbouring angles is
-// one block of side*side away. A parabola through the three scores gives the angle between the steps.
-template <class C>
-double subStepAngleImpl(const std::vector<C>& cands, const C& best, int side, double step) {
-  const size_t block = static_cast<size_t>(side) * side;
-  const size_t i = static_cast<size_t>(&best - cands.data());
-  if (i < block || i + block >= cands.size()) return 0.0;
-  const double a = cands[i - block].score, b = best.score, c = cands[i + block].score;
+// The scan's cells at each tried rotation about the sensor, relative to the field's window: with the window's
+// margin every candidate's cells lie inside it.
+struct RotatedScan {
+  double th = 0.0;
+  std::vector<int> lx, ly;
+};
+
+std::vector<RotatedScan> rotations(const std::vector<Eigen::Vector2d>& pts, const Eigen::Vector2d& centre,
+                                   const TiledGrid& grid, const ScoreField& f, int steps, double step) {
+  std::vector<RotatedScan> out(2 * steps + 1);
+  for (int a = -steps; a <= steps; ++a) {
+    RotatedScan& r = out[a + steps];
+    r.th = a * step;
+    const double c = std::cos(r.th), s = std::sin(r.th);
+    for (const auto& p : pts) {
+      const Eigen::Vector2d d = p - centre;
+      r.lx.push_back(grid.cellOf(centre.x() + c * d.x() - s * d.y()) - f.x0);
+      r.ly.push_back(grid.cellOf(centre.y() + s * d.x() + c * d.y()) - f.y0);
+    }
+  }
+  return out;
+}
+
+struct Candidate {
+  double score = -1e300;
+  int a = 0, tx = 0, ty = 0;  // rotation index, translation in cells
+};
+
+// Candidate scores (mean field value minus the odometry prior) and upper bounds over blocks of translations:
+// a level's bound field holds the maximum over the side x side block, so no candidate in it scores higher
+// (Olson 2009's multi-resolution search; Cartographer's precomputation grids). Sides: block, block / 4, ..., 1.
+class CandidateScorer {
+ public:
+  CandidateScorer(const ScoreField& f, const std::vector<RotatedScan>& rots, size_t known, const MatcherSettings& s,
+                  double res)
+      : rots_(rots), known_(static_cast<double>(known)), lin_scale_(res / std::max(s.linear_window, res)),
+        ang_scale_(1.0 / std::max(s.angular_window, s.angular_step)), prior_(s.prior_weight) {
+    for (int side = s.search_block; side > 1; side = std::max(1, side / 4)) {
+      // Padded by side - 1 all round: a block reaching past the window still finds its cells.
+      Level l{side, cv::Mat()};
+      cv::copyMakeBorder(f.score, l.field, side - 1, side - 1, side - 1, side - 1, cv::BORDER_CONSTANT, cv::Scalar(0));
+      cv::dilate(l.field, l.field, cv::Mat::ones(side, side, CV_8U), cv::Point(0, 0));
+      levels_.push_back(l);
+    }
+    levels_.push_back({1, f.score});
+  }
+  size_t levels() const { return levels_.size(); }
+  int side(size_t level) const { return levels_[level].side; }
+  // The candidate's score at side 1; otherwise no candidate in [tx0, tx0 + side) x [ty0, ty0 + side) scores higher.
+  double bound(size_t level, int a, int tx0, int ty0) const {
+    const Level& l = levels_[level];
+    const RotatedScan& r = rots_[a];
+    const int pad = l.side - 1, stride = l.field.cols;
+    const float* base = l.field.ptr<float>() + (ty0 + pad) * stride + tx0 + pad;
+    double sum = 0.0;
+    for (size_t i = 0; i < r.lx.size(); ++i) sum += base[r.ly[i] * stride + r.lx[i]];
+    auto nearest = [&l](int t0) { return std::max(0, std::max(t0, -(t0 + l.side - 1))); };  // |t| closest to 0
+    return sum / known_ - prior_ * deviation(r.th, nearest(tx0), nearest(ty0));
+  }
+  double score(int a, int tx, int ty) const { return bound(levels_.size() - 1, a, tx, ty); }
+
+ private:
+  struct Level {
+    int side;
+    cv::Mat field;  // CV_32F; the block maxima (offset by side - 1) above side 1
+  };
+  double deviation(double th, int tx, int ty) const { return std::hypot(tx, ty) * lin_scale_ + std::abs(th) * ang_scale_; }
+  const std::vector<RotatedScan>& rots_;
+  double known_;
+  double lin_scale_, ang_scale_, prior_;
+  std::vector<Level> levels_;
+};
+
+// Depth first, best bound first: a block is opened only while its bound beats the best candidate so far.
+void branch(const CandidateScorer& sc, size_t level, const Candidate& block, int lin, Candidate& best) {
+  if (level + 1 == sc.levels()) {
+    if (block.score > best.score) best = block;
+    return;
+  }
+  const int side = sc.side(level), child = sc.side(level + 1);
+  std::vector<Candidate> children;
+  for (int ty = block.ty; ty < block.ty + side && ty <= lin; ty += child)
+    for (int tx = block.tx; tx < block.tx + side && tx <= lin; tx += child)
+      children.push_back({sc.bound(level + 1, block.a, tx, ty), block.a, tx, ty});
+  std::sort(children.begin(), children.end(), [](const Candidate& x, const Candidate& y) { return x.score > y.score; });
+  for (const Candidate& c : children) {
+    if (c.score <= best.score) break;
+    branch(sc, level + 1, c, lin, best);
+  }
+}
+
+// The best candidate over rotations x [-lin, lin]^2: the exhaustive search's result, scoring a fraction of them.
+Candidate bestCandidate(const CandidateScorer& sc, int angles, int lin) {
+  const int side = sc.side(0);
+  std::vector<Candidate> top;
+  for (int a = 0; a < angles; ++a)
+    for (int ty = -lin; ty <= lin; ty += side)
+      for (int tx = -lin; tx <= lin; tx += side) top.push_back({sc.bound(0, a, tx, ty), a, tx, ty});
+  std::sort(top.begin(), top.end(), [](const Candidate& x, const Candidate& y) { return x.score > y.score; });
+  Candidate best;
+  for (const Candidate& b : top) {
+    if (b.score <= best.score) break;
+    branch(sc, 0, b, lin, best);
+  }
+  return best;
+}
+
+Candidate exhaustiveBest(const CandidateScorer& sc, int angles, int lin) {
+  Candidate best;
+  for (int a = 0; a < angles; ++a)
+    for (int ty = -lin; ty <= lin; ++ty)
+      for (int tx = -lin; tx <= lin; ++tx) {
+        const double v = sc.score(a, tx, ty);
+        if (v > best.score) best = {v, a, tx, ty};
+      }
+  return best;
+}
+
+// A parabola through the best and its neighbouring rotations (same translation) gives the angle between steps.
+double subStepAngle(const CandidateScorer& sc, const Candidate& best, int angles, double step) {
+  if (best.a == 0 || best.a + 1 >= angles) return 0.0;
+  const double a = sc.score(best.a - 1, best.tx, best.ty), b = best.score, c = sc.score(best.a + 1, best.tx, best.ty);
   const double denom = a - 2.0 * b + c;
   return denom < -1e-12 ? 0.5 * (a - c) / denom * step : 0.0;
+}
+
+// Every candidate at rotation a scoring at least `floor` within the block (blocks bounded below it skipped).
+void collectAbove(const CandidateScorer& sc, size_t level, const Candidate& block, int lin, double floor,
+                  std::vector<Candidate>& out) {
+  if (block.score < floor) return;
+  if (level + 1 == sc.levels()) return out.push_back(block);
+  const int side = sc.side(level), child = sc.side(level + 1);
+  for (int ty = block.ty; ty < block.ty + side && ty <= lin; ty += child)
+    for (int tx = block.tx; tx < block.tx + side && tx <= lin; tx += child)
+      collectAbove(sc, level + 1, {sc.bound(level + 1, block.a, tx, ty), block.a, tx, ty}, lin, floor, out);
+}
+
+// Spread of the near-best translations at the best rotation: large along a direction = not pinned down.
+Eigen::Matrix2d nearBestSpread(const CandidateScorer& sc, const Candidate& best, int lin, double res) {
+  std::vector<Candidate> near;
+  const int side = sc.side(0);
+  for (int ty = -lin; ty <= lin; ty += side)
+    for (int tx = -lin; tx <= lin; tx += side)
+      collectAbove(sc, 0, {sc.bound(0, best.a, tx, ty), best.a, tx, ty}, lin, best.score - 0.02, near);
+  Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
+  for (const Candidate& c : near) {
+    const Eigen::Vector2d d((c.tx - best.tx) * res, (c.ty - best.ty) * res);
+    cov += d * d.transpose();
+  }
+  return cov / std::max<double>(1.0, near.size());
 }
 
 }  // namespace
@@ -97,66 +230,30 @@ MatchResult ScanMatcher::match(const std::vector<Eigen::Vector2d>& all, const Ei
                                       grid.cellOf(hi.x() + margin) + 1, grid.cellOf(hi.y() + margin) + 1,
                                       occupied_above, s_.sigma);
   if (static_cast<int>(field.occupied) < s_.min_map_cells) return res.why = "map too sparse here", res;
-  const int lin = static_cast<int>(std::lround(s_.linear_window / res_m));
-  const int ang = static_cast<int>(std::lround(s_.angular_window / s_.angular_step));
-  struct Candidate {
-    double score, dx, dy, th;
-  };
-  std::vector<Candidate> cands;
-  std::vector<int> ix(pts.size()), iy(pts.size());
   size_t known_points = 0;  // scores are means over the points that land where the map knows something
   for (const auto& p : pts) known_points += field.isKnown(grid.cellOf(p.x()), grid.cellOf(p.y()));
   if (static_cast<int>(known_points) < s_.min_points) return res.why = "too few scan points on mapped ground", res;
-  for (int a = -ang; a <= ang; ++a) {
-    const double th = a * s_.angular_step, c = std::cos(th), s = std::sin(th);
-    for (size_t i = 0; i < pts.size(); ++i) {  // rotate about the sensor, then index
-      const Eigen::Vector2d d = pts[i] - centre;
-      ix[i] = grid.cellOf(centre.x() + c * d.x() - s * d.y());
-      iy[i] = grid.cellOf(centre.y() + s * d.x() + c * d.y());
-    }
-    for (int ty = -lin; ty <= lin; ++ty) {
-      for (int tx = -lin; tx <= lin; ++tx) {
-        double sum = 0.0;
-        for (size_t i = 0; i < pts.size(); ++i) sum += field.at(ix[i] + tx, iy[i] + ty);
-        const double mean = sum / known_points;
-        const double dev = std::hypot(tx * res_m, ty * res_m) / std::max(s_.linear_window, res_m) +
-                           std::abs(th) / std::max(s_.angular_window, s_.angular_step);
-        cands.push_back({mean - s_.prior_weight * dev, tx * res_m, ty * res_m, th});
-      }
-    }
-  }
-  const Candidate& best = *std::max_element(cands.begin(), cands.end(),
-                                            [](const Candidate& a, const Candidate& b) { return a.score < b.score; });
-  auto subStepAngle = [&](const std::vector<Candidate>& cs, const Candidate& b, int side) {
-    return subStepAngleImpl(cs, b, side, s_.angular_step);
-  };
+  const int lin = static_cast<int>(std::lround(s_.linear_window / res_m));
+  const int ang = static_cast<int>(std::lround(s_.angular_window / s_.angular_step));
+  const std::vector<RotatedScan> rots = rotations(pts, centre, grid, field, ang, s_.angular_step);
+  const CandidateScorer scorer(field, rots, known_points, s_, res_m);
+  const int angles = static_cast<int>(rots.size());
+  const Candidate best = s_.search_block > 1 ? bestCandidate(scorer, angles, lin) : exhaustiveBest(scorer, angles, lin);
   res.score = best.score;
   if (best.score < s_.min_score) return res.why = "best score below min_score", res;
-  const double th = best.th + subStepAngle(cands, best, 2 * lin + 1);
-  // Spread of near-best translations: large along a direction = that direction is not pinned down.
-  Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
-  double wsum = 0.0;
-  for (const auto& c : cands) {
-    if (c.score < best.score - 0.02 || std::abs(c.th - best.th) > 1e-9) continue;
-    const Eigen::Vector2d d(c.dx - best.dx, c.dy - best.dy);
-    cov += d * d.transpose();
-    wsum += 1.0;
-  }
-  cov /= std::max(1.0, wsum);
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(cov);
-  Eigen::Vector2d t(best.dx, best.dy);
+  const double th = rots[best.a].th + subStepAngle(scorer, best, angles, s_.angular_step);
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(nearBestSpread(scorer, best, lin, res_m));
+  const Eigen::Vector2d t(best.tx * res_m, best.ty * res_m);
   Eigen::Vector2d kept = Eigen::Vector2d::Zero();
-  for (int k = 0; k < 2; ++k) {
-    const Eigen::Vector2d axis = eig.eigenvectors().col(k);
-    if (std::sqrt(std::max(0.0, eig.eigenvalues()[k])) <= s_.ambiguity) kept += axis.dot(t) * axis;
-  }
   res.pinned_x = res.pinned_y = true;
   for (int k = 0; k < 2; ++k) {
-    if (std::sqrt(std::max(0.0, eig.eigenvalues()[k])) > s_.ambiguity) {
-      const Eigen::Vector2d axis = eig.eigenvectors().col(k);
-      if (std::abs(axis.x()) > 0.5) res.pinned_x = false;
-      if (std::abs(axis.y()) > 0.5) res.pinned_y = false;
+    const Eigen::Vector2d axis = eig.eigenvectors().col(k);
+    if (std::sqrt(std::max(0.0, eig.eigenvalues()[k])) <= s_.ambiguity) {
+      kept += axis.dot(t) * axis;
+      continue;
     }
+    if (std::abs(axis.x()) > 0.5) res.pinned_x = false;
+    if (std::abs(axis.y()) > 0.5) res.pinned_y = false;
   }
   // p' = centre + R (p - centre) + kept  =>  t = centre - R centre + kept
   const double c = std::cos(th), s = std::sin(th);

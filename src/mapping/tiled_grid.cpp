@@ -48,6 +48,20 @@ int8_t TiledGrid::value(int ix, int iy) const {
   return t ? (*t)[within(ix, iy)] : kUnknown;
 }
 
+void TiledGrid::readWindow(int x0, int y0, int w, int h, int8_t* out) const {
+  std::fill(out, out + static_cast<size_t>(w) * h, kUnknown);
+  for (int ty = y0 >> kTileBits; ty <= (y0 + h - 1) >> kTileBits; ++ty)
+    for (int tx = x0 >> kTileBits; tx <= (x0 + w - 1) >> kTileBits; ++tx) {
+      const auto it = tiles_.find(key(tx, ty));
+      if (it == tiles_.end()) continue;
+      // The tile's cells inside the window, row by row.
+      const int cx0 = std::max(x0, tx << kTileBits), cx1 = std::min(x0 + w, (tx + 1) << kTileBits);
+      const int cy0 = std::max(y0, ty << kTileBits), cy1 = std::min(y0 + h, (ty + 1) << kTileBits);
+      for (int y = cy0; y < cy1; ++y)
+        std::copy_n(it->second->data() + within(cx0, y), cx1 - cx0, out + static_cast<size_t>(y - y0) * w + (cx0 - x0));
+    }
+}
+
 void TiledGrid::set(int ix, int iy, int8_t v) { (*tile(ix, iy, true))[within(ix, iy)] = v; }
 
 size_t TiledGrid::memoryBytes() const {

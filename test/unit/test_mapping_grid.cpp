@@ -69,6 +69,23 @@ TEST(TiledGrid, ExportsOccupancyValuesAndUnknown) {
   EXPECT_EQ(back.value(2, 0), fm::TiledGrid::kUnknown);
 }
 
+TEST(TiledGrid, AWindowReadsAsCellByCellAcrossTilesAndUnknown) {
+  fm::TiledGrid g(0.01);
+  for (int y = -70; y < 90; y += 3)
+    for (int x = -100; x < 40; x += 2) g.set(x, y, static_cast<int8_t>((x * 7 + y * 3) % 100));
+  const int x0 = -130, y0 = -75, w = 200, h = 180;  // past every tile on all sides, some tiles never made
+  std::vector<int8_t> window(w * h, 0);
+  g.readWindow(x0, y0, w, h, window.data());
+  int differing = 0, known = 0;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      differing += window[y * w + x] != g.value(x0 + x, y0 + y);
+      known += window[y * w + x] != fm::TiledGrid::kUnknown;
+    }
+  EXPECT_EQ(differing, 0);
+  EXPECT_EQ(known, 54 * 70);
+}
+
 TEST(TiledGrid, MemoryFollowsTheExploredArea) {
   fm::TiledGrid g(0.01);
   for (int y = 0; y < 500; ++y)

@@ -1,9 +1,11 @@
 // The mapper's correlative scan matcher on hand-made maps: a corner pins both directions and the rotation, one
-// wall pins only across it, and too little to match on is refused with its reason.
+// wall pins only across it, too little to match on is refused with its reason, and branch and bound finds what
+// scoring every candidate finds.
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <random>
 
 #include "fleet_mapping/mapping/scan_matcher.h"
 #include "fleet_mapping/mapping/tiled_grid.h"
@@ -76,4 +78,37 @@ TEST(ScanMatcher, TooFewPointsOrNoMapAreRefusedWithTheReason) {
   const fm::MatchResult few = m.match(pts, {1.0, 1.0}, room(true), 30);
   EXPECT_FALSE(few.ok);
   EXPECT_EQ(few.why, "too few scan points");
+}
+
+TEST(ScanMatcher, BranchAndBoundFindsWhatScoringEveryCandidateFinds) {
+  // The corner room with clutter (short walls of random length and place), scans with noise and random odometry
+  // errors over the whole window: every block side gives the exhaustive search's score and correction.
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  fm::TiledGrid g = room(true);
+  for (int k = 0; k < 12; ++k) {
+    const int x = 40 + static_cast<int>(80 * (1 + u(rng))), y = 40 + static_cast<int>(80 * (1 + u(rng)));
+    for (int d = 0; d < 30 + static_cast<int>(20 * u(rng)); ++d) g.set(k % 2 ? x + d : x, k % 2 ? y : y + d, 60);
+  }
+  fm::MatcherSettings exhaustive;
+  exhaustive.search_block = 1;
+  int compared = 0;
+  for (int trial = 0; trial < 20; ++trial) {
+    std::normal_distribution<double> noise(0.0, 0.004);
+    auto pts = scan(true, u(rng) * 2.0 * M_PI / 180.0, {0.08 * u(rng), 0.08 * u(rng)});
+    for (auto& p : pts) p += Eigen::Vector2d(noise(rng), noise(rng));
+    const fm::MatchResult want = fm::ScanMatcher(exhaustive).match(pts, {1.0, 1.0}, g, 30);
+    for (int block : {2, 4, 16, 64}) {
+      fm::MatcherSettings s;
+      s.search_block = block;
+      const fm::MatchResult got = fm::ScanMatcher(s).match(pts, {1.0, 1.0}, g, 30);
+      ASSERT_EQ(got.ok, want.ok) << "trial " << trial << ", block " << block << ": " << got.why << " / " << want.why;
+      EXPECT_NEAR(got.score, want.score, 1e-12) << "trial " << trial << ", block " << block;
+      EXPECT_NEAR(got.correction.x, want.correction.x, 1e-9) << "trial " << trial << ", block " << block;
+      EXPECT_NEAR(got.correction.y, want.correction.y, 1e-9) << "trial " << trial << ", block " << block;
+      EXPECT_NEAR(got.correction.yaw, want.correction.yaw, 1e-9) << "trial " << trial << ", block " << block;
+      compared += want.ok;
+    }
+  }
+  EXPECT_GE(compared, 60) << "most scans should match at all";
 }

@@ -1,7 +1,8 @@
 #pragma once
 // Correlative scan matching of a band scan against the map built so far: an exhaustive search over a small
 // window of rotations (about the sensor) and translations around the odometry prediction, scored on a
-// distance field of the map's occupied cells, with a prior that prefers odometry. A match is applied only
+// distance field of the map's occupied cells, with a prior that prefers odometry. Branch and bound over blocks
+// of translations finds the exhaustive search's best without scoring most candidates. A match is applied only
 // along the directions it pins down: a 57 deg view of one corridor wall corrects across the wall, not along.
 #include <Eigen/Core>
 #include <cmath>
@@ -27,6 +28,7 @@ struct MatcherSettings {
   double ambiguity = 0.02;        // m: spread of near-best candidates above which a direction is unpinned
   int min_map_cells = 50;         // occupied cells needed near the scan before matching
   double max_range = 6.0;         // scan points this far are matched (noisier than the 4 m that is mapped)
+  int search_block = 16;          // cells: branch and bound over blocks of this side, then a quarter of it, ...; 1 = exhaustive
   void validate() const;
 };
 

@@ -30,6 +30,8 @@ class TiledGrid {
   // Adds delta (int8 steps) to a cell, creating its tile; clamps to [lo, hi]. Unknown cells start at 0.
   void update(int ix, int iy, int delta, int lo, int hi);
   int8_t value(int ix, int iy) const;  // kUnknown when never observed
+  // Cells [x0, x0 + w) x [y0, y0 + h) into out (w * h, row y0 first), kUnknown where never observed.
+  void readWindow(int x0, int y0, int w, int h, int8_t* out) const;
   void set(int ix, int iy, int8_t v);
   void clear() { tiles_.clear(); last_key_ = ~0ULL; last_tile_ = nullptr; }
 
