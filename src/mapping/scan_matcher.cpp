@@ -69,14 +69,15 @@ struct RotatedScan {
 std::vector<RotatedScan> rotations(const std::vector<Eigen::Vector2d>& pts, const Eigen::Vector2d& centre,
                                    const TiledGrid& grid, const ScoreField& f, int steps, double step) {
   std::vector<RotatedScan> out(2 * steps + 1);
+  const double inv = 1.0 / grid.resolution();
   for (int a = -steps; a <= steps; ++a) {
     RotatedScan& r = out[a + steps];
     r.th = a * step;
     const double c = std::cos(r.th), s = std::sin(r.th);
     for (const auto& p : pts) {
       const Eigen::Vector2d d = p - centre;
-      r.lx.push_back(grid.cellOf(centre.x() + c * d.x() - s * d.y()) - f.x0);
-      r.ly.push_back(grid.cellOf(centre.y() + s * d.x() + c * d.y()) - f.y0);
+      r.lx.push_back(static_cast<int>(std::floor((centre.x() + c * d.x() - s * d.y()) * inv)) - f.x0);
+      r.ly.push_back(static_cast<int>(std::floor((centre.y() + s * d.x() + c * d.y()) * inv)) - f.y0);
     }
   }
   return out;
@@ -97,10 +98,9 @@ class CandidateScorer {
       : rots_(rots), known_(static_cast<double>(known)), lin_scale_(res / std::max(s.linear_window, res)),
         ang_scale_(1.0 / std::max(s.angular_window, s.angular_step)), prior_(s.prior_weight) {
     for (int side = s.search_block; side > 1; side = std::max(1, side / 4)) {
-      // Padded by side - 1 all round: a block reaching past the window still finds its cells.
+      // Anchored at the block's first cell; past the window's edge the maximum is over the cells inside it.
       Level l{side, cv::Mat()};
-      cv::copyMakeBorder(f.score, l.field, side - 1, side - 1, side - 1, side - 1, cv::BORDER_CONSTANT, cv::Scalar(0));
-      cv::dilate(l.field, l.field, cv::Mat::ones(side, side, CV_8U), cv::Point(0, 0));
+      cv::dilate(f.score, l.field, cv::Mat::ones(side, side, CV_8U), cv::Point(0, 0));
       levels_.push_back(l);
     }
     levels_.push_back({1, f.score});
@@ -111,8 +111,8 @@ class CandidateScorer {
   double bound(size_t level, int a, int tx0, int ty0) const {
     const Level& l = levels_[level];
     const RotatedScan& r = rots_[a];
-    const int pad = l.side - 1, stride = l.field.cols;
-    const float* base = l.field.ptr<float>() + (ty0 + pad) * stride + tx0 + pad;
+    const int stride = l.field.cols;
+    const float* base = l.field.ptr<float>() + ty0 * stride + tx0;
     double sum = 0.0;
     for (size_t i = 0; i < r.lx.size(); ++i) sum += base[r.ly[i] * stride + r.lx[i]];
     auto nearest = [&l](int t0) { return std::max(0, std::max(t0, -(t0 + l.side - 1))); };  // |t| closest to 0
@@ -123,7 +123,7 @@ class CandidateScorer {
  private:
   struct Level {
     int side;
-    cv::Mat field;  // CV_32F; the block maxima (offset by side - 1) above side 1
+    cv::Mat field;  // CV_32F; above side 1 the maximum over the side x side block starting at each cell
   };
   double deviation(double th, int tx, int ty) const { return std::hypot(tx, ty) * lin_scale_ + std::abs(th) * ang_scale_; }
   const std::vector<RotatedScan>& rots_;
