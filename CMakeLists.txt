@@ -142,9 +142,9 @@ target_link_libraries(fleet_mapping_merge_eval PUBLIC fleet_mapping_merging)
 
 
 # Offline evaluation: the simulator driving the mapper, scored against ground truth (ROS-free).
-add_library(fleet_mapping_eval src/eval/mapping_run.cpp src/eval/exploration_run.cpp)
+add_library(fleet_mapping_eval src/eval/mapping_run.cpp src/eval/exploration_run.cpp src/eval/map_rotation.cpp)
 target_link_libraries(fleet_mapping_eval PUBLIC fleet_mapping_sim fleet_mapping_mapping fleet_mapping_exploration
-  fleet_mapping_planning)
+  fleet_mapping_planning fleet_mapping_merging)
 
 # Depth-only object recognition: PCL in its .cpp files only.
 add_library(fleet_mapping_recognition

@@ -1,12 +1,16 @@
-// Map accuracy in the simulator against the ground-truth world, with and without drift correction.
-// Drives robot1 along config/demo_route.yaml (the demo drive) through config/worlds/office.yaml with the drift of
-// config/sim.yaml, maps at 1 cm, and prints precision / recall (within 2 cells) / coverage per case.
-// Usage: eval_mapping [results_dir]   (writes eval_<case>.png maps there when given)
+// Map accuracy in the simulator against the ground-truth world, with and without drift correction, over
+// several seeds (drift and sensor noise differ per seed; a single run says little: IoU ranges 0.3-0.5).
+// office: robot1 along config/demo_route.yaml (the demo drive); office_turn: robot2 turning on the spot
+// (config/demo_route_robot2.yaml). Drift of config/sim.yaml, 1 cm maps. Per case: mean and worst over seeds
+// of precision / recall / IoU (within 2 cells), the final pose error and the map's rotation against the truth.
+// Usage: eval_mapping [--seeds N] [results_dir]   (writes eval_<case>.png maps of the first seed there)
 #include <cstdio>
+#include <cstring>
 #include <opencv2/imgcodecs.hpp>
 
 #include "fleet_mapping/common/param_source.h"
 #include "fleet_mapping/common/text_file.h"
+#include "fleet_mapping/eval/map_rotation.h"
 #include "fleet_mapping/eval/mapping_run.h"
 #include "fleet_mapping/sim/sim_params.h"
 #include "fleet_mapping/sim/world_loader.h"
@@ -25,45 +29,80 @@ void savePicture(const fm::OccupancyGridData& g, const std::string& path) {
   cv::imwrite(path, img);
 }
 
-void report(const char* name, const fm::eval::MappingRunResult& r) {
-  std::printf("%s_precision: %.4f ratio\n", name, r.accuracy.precision);
-  std::printf("%s_recall: %.4f ratio\n", name, r.accuracy.recall);
-  std::printf("%s_coverage: %.4f ratio\n", name, r.accuracy.coverage);
-  std::printf("%s_occupied_iou: %.4f ratio\n", name, r.accuracy.iou);
-  std::printf("%s_final_pose_error: %.4f m\n", name, r.final_position_error);
-  std::printf("%s_final_yaw_error: %.3f deg\n", name, r.final_yaw_error * 180.0 / M_PI);
-  std::printf("%s_odometry_error: %.4f m\n", name, r.odom_position_error);
-  std::printf("%s_frames: %zu count\n", name, r.frames);
-  std::printf("%s_matches_applied: %zu count\n", name, r.matches);
-  std::printf("%s_per_frame_ms_median: %.2f ms\n", name, r.insert_ms_median);
-  for (const auto& kv : r.match_refusals) std::printf("# %s: %zu matches refused: %s\n", name, kv.second, kv.first.c_str());
+// Mean and worst of one figure over the seeds.
+struct Spread {
+  double sum = 0.0, lo = 1e300, hi = -1e300;
+  int n = 0;
+  void add(double v) { sum += v, lo = std::min(lo, v), hi = std::max(hi, v), ++n; }
+  double mean() const { return n ? sum / n : 0.0; }
+};
+
+struct CaseFigures {
+  Spread precision, recall, iou, pose, yaw, rotation, ms, matches;
+};
+
+void report(const std::string& name, const CaseFigures& f) {
+  const char* c = name.c_str();
+  std::printf("%s_precision_mean: %.4f ratio\n%s_recall_mean: %.4f ratio\n", c, f.precision.mean(), c, f.recall.mean());
+  std::printf("%s_iou: %.4f ratio\n%s_iou_min: %.4f ratio\n", c, f.iou.mean(), c, f.iou.lo);
+  std::printf("%s_final_pose_error: %.4f m\n%s_final_pose_error_max: %.4f m\n", c, f.pose.mean(), c, f.pose.hi);
+  std::printf("%s_final_yaw_error: %.3f deg\n", c, f.yaw.mean());
+  std::printf("%s_map_rotation: %.3f deg\n%s_map_rotation_max: %.3f deg\n", c, f.rotation.mean(), c, f.rotation.hi);
+  std::printf("%s_matches_applied: %.0f count\n%s_per_frame_ms_median: %.2f ms\n", c, f.matches.mean(), c, f.ms.mean());
 }
+
+struct Case {
+  const char* name;
+  const char* robot;
+  const char* route;
+  bool drift, correction;
+};
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  const std::string root = FM_SOURCE_DIR, out = argc > 1 ? argv[1] : "";
+  const std::string root = FM_SOURCE_DIR;
+  std::string out;
+  int seeds = 5;
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--seeds") && i + 1 < argc) seeds = std::max(1, std::atoi(argv[++i]));
+    else out = argv[i];
+  }
   try {
     const fm::sim::World world = fm::sim::loadWorldFile(root + "/config/worlds/office.yaml");
     fm::eval::MappingRunOptions o;
     o.urdf_xml = fm::readTextFile(root + "/urdf/tracked_robot.urdf");
     o.sim = fm::sim::readSimSettings(fm::YamlParamSource::fromFile(root + "/config/sim.yaml"));
-    o.route = fm::sim::readRoute(fm::YamlParamSource::fromFile(root + "/config/demo_route.yaml"));
-    std::printf("route_duration: %.1f s\n", o.route.duration());
-    struct Case {
-      const char* name;
-      bool drift, correction;
-    };
-    for (const Case c : {Case{"drift_corrected", true, true}, Case{"drift_uncorrected", true, false},
-                         Case{"no_drift_reference", false, false}}) {
+    std::printf("seeds: %d count\n", seeds);
+    std::map<std::string, CaseFigures> figures;
+    for (const Case c : {Case{"office_raw", "robot1", "demo_route", true, false},
+                         Case{"office_corrected", "robot1", "demo_route", true, true},
+                         Case{"office_reference", "robot1", "demo_route", false, false},
+                         Case{"office_turn_raw", "robot2", "demo_route_robot2", true, false},
+                         Case{"office_turn_corrected", "robot2", "demo_route_robot2", true, true}}) {
       fm::eval::MappingRunOptions run = o;
+      run.robot = c.robot;
+      run.route = fm::sim::readRoute(fm::YamlParamSource::fromFile(root + "/config/" + c.route + ".yaml"));
       if (!c.drift) run.sim.drift = fm::sim::OdometryDriftSettings{};
       run.matcher.enabled = c.correction;
-      const fm::eval::MappingRunResult r = fm::eval::runMappingInSim(world, run);
-      report(c.name, r);
-      if (!out.empty()) savePicture(r.mapper.occupancy(), out + "/eval_" + c.name + ".png");
+      CaseFigures& f = figures[c.name];
+      for (int seed = 1; seed <= seeds; ++seed) {
+        run.sim.seed = seed;
+        const fm::eval::MappingRunResult r = fm::eval::runMappingInSim(world, run);
+        const fm::OccupancyGridData map = r.mapper.occupancy();
+        f.precision.add(r.accuracy.precision), f.recall.add(r.accuracy.recall), f.iou.add(r.accuracy.iou);
+        f.pose.add(r.final_position_error), f.yaw.add(r.final_yaw_error * 180.0 / M_PI);
+        f.rotation.add(std::abs(fm::eval::mapRotationAgainst(map, r.truth)) * 180.0 / M_PI);
+        f.ms.add(r.insert_ms_median), f.matches.add(static_cast<double>(r.matches));
+        if (!out.empty() && seed == 1) savePicture(map, out + "/eval_" + c.name + ".png");
+      }
+      report(c.name, f);
       std::fflush(stdout);
     }
+    std::printf("office_corrected_over_raw_final_pose_error: %.3f ratio\n",
+                figures["office_corrected"].pose.mean() / std::max(1e-9, figures["office_raw"].pose.mean()));
+    std::printf("office_turn_corrected_over_raw_map_rotation: %.3f ratio\n",
+                figures["office_turn_corrected"].rotation.mean() / std::max(1e-9, figures["office_turn_raw"].rotation.mean()));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "eval_mapping: %s\n", e.what());
     return 1;
