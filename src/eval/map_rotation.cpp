@@ -18,7 +18,7 @@ double mapRotationAgainst(const OccupancyGridData& map, const OccupancyGridData&
   const Eigen::Vector2d shift = (m.origin - t.origin) / resolution;
   const cv::Matx23d identity(1, 0, shift.x(), 0, 1, shift.y());
   const cv::Matx23d refined = merging::refineAlignment(merging::cellImage(t), merging::cellImage(m), identity, 50);
-  return std::atan2(refined(1, 0), refined(0, 0));
+  return -std::atan2(refined(1, 0), refined(0, 0));  // the refinement turns the map back onto the truth
 }
 
 }  // namespace eval

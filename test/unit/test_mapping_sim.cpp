@@ -1,10 +1,14 @@
-// The mapper against the simulator: known walls land where they are, matching recovers a known pose error,
-// and drift correction beats raw odometry on a short drive.
+// The mapper against the simulator: matching recovers a known pose error, drift correction beats raw odometry
+// on a short drive, and the map-rotation measure of eval_mapping reads a turned map's angle.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <opencv2/imgproc.hpp>
 
+#include "fleet_mapping/eval/map_rotation.h"
 #include "fleet_mapping/eval/mapping_run.h"
+#include "fleet_mapping/merging/grid_image.h"
 #include "fleet_mapping/robot/robot_model.h"
 #include "helpers/sim_helpers.h"
 
@@ -63,4 +67,42 @@ TEST(MapperInSim, MatchingRecoversAKnownPoseError) {
   const Eigen::Vector2d fixed(std::cos(c.yaw) * wrong.x() - std::sin(c.yaw) * wrong.y() + c.x,
                               std::sin(c.yaw) * wrong.x() + std::cos(c.yaw) * wrong.y() + c.y);
   EXPECT_NEAR((fixed - f.world_T_sensor.translation().head<2>()).norm(), 0.0, 0.015);
+}
+
+TEST(MapperInSim, DriftCorrectionBeatsRawOdometryOnAShortDrive) {
+  // Down room 1 past the pillar and a left turn (the demo route's first 12 s), the drift of the sim's defaults:
+  // corrected, the final pose is within a quarter of raw odometry's error and the map scores a better IoU.
+  fe::MappingRunOptions o;
+  o.urdf_xml = fm_test::readFile(fm_test::sourcePath("urdf/tracked_robot.urdf"));
+  o.sim.drift.scale_error_left = 0.01, o.sim.drift.scale_error_right = -0.01;
+  o.sim.drift.turn_calibration_error = 0.03, o.sim.drift.yaw_bias_per_metre = 0.005;
+  o.sim.drift.noise_per_sqrt_metre = 0.005;  // config/sim.yaml's
+  o.route = fs::Route({{0.4, 0.4, 9.0}, {-0.2, 0.2, 2.0}, {0.3, 0.3, 1.0}});
+  o.frame_stride = 2;
+  const fs::World world = fs::loadWorldFile(fm_test::sourcePath("config/worlds/office.yaml"));
+  fe::MappingRunOptions raw = o;
+  raw.matcher.enabled = false;
+  const fe::MappingRunResult uncorrected = fe::runMappingInSim(world, raw);
+  const fe::MappingRunResult corrected = fe::runMappingInSim(world, o);
+  std::printf("raw: %.3f m, IoU %.3f; corrected: %.3f m, IoU %.3f\n", uncorrected.final_position_error,
+              uncorrected.accuracy.iou, corrected.final_position_error, corrected.accuracy.iou);
+  ASSERT_GT(uncorrected.final_position_error, 0.05) << "the drive must drift for the comparison to mean anything";
+  EXPECT_LE(corrected.final_position_error, 0.25 * uncorrected.final_position_error);
+  EXPECT_GT(corrected.accuracy.iou, uncorrected.accuracy.iou + 0.1);
+}
+
+TEST(MapRotation, ReadsTheAngleOfATurnedMap) {
+  // The office's ground truth at 1 cm, turned by 1 deg about a point in room 1, against itself unturned.
+  const fs::World world = fs::loadWorldFile(fm_test::sourcePath("config/worlds/office.yaml"));
+  const fleet_mapping::OccupancyGridData truth = fe::groundTruthGrid(world, 0.01, 0.05, 0.34, {1.5, 3.0, 0.0});
+  for (double deg : {1.0, -0.5, 0.0}) {
+    const cv::Mat cells = fleet_mapping::merging::cellImage(truth);
+    cv::Mat turned;
+    const cv::Point2f pivot(static_cast<float>((1.5 - truth.origin.x()) / 0.01), static_cast<float>((3.0 - truth.origin.y()) / 0.01));
+    // Rows run along +y, so OpenCV's angle (clockwise on screen) turns the map counter-clockwise here.
+    cv::warpAffine(cells, turned, cv::getRotationMatrix2D(pivot, -deg, 1.0), cells.size(), cv::INTER_NEAREST,
+                   cv::BORDER_CONSTANT, cv::Scalar(fleet_mapping::merging::kUnknownCell));
+    const auto map = fleet_mapping::merging::gridFromCellImage(turned, truth.resolution, truth.origin);
+    EXPECT_NEAR(fe::mapRotationAgainst(map, truth) * 180.0 / M_PI, deg, 0.15) << deg << " deg";
+  }
 }
