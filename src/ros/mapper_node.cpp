@@ -177,6 +177,8 @@ void MapperNode::reportClouds(diagnostic_updater::DiagnosticStatusWrapper& stat)
   stat.add("last cloud (s ago)", age);
   stat.add("publishers", publishers);
   stat.add("refused: two sources", clouds_refused_);
+  stat.add("skipped: malformed", clouds_malformed_);
+  stat.add("skipped: nothing to insert", clouds_not_inserted_);
 }
 
 void MapperNode::onCloud(const sensor_msgs::PointCloud2::ConstPtr& msg) {
@@ -186,6 +188,7 @@ void MapperNode::onCloud(const sensor_msgs::PointCloud2::ConstPtr& msg) {
   std::string why;
   Eigen::Isometry3d odom_T_sensor;
   if (!ros_conv::pointViewOf(*msg, view, why) || view.count == 0) {
+    ++clouds_malformed_;
     ROS_WARN_THROTTLE(5.0, "mapper: skipping cloud: %s", view.count == 0 && why.empty() ? "empty" : why.c_str());
     return;
   }
@@ -193,6 +196,7 @@ void MapperNode::onCloud(const sensor_msgs::PointCloud2::ConstPtr& msg) {
   std::lock_guard<std::mutex> lock(mutex_);
   const mapping::InsertReport rep = mapper_->insert(view, odom_T_sensor);
   if (!rep.inserted) {
+    ++clouds_not_inserted_;
     ROS_WARN_THROTTLE(5.0, "mapper: cloud not inserted: %s", rep.why.c_str());
     return;
   }

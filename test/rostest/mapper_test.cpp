@@ -1,5 +1,7 @@
+#include <diagnostic_msgs/DiagnosticArray.h>
 #include <gtest/gtest.h>
 #include <nav_msgs/LoadMap.h>
+#include <ros/callback_queue.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <rosgraph_msgs/Clock.h>
 #include <sensor_msgs/PointCloud2.h>
@@ -19,6 +21,68 @@
 namespace fm = fleet_mapping;
 
 namespace {
+
+// The bag's clouds (played on /bag/robot1/points) passed on to the mapper from this node, on a thread of its
+// own: the mapper maps one cloud source only, so bad clouds can be slipped in between while the clock runs.
+class CloudRelay {
+ public:
+  CloudRelay() {
+    nh_.setCallbackQueue(&queue_);
+    pub_ = nh_.advertise<sensor_msgs::PointCloud2>("/robot1/camera/depth/points", 10);
+    sub_ = nh_.subscribe<sensor_msgs::PointCloud2>("/bag/robot1/points", 10, [this](const auto& m) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      pub_.publish(m);
+      last_stamp_ = m->header.stamp, ++relayed_;
+    });
+    spinner_.start();
+  }
+  size_t relayed() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return relayed_;
+  }
+  // Bad clouds stamped like the last good one (TF can place them): each must be refused.
+  size_t sendBadClouds() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const std::string frame = "robot1/camera_depth_optical_frame";
+    std::vector<Eigen::Vector3f> wall(2000);
+    for (size_t i = 0; i < wall.size(); ++i) wall[i] = Eigen::Vector3f(-1.0f + 0.001f * i, 0.1f, 0.8f);  // 0.8 m ahead
+    sensor_msgs::PointCloud2 no_z = fm::ros_conv::toPointCloud2(wall, frame, last_stamp_);
+    no_z.fields.pop_back();
+    sensor_msgs::PointCloud2 truncated = fm::ros_conv::toPointCloud2(wall, frame, last_stamp_);
+    truncated.data.resize(truncated.data.size() / 2);
+    const std::vector<Eigen::Vector3f> nans(2000, Eigen::Vector3f::Constant(NAN)), absurd(2000, Eigen::Vector3f::Constant(1e30f));
+    for (const auto& c : {no_z, truncated, fm::ros_conv::toPointCloud2(nans, frame, last_stamp_),
+                          fm::ros_conv::toPointCloud2(absurd, frame, last_stamp_)}) {
+      pub_.publish(c);
+      ros::WallDuration(0.2).sleep();  // the mapper keeps the latest cloud only (queue 1)
+    }
+    return 4;
+  }
+
+ private:
+  ros::NodeHandle nh_;
+  ros::CallbackQueue queue_;
+  ros::AsyncSpinner spinner_{1, &queue_};
+  ros::Publisher pub_;
+  ros::Subscriber sub_;
+  std::mutex mutex_;
+  ros::Time last_stamp_;
+  size_t relayed_ = 0;
+};
+
+CloudRelay* relay = nullptr;
+
+// The mapper's cloud counters from /diagnostics ("skipped: malformed", "skipped: nothing to insert").
+std::map<std::string, long> cloudCounters(ros::NodeHandle& nh) {
+  std::map<std::string, long> counters;
+  auto sub = nh.subscribe<diagnostic_msgs::DiagnosticArray>("/diagnostics", 20, [&](const auto& a) {
+    for (const auto& st : a->status)
+      for (const auto& kv : st.values)
+        if (kv.key.rfind("skipped: ", 0) == 0) counters[kv.key] = std::atol(kv.value.c_str());
+  });
+  fm_rostest::spinUntil([&] { return counters.size() >= 2; }, 5.0);
+  return counters;
+}
 
 // /robot1/map as a reader that follows its updates has it, once the bag's clock has stopped for 2 s (the
 // replay is over); how many whole maps and updates it took to get there in wholes and updates.
@@ -50,12 +114,23 @@ fm::mapping::MapAccuracy accuracyOf(const nav_msgs::OccupancyGrid& msg) {
 
 }  // namespace
 
-TEST(Mapper, RecordedDriveBecomesAMapThatMatchesTheWorld) {
+TEST(Mapper, RecordedDriveBecomesAMapThatMatchesTheWorldThroughBadInput) {
   ros::NodeHandle nh;
+  // Bad clouds while the drive plays (a third of the way in): a cloud without z, one cut short, all-NaN and
+  // absurd points, each refused and counted, and the map built around them still matches the world.
+  ASSERT_TRUE(fm_rostest::spinUntil([] { return relay->relayed() >= 12; }, 30.0)) << "the bag's clouds never came";
+  const size_t bad = relay->sendBadClouds();
+  fm_rostest::spinUntil([] { return false; }, 1.5);  // the diagnostics come at 1 Hz
+  const auto counters = cloudCounters(nh);
+  long refused = 0;
+  for (const auto& kv : counters) refused += kv.second;
+  EXPECT_GE(counters.count("skipped: malformed") ? counters.at("skipped: malformed") : 0, 2) << "no z, cut short";
+  EXPECT_GE(refused, static_cast<long>(bad)) << "a bad cloud was mapped";
   size_t wholes = 0, updates = 0;
   const auto map = finalMap(nh, wholes, updates);
   ASSERT_TRUE(map) << "no /robot1/map published";
-  std::printf("replayed drive: %zu whole maps and %zu tile updates on /robot1/map_updates\n", wholes, updates);
+  std::printf("replayed drive: %zu clouds relayed, %zu whole maps and %zu tile updates on /robot1/map_updates\n",
+              relay->relayed(), wholes, updates);
   EXPECT_GT(updates, 0u) << "the mapper sent no updates";
   EXPECT_EQ(map->header.frame_id, "robot1/map");
   EXPECT_FLOAT_EQ(map->info.resolution, 0.01f);
@@ -66,14 +141,7 @@ TEST(Mapper, RecordedDriveBecomesAMapThatMatchesTheWorld) {
   EXPECT_GT(a.precision, 0.75);
   EXPECT_GT(a.iou, 0.35);
 
-  // Bad input: a cloud without z, an all-NaN cloud, a bad map file. The node answers and keeps its map.
-  ros::Publisher pub = nh.advertise<sensor_msgs::PointCloud2>("/robot1/camera/depth/points", 2);
-  fm_rostest::spinUntil([&] { return pub.getNumSubscribers() > 0; }, 5.0);
-  sensor_msgs::PointCloud2 no_z = fm::ros_conv::toPointCloud2(std::vector<Eigen::Vector3f>(10), "robot1/camera_depth_optical_frame", ros::Time::now());
-  no_z.fields.pop_back();
-  pub.publish(no_z);
-  const std::vector<Eigen::Vector3f> nans(100, Eigen::Vector3f::Constant(NAN));
-  pub.publish(fm::ros_conv::toPointCloud2(nans, "robot1/camera_depth_optical_frame", ros::Time::now()));
+  // Bad service calls: a map file that is not there; saving still works.
   nav_msgs::LoadMap load;
   load.request.map_url = "/nonexistent/map.yaml";
   ASSERT_TRUE(ros::service::call("/robot1/mapper/load_map", load));
@@ -83,11 +151,11 @@ TEST(Mapper, RecordedDriveBecomesAMapThatMatchesTheWorld) {
   ASSERT_TRUE(ros::service::call("/robot1/mapper/save_map", save)) << "the mapper died";
   EXPECT_TRUE(save.response.success) << save.response.message;
   EXPECT_TRUE(std::ifstream(save.request.path + ".pgm").good());
-  // A new reader gets the map whole: the map a reader rebuilt from updates, unchanged by the bad input.
+  // A new reader gets the map whole: the map a reader rebuilt from updates, unchanged by the failed load.
   const auto after = fm_rostest::waitFor<nav_msgs::OccupancyGrid>(nh, "/robot1/map", 5.0);
   ASSERT_TRUE(after);
   ASSERT_EQ(after->info.width, map->info.width);
-  EXPECT_EQ(after->data, map->data) << "the map rebuilt from updates differs, or bad input changed the map";
+  EXPECT_EQ(after->data, map->data) << "the map rebuilt from updates differs, or the failed load changed the map";
 }
 
 TEST(Mapper, RecognisedObjectsAreKeptInTheMapFrame) {
@@ -117,5 +185,7 @@ int main(int argc, char** argv) {
   testing::InitGoogleTest(&argc, argv);
   ros::init(argc, argv, "mapper_test");
   ros::NodeHandle nh;
+  CloudRelay r;
+  relay = &r;
   return RUN_ALL_TESTS();
 }

@@ -58,6 +58,7 @@ class MapperNode {
   double cloud_timeout_ = 2.0;  // s (wall) without a cloud: a frozen camera on /diagnostics
   ros::WallTime last_cloud_;
   long clouds_refused_ = 0;
+  long clouds_malformed_ = 0, clouds_not_inserted_ = 0;  // refused by the reader / by the mapper (no valid points)
   double full_map_period_ = 120.0;  // s: the whole map at least this often (readers that missed an update)
   mapping::MapCanvas canvas_{4 * mapping::TiledGrid::kTileSize};  // the cells published
   MapChanges changes_;             // since the last publish, in ~update_tile tiles
