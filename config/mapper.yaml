@@ -14,6 +14,7 @@ free_threshold: 0.35
 clear_along_floor: true     # the floor seen out to r clears that bearing out to r
 range_noise_base: 0.0012    # sensor depth noise model sigma(r) = base + quadratic (r - 0.4)^2
 range_noise_quadratic: 0.0019
+recentre_sigmas: 0.0        # > 0: each bearing's obstacle averaged again within this many sigma either side (see mapper_settings.h)
 matcher:                    # drift correction: scan-to-map matching, publishes map -> odom
   enabled: true
   linear_window: 0.08       # m each way around odometry

@@ -86,28 +86,49 @@ void firstPass(const PointView& cloud, const Eigen::Isometry3d& T, const MapperS
   }
 }
 
-// Second pass: per bin, the mean of the obstacle points within 3 sigma of the nearest one.
-void secondPass(const MapperSettings& s, const std::vector<Obstacle>& obstacles, BandScan& scan) {
+float sigmaAt(const MapperSettings& s, float range) {
+  const float d = range - 0.4f;
+  return static_cast<float>(s.range_noise_base + s.range_noise_quadratic * d * d);
+}
+
+// Per bin, the mean of the obstacle points whose squared range lies in [lo2, hi2] (bins with none keep hit).
+void meanInWindows(const std::vector<Obstacle>& obstacles, const std::vector<float>& lo2, const std::vector<float>& hi2,
+                   BandScan& scan) {
   const size_t bins = scan.hit.size();
-  thread_local std::vector<float> limit2, sum_r, sum_x, sum_y;
+  thread_local std::vector<float> sum_r, sum_x, sum_y;
   thread_local std::vector<uint32_t> n;
-  limit2.resize(bins);
-  for (size_t b = 0; b < bins; ++b) {
-    const float near = std::sqrt(scan.hit[b]), d = near - 0.4f;
-    const float window = 3.0f * static_cast<float>(s.range_noise_base + s.range_noise_quadratic * d * d);
-    limit2[b] = (near + window) * (near + window);
-  }
   sum_r.assign(bins, 0.0f), sum_x.assign(bins, 0.0f), sum_y.assign(bins, 0.0f), n.assign(bins, 0);
   for (const Obstacle& o : obstacles) {
-    if (o.r2 > limit2[o.bin]) continue;
+    if (o.r2 < lo2[o.bin] || o.r2 > hi2[o.bin]) continue;
     sum_r[o.bin] += std::sqrt(o.r2), sum_x[o.bin] += o.x, sum_y[o.bin] += o.y, ++n[o.bin];
   }
   for (size_t b = 0; b < bins; ++b) {
-    scan.floor[b] = std::sqrt(scan.floor[b]);
     if (n[b] == 0) continue;
     scan.hit[b] = sum_r[b] / n[b];
     scan.hit_xy[b] = Eigen::Vector2f(sum_x[b] / n[b], sum_y[b] / n[b]);
   }
+}
+
+// Second pass: per bin, the mean of the obstacle points within 3 sigma of the nearest one; then (recentre_sigmas)
+// the mean of those within that many sigma either side of it.
+void secondPass(const MapperSettings& s, const std::vector<Obstacle>& obstacles, BandScan& scan) {
+  const size_t bins = scan.hit.size();
+  thread_local std::vector<float> lo2, hi2;
+  lo2.assign(bins, 0.0f), hi2.assign(bins, -1.0f);  // an empty window for bins without obstacles
+  for (size_t b = 0; b < bins; ++b) {
+    scan.floor[b] = std::sqrt(scan.floor[b]);
+    if (!std::isfinite(scan.hit[b])) continue;
+    const float near = std::sqrt(scan.hit[b]), far = near + 3.0f * sigmaAt(s, near);
+    lo2[b] = scan.hit[b], hi2[b] = far * far;
+  }
+  meanInWindows(obstacles, lo2, hi2, scan);
+  if (s.recentre_sigmas <= 0.0) return;
+  for (size_t b = 0; b < bins; ++b) {
+    if (!(hi2[b] >= 0.0f)) continue;
+    const float m = scan.hit[b], w = static_cast<float>(s.recentre_sigmas) * sigmaAt(s, m), lo = std::max(0.0f, m - w);
+    lo2[b] = lo * lo, hi2[b] = (m + w) * (m + w);
+  }
+  meanInWindows(obstacles, lo2, hi2, scan);
 }
 
 }  // namespace

@@ -22,6 +22,7 @@ MapperSettings readMapperSettings(const ParamSource& p) {
   p.read("clear_along_floor", s.clear_along_floor);
   p.read("range_noise_base", s.range_noise_base);
   p.read("range_noise_quadratic", s.range_noise_quadratic);
+  p.read("recentre_sigmas", s.recentre_sigmas);
   s.validate();
   return s;
 }

@@ -19,6 +19,7 @@ void MapperSettings::validate() const {
   require(log_odds_min < 0.0 && log_odds_min >= -3.9, "log_odds_min", "must be in [-3.9, 0)");
   require(log_odds_max > 0.0 && log_odds_max <= 3.9, "log_odds_max", "must be in (0, 3.9]");
   require(range_noise_base >= 0.0 && range_noise_quadratic >= 0.0, "range_noise_*", "must be >= 0");
+  require(recentre_sigmas >= 0.0 && recentre_sigmas <= 10.0, "recentre_sigmas", "must be in [0, 10]");
   require(free_threshold > 0.0 && free_threshold < occupied_threshold && occupied_threshold < 1.0,
           "occupied_threshold", "need 0 < free_threshold < occupied_threshold < 1");
 }

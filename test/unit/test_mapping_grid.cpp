@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <random>
 #include <fstream>
 
 #include "fleet_mapping/mapping/band_scan.h"
@@ -95,6 +97,30 @@ TEST(TiledGrid, MemoryFollowsTheExploredArea) {
     for (int x = 0; x < 1000; ++x) g.update(x, y, -13, -64, 112);  // 10 m x 10 m
   EXPECT_NEAR(static_cast<double>(g.memoryBytes()) / small, 4.0, 0.3);
   EXPECT_LT(g.memoryBytes(), 1.2 * 1000 * 1000 + 100000);  // about one byte per cell
+}
+
+TEST(BandScan, RecentringTakesMostOfTheLeanOutOfABinWithManyPoints) {
+  // One bearing, a wall 3 m ahead seen by 50 or 400 points with the noise model's sigma along the range: the
+  // mean near the nearest point leans towards the sensor, more with more points; recentred, a fifth of it at most.
+  const fm::MapperSettings plain = settings();
+  fm::MapperSettings recentred = plain;
+  recentred.recentre_sigmas = 2.5;
+  const double sigma = plain.range_noise_base + plain.range_noise_quadratic * 2.6 * 2.6;
+  std::mt19937 rng(3);
+  std::normal_distribution<double> noise(0.0, sigma);
+  const size_t ahead = static_cast<size_t>(M_PI / plain.bearing_step);
+  for (int n : {50, 400}) {
+    double lean_plain = 0.0, lean_recentred = 0.0;
+    for (int trial = 0; trial < 20; ++trial) {
+      std::vector<Eigen::Vector3f> pts;
+      for (int k = 0; k < n; ++k) pts.emplace_back(3.0 + noise(rng), 0.0, 0.1 + 0.0005 * k - 0.2);
+      lean_plain += (3.0 - fm::buildBandScan(fleet_mapping::PointView::of(pts), sensorAtOrigin(), plain).hit[ahead]) / 20;
+      lean_recentred += (3.0 - fm::buildBandScan(fleet_mapping::PointView::of(pts), sensorAtOrigin(), recentred).hit[ahead]) / 20;
+    }
+    std::printf("%d points: the plain mean %.1f mm in front of the wall, recentred %.1f mm\n", n, 1e3 * lean_plain, 1e3 * lean_recentred);
+    EXPECT_GT(lean_plain, 0.2 * sigma) << n << " points";
+    EXPECT_LT(std::abs(lean_recentred), 0.2 * lean_plain) << n << " points";
+  }
 }
 
 TEST(BandScan, KeepsTheBandAndTheNearestPointPerBearing) {

@@ -25,6 +25,10 @@ struct MapperSettings {
   // (the nearest of many noisy points sits ~2.5 sigma in front of the surface).
   double range_noise_base = 0.0012;
   double range_noise_quadratic = 0.0019;
+  // > 0: the obstacle is then averaged again over the points within this many sigma of that mean, either side.
+  // The first mean leans towards the sensor by an amount that depends on how many points fell in the bin (more
+  // at the image's edges), so a wall seen at the edge and in the middle lands in two places; 0: off.
+  double recentre_sigmas = 0.0;
 
   void validate() const;  // throws SettingsError naming the field
 };
