@@ -27,6 +27,7 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs features2d calib3
 find_package(Boost REQUIRED)  # Boost.Graph, header-only
 find_package(PCL REQUIRED COMPONENTS common io filters segmentation features search kdtree sample_consensus)
 find_package(ompl REQUIRED)
+find_package(Ceres REQUIRED)  # the pose graph (loop closure)
 find_package(octomap QUIET)  # optional: bench_mapper compares against it when present
 
 add_message_files(FILES MapObject.msg BoxDetection.msg BoxDetectionArray.msg Obstacle.msg ObstacleArray.msg
@@ -89,6 +90,10 @@ add_library(fleet_mapping_mapping
   src/mapping/map_objects_file.cpp
   src/mapping/mapper_state_file.cpp)
 target_link_libraries(fleet_mapping_mapping PUBLIC fleet_mapping_common)
+
+# Loop closure's pose graph: Ceres kept out of the mapping library's users until the mapper needs it.
+add_library(fleet_mapping_pose_graph src/mapping/pose_graph.cpp)
+target_link_libraries(fleet_mapping_pose_graph PUBLIC fleet_mapping_common Ceres::ceres)
 
 # Layered costmap (costmap_2d's contract and cost values): costmap, layers, static and inflation layers.
 add_library(fleet_mapping_costmap
@@ -280,7 +285,7 @@ endfunction()
 # ---- benchmarks (run with no arguments) ----
 fm_data_program(bench_sim_camera src/bench/bench_sim_camera.cpp fleet_mapping_sim)
 
-fm_data_program(bench_mapper src/bench/bench_mapper.cpp fleet_mapping_eval fleet_mapping_pcd_io)
+fm_data_program(bench_mapper src/bench/bench_mapper.cpp fleet_mapping_eval fleet_mapping_pcd_io fleet_mapping_pose_graph)
 if(octomap_FOUND)
   target_include_directories(bench_mapper PRIVATE ${OCTOMAP_INCLUDE_DIRS})
   target_link_libraries(bench_mapper ${OCTOMAP_LIBRARIES})

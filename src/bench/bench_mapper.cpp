@@ -2,19 +2,22 @@
 //  - per-frame insertion (band scan + ray clearing, 1 cm) of ../shared/data/pcd/pcl_test/office1.pcd
 //    (640x480), median of many runs, without and with scan matching;
 //  - OctoMap's insertion of the same cloud at 5 cm in the same run, when liboctomap-dev is installed;
-//  - grid memory after the demo drive through the office world, and for a 50 m x 50 m explored area.
+//  - grid memory after the demo drive through the office world, and for a 50 m x 50 m explored area;
+//  - loop closure: a 200-pose graph optimised (sparse Cholesky; dense QR as the baseline).
 #include <algorithm>
 #include <chrono>
 
 #include "bench_util.h"
 #include <cstdio>
 #include <fstream>
+#include <random>
 #include <sstream>
 
 #include "fleet_mapping/common/param_source.h"
 #include "fleet_mapping/common/text_file.h"
 #include "fleet_mapping/eval/mapping_run.h"
 #include "fleet_mapping/io/pcd_file.h"
+#include "fleet_mapping/mapping/pose_graph.h"
 #include "fleet_mapping/sim/sim_params.h"
 #include "fleet_mapping/sim/world_loader.h"
 #ifdef FM_HAVE_OCTOMAP
@@ -135,8 +138,39 @@ void benchMemory(const std::string& root) {
 
 }  // namespace
 
+// A 200-pose drive of ten 20-pose laps of a square with noisy odometry and a loop constraint back to the first
+// lap at every corner (36 loops): the optimisation's time, sparse against a dense solver as the baseline.
+void benchPoseGraph() {
+  std::mt19937 rng(5);
+  std::normal_distribution<double> n_xy(0.0, 0.02), n_yaw(0.0, 0.01);
+  fm::mapping::PoseGraph graph;
+  fm::Pose2D truth, odom, last;
+  std::vector<fm::Pose2D> truths;
+  for (int k = 0; k < 200; ++k) {
+    graph.addPose(odom), truths.push_back(truth);
+    const fm::Pose2D step{1.0, 0.0, k % 5 == 4 ? M_PI / 2 : 0.0}, measured{1.0 + n_xy(rng), n_xy(rng), step.yaw + n_yaw(rng) + 0.01};
+    if (k > 0) graph.addEdge({static_cast<size_t>(k - 1), static_cast<size_t>(k), last, 0.02, 0.01, false});
+    last = measured;
+    truth = fm::compose(truth, step), odom = fm::compose(odom, measured);
+    if (k >= 20 && k % 5 == 4) graph.addEdge({static_cast<size_t>(k % 20), static_cast<size_t>(k), fm::compose(fm::inverse(truths[k % 20]), truths[k]), 0.02, 0.01, true});
+  }
+  for (bool dense : {false, true}) {
+    fm::mapping::PoseGraph g = graph;
+    fm::mapping::PoseGraphSettings s;
+    s.dense = dense;
+    const auto t0 = Clock::now();
+    const auto rep = g.optimise(s);
+    const double ms = msSince(t0);
+    double worst = 0.0;
+    for (size_t k = 0; k < truths.size(); ++k) worst = std::max(worst, std::hypot(g.poses()[k].x - truths[k].x, g.poses()[k].y - truths[k].y));
+    std::printf(dense ? "loop_closure_200_nodes_dense_ms: %.2f ms\n" : "loop_closure_200_nodes_ms: %.2f ms\n", ms);
+    if (!dense) std::printf("loop_closure_200_nodes_worst_error: %.3f m\nloop_closure_200_nodes_iterations: %d count\n", worst, rep.iterations);
+  }
+}
+
 int main() {
   const std::string root = FM_SOURCE_DIR;
+  benchPoseGraph();
   std::printf("resolution: 0.01 m\n");
   benchOffice(root + "/../shared/data/pcd/pcl_test/office1.pcd");
   benchMemory(root);
