@@ -93,7 +93,7 @@ target_link_libraries(fleet_mapping_mapping PUBLIC fleet_mapping_common)
 
 # Loop closure's pose graph: Ceres kept out of the mapping library's users until the mapper needs it.
 add_library(fleet_mapping_pose_graph src/mapping/pose_graph.cpp)
-target_link_libraries(fleet_mapping_pose_graph PUBLIC fleet_mapping_common Ceres::ceres)
+target_link_libraries(fleet_mapping_pose_graph PUBLIC fleet_mapping_common ${CERES_LIBRARIES})  # Ceres::ceres on 2.x, ceres on 1.14
 
 # Layered costmap (costmap_2d's contract and cost values): costmap, layers, static and inflation layers.
 add_library(fleet_mapping_costmap
