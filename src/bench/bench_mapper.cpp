@@ -136,8 +136,6 @@ void benchMemory(const std::string& root) {
   std::printf("explored_50m_x_50m_dense_float_canvas: %.1f MB\n", 5000.0 * 5000.0 * 4 / 1e6);
 }
 
-}  // namespace
-
 // A 200-pose drive of ten 20-pose laps of a square with noisy odometry and a loop constraint back to the first
 // lap at every corner (36 loops): the optimisation's time, sparse against a dense solver as the baseline.
 void benchPoseGraph() {
@@ -167,6 +165,8 @@ void benchPoseGraph() {
     if (!dense) std::printf("loop_closure_200_nodes_worst_error: %.3f m\nloop_closure_200_nodes_iterations: %d count\n", worst, rep.iterations);
   }
 }
+
+}  // namespace
 
 int main() {
   const std::string root = FM_SOURCE_DIR;

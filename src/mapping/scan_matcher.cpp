@@ -132,18 +132,32 @@ class CandidateScorer {
   std::vector<Level> levels_;
 };
 
+// The blocks of `level` starting in [tx0, tx1] x [ty0, ty1] at rotation a, with their bounds.
+std::vector<Candidate> blocksIn(const CandidateScorer& sc, size_t level, int a, int tx0, int ty0, int tx1, int ty1) {
+  std::vector<Candidate> out;
+  for (int ty = ty0; ty <= ty1; ty += sc.side(level))
+    for (int tx = tx0; tx <= tx1; tx += sc.side(level)) out.push_back({sc.bound(level, a, tx, ty), a, tx, ty});
+  return out;
+}
+
+// The next level's blocks inside `block` (of `level`), clipped to the window [-lin, lin]^2.
+std::vector<Candidate> childrenOf(const CandidateScorer& sc, size_t level, const Candidate& block, int lin) {
+  const int last = sc.side(level) - 1;
+  return blocksIn(sc, level + 1, block.a, block.tx, block.ty, std::min(block.tx + last, lin), std::min(block.ty + last, lin));
+}
+
+void byBoundDescending(std::vector<Candidate>& c) {
+  std::sort(c.begin(), c.end(), [](const Candidate& x, const Candidate& y) { return x.score > y.score; });
+}
+
 // Depth first, best bound first: a block is opened only while its bound beats the best candidate so far.
 void branch(const CandidateScorer& sc, size_t level, const Candidate& block, int lin, Candidate& best) {
   if (level + 1 == sc.levels()) {
     if (block.score > best.score) best = block;
     return;
   }
-  const int side = sc.side(level), child = sc.side(level + 1);
-  std::vector<Candidate> children;
-  for (int ty = block.ty; ty < block.ty + side && ty <= lin; ty += child)
-    for (int tx = block.tx; tx < block.tx + side && tx <= lin; tx += child)
-      children.push_back({sc.bound(level + 1, block.a, tx, ty), block.a, tx, ty});
-  std::sort(children.begin(), children.end(), [](const Candidate& x, const Candidate& y) { return x.score > y.score; });
+  std::vector<Candidate> children = childrenOf(sc, level, block, lin);
+  byBoundDescending(children);
   for (const Candidate& c : children) {
     if (c.score <= best.score) break;
     branch(sc, level + 1, c, lin, best);
@@ -152,12 +166,12 @@ void branch(const CandidateScorer& sc, size_t level, const Candidate& block, int
 
 // The best candidate over rotations x [-lin, lin]^2: the exhaustive search's result, scoring a fraction of them.
 Candidate bestCandidate(const CandidateScorer& sc, int angles, int lin) {
-  const int side = sc.side(0);
   std::vector<Candidate> top;
-  for (int a = 0; a < angles; ++a)
-    for (int ty = -lin; ty <= lin; ty += side)
-      for (int tx = -lin; tx <= lin; tx += side) top.push_back({sc.bound(0, a, tx, ty), a, tx, ty});
-  std::sort(top.begin(), top.end(), [](const Candidate& x, const Candidate& y) { return x.score > y.score; });
+  for (int a = 0; a < angles; ++a) {
+    const std::vector<Candidate> blocks = blocksIn(sc, 0, a, -lin, -lin, lin, lin);
+    top.insert(top.end(), blocks.begin(), blocks.end());
+  }
+  byBoundDescending(top);
   Candidate best;
   for (const Candidate& b : top) {
     if (b.score <= best.score) break;
@@ -190,19 +204,13 @@ void collectAbove(const CandidateScorer& sc, size_t level, const Candidate& bloc
                   std::vector<Candidate>& out) {
   if (block.score < floor) return;
   if (level + 1 == sc.levels()) return out.push_back(block);
-  const int side = sc.side(level), child = sc.side(level + 1);
-  for (int ty = block.ty; ty < block.ty + side && ty <= lin; ty += child)
-    for (int tx = block.tx; tx < block.tx + side && tx <= lin; tx += child)
-      collectAbove(sc, level + 1, {sc.bound(level + 1, block.a, tx, ty), block.a, tx, ty}, lin, floor, out);
+  for (const Candidate& c : childrenOf(sc, level, block, lin)) collectAbove(sc, level + 1, c, lin, floor, out);
 }
 
 // Spread of the near-best translations at the best rotation: large along a direction = not pinned down.
 Eigen::Matrix2d nearBestSpread(const CandidateScorer& sc, const Candidate& best, int lin, double res) {
   std::vector<Candidate> near;
-  const int side = sc.side(0);
-  for (int ty = -lin; ty <= lin; ty += side)
-    for (int tx = -lin; tx <= lin; tx += side)
-      collectAbove(sc, 0, {sc.bound(0, best.a, tx, ty), best.a, tx, ty}, lin, best.score - 0.02, near);
+  for (const Candidate& b : blocksIn(sc, 0, best.a, -lin, -lin, lin, lin)) collectAbove(sc, 0, b, lin, best.score - 0.02, near);
   Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
   for (const Candidate& c : near) {
     const Eigen::Vector2d d((c.tx - best.tx) * res, (c.ty - best.ty) * res);

@@ -6,10 +6,12 @@
 #include <cstdio>
 #include <opencv2/imgproc.hpp>
 
+#include "fleet_mapping/common/param_source.h"
 #include "fleet_mapping/eval/map_rotation.h"
 #include "fleet_mapping/eval/mapping_run.h"
 #include "fleet_mapping/merging/grid_image.h"
 #include "fleet_mapping/robot/robot_model.h"
+#include "fleet_mapping/sim/sim_params.h"
 #include "helpers/sim_helpers.h"
 
 namespace fe = fleet_mapping::eval;
@@ -74,9 +76,7 @@ TEST(MapperInSim, DriftCorrectionBeatsRawOdometryOnAShortDrive) {
   // corrected, the final pose is within a quarter of raw odometry's error and the map scores a better IoU.
   fe::MappingRunOptions o;
   o.urdf_xml = fm_test::readFile(fm_test::sourcePath("urdf/tracked_robot.urdf"));
-  o.sim.drift.scale_error_left = 0.01, o.sim.drift.scale_error_right = -0.01;
-  o.sim.drift.turn_calibration_error = 0.03, o.sim.drift.yaw_bias_per_metre = 0.005;
-  o.sim.drift.noise_per_sqrt_metre = 0.005;  // config/sim.yaml's
+  o.sim = fs::readSimSettings(fleet_mapping::YamlParamSource::fromFile(fm_test::sourcePath("config/sim.yaml")));
   o.route = fs::Route({{0.4, 0.4, 9.0}, {-0.2, 0.2, 2.0}, {0.3, 0.3, 1.0}});
   o.frame_stride = 2;
   const fs::World world = fs::loadWorldFile(fm_test::sourcePath("config/worlds/office.yaml"));
