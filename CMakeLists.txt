@@ -23,6 +23,8 @@ find_package(catkin REQUIRED COMPONENTS
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(urdfdom REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(TINYXML REQUIRED IMPORTED_TARGET tinyxml)  # robot descriptions checked before urdfdom
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs features2d calib3d)
 find_package(Boost REQUIRED)  # Boost.Graph, header-only
 find_package(PCL REQUIRED COMPONENTS common io filters segmentation features search kdtree sample_consensus)
@@ -54,10 +56,11 @@ target_include_directories(fleet_mapping_common PUBLIC include ${EIGEN3_INCLUDE_
 target_link_libraries(fleet_mapping_common PUBLIC ${OpenCV_LIBS} yaml-cpp)
 
 add_library(fleet_mapping_robot
+  src/robot/description_check.cpp
   src/robot/robot_model.cpp
   src/robot/track_command.cpp)
 target_include_directories(fleet_mapping_robot PUBLIC include ${EIGEN3_INCLUDE_DIR} ${urdfdom_INCLUDE_DIRS})
-target_link_libraries(fleet_mapping_robot PUBLIC ${urdfdom_LIBRARIES})
+target_link_libraries(fleet_mapping_robot PUBLIC ${urdfdom_LIBRARIES} PRIVATE PkgConfig::TINYXML)
 
 add_library(fleet_mapping_sim
   src/sim/prism.cpp

@@ -32,6 +32,7 @@
   <depend>tf2_eigen</depend>
   <depend>rosbag</depend>
   <depend>urdfdom</depend>
+  <depend>tinyxml</depend>
   <depend>yaml-cpp</depend>
   <depend>eigen</depend>
   <depend>libopencv-dev</depend>

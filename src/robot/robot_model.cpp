@@ -2,26 +2,14 @@
 
 #include <urdf_parser/urdf_parser.h>
 
+#include "description_check.h"
+
 #include <cmath>
 #include <limits>
 
 namespace fleet_mapping {
 namespace robot {
 namespace {
-
-// The byte offset of the first malformed UTF-8 sequence, or npos: TinyXML (under urdfdom) steps over a multi-byte
-// character by its lead byte's length, so a truncated one at the end makes it read past the string.
-size_t firstBadUtf8(const std::string& s) {
-  for (size_t k = 0; k < s.size();) {
-    const unsigned char c = static_cast<unsigned char>(s[k]);
-    const size_t n = c < 0x80 ? 1 : (c >= 0xC2 && c <= 0xDF) ? 2 : (c >= 0xE0 && c <= 0xEF) ? 3 : (c >= 0xF0 && c <= 0xF4) ? 4 : 0;
-    if (n == 0 || k + n > s.size()) return k;
-    for (size_t j = 1; j < n; ++j)
-      if ((static_cast<unsigned char>(s[k + j]) & 0xC0) != 0x80) return k;
-    k += n;
-  }
-  return std::string::npos;
-}
 
 Eigen::Isometry3d toEigen(const urdf::Pose& p) {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
@@ -73,9 +61,8 @@ double RobotModel::footprintRadius() const {
 }
 
 RobotModel parseRobotModel(const std::string& urdf_xml, const RobotModelOptions& o) {
-  const size_t bad = firstBadUtf8(urdf_xml);
-  if (bad != std::string::npos)
-    throw RobotModelError("robot_description is not valid UTF-8 (byte " + std::to_string(bad) + ")");
+  const std::string problem = descriptionProblem(urdf_xml);
+  if (!problem.empty()) throw RobotModelError(problem);
   const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(urdf_xml);
   if (!model) throw RobotModelError("robot_description is not valid URDF");
   // urdfdom's links hold their children by shared_ptr: joints in a loop would keep the model alive for ever.

@@ -63,6 +63,18 @@ TEST(RobotModel, ADescriptionThatIsNotUtf8IsRefused) {
   EXPECT_NO_THROW(fr::parseRobotModel("<!-- caf\xc3\xa9 -->" + urdf()));  // well-formed UTF-8 is fine
 }
 
+// Found by fuzz_urdf: urdfdom logs a bad box size through printf with the value as the format, so "%n" crashed it
+// (ASan: SEGV in vfprintf under console_bridge::log); a '%' outside comments is refused before urdfdom sees it.
+TEST(RobotModel, APercentSignOutsideCommentsIsRefused) {
+  try {
+    fr::parseRobotModel(R"(<robot name="r"><link name="l"><visual><geometry><box size="%n"/></geometry></visual></link></robot>)");
+    FAIL() << "expected an error";
+  } catch (const fr::RobotModelError& e) {
+    EXPECT_NE(std::string(e.what()).find("'%'"), std::string::npos) << e.what();
+  }
+  EXPECT_NO_THROW(fr::parseRobotModel("<!-- 100% tracks -->" + urdf()));  // comments may hold one
+}
+
 // Found by fuzz_urdf: a joint whose parent is its own child made the walk to base_link run for ever.
 TEST(RobotModel, JointsInALoopAreAnErrorNotAHang) {
   const std::string loop = R"(<robot name="r">
@@ -76,5 +88,23 @@ TEST(RobotModel, JointsInALoopAreAnErrorNotAHang) {
     FAIL() << "a loop was accepted";
   } catch (const fr::RobotModelError& e) {
     SUCCEED() << e.what();
+  }
+}
+
+// Found by fuzz_urdf: joints in a loop with no root (a link its own parent, or two links each other's) made urdfdom
+// return no model and leak the links it had joined by shared_ptr (LeakSanitizer); they are refused before urdfdom.
+TEST(RobotModel, ALoopWithNoRootIsRefusedBeforeUrdfdom) {
+  const std::string two = R"(<robot name="r"><link name="base_link"/><link name="b"/>
+    <joint name="j" type="fixed"><parent link="base_link"/><child link="b"/></joint>
+    <joint name="k" type="fixed"><parent link="b"/><child link="base_link"/></joint></robot>)";
+  const std::string self = R"(<robot name="r"><link name="base_link"/>
+    <joint name="s" type="fixed"><parent link="base_link"/><child link="base_link"/></joint></robot>)";
+  for (const std::string& xml : {two, self}) {
+    try {
+      fr::parseRobotModel(xml);
+      FAIL() << "a loop was accepted";
+    } catch (const fr::RobotModelError& e) {
+      EXPECT_NE(std::string(e.what()).find("loop"), std::string::npos) << e.what();
+    }
   }
 }
