@@ -38,6 +38,7 @@ std::vector<MapObject> loadMapObjects(const std::string& path) {
   } catch (const YAML::Exception& e) {
     throw MapFileError(path + ": " + e.what());
   }
+  if (!root.IsMap()) throw MapFileError(path + ": not a YAML mapping with an 'objects' list");
   const YAML::Node list = root["objects"];
   if (!list || !(list.IsSequence() || list.IsNull())) throw MapFileError(path + ": no 'objects' list");
   std::vector<MapObject> out;

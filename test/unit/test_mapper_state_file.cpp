@@ -58,3 +58,15 @@ TEST(MapperStateFile, ADamagedCorrectionIsAnErrorNamingItsFile) {
     EXPECT_NE(std::string(e.what()).find("damaged_state.yaml"), std::string::npos) << e.what();
   }
 }
+
+// Found by fuzz_mapper_state: an objects file that is one scalar made yaml-cpp throw BadSubscript past the loader.
+TEST(MapperStateFile, AnObjectsFileThatIsNotAMappingIsAnErrorNamingItsFile) {
+  fm::mapping::saveMapperState(someState(), tmpBase("scalar_objects"));
+  std::ofstream(tmpBase("scalar_objects") + "_objects.yaml") << "just a scalar\n";
+  try {
+    fm::mapping::loadMapperState(tmpBase("scalar_objects"));
+    FAIL() << "a scalar objects file was accepted";
+  } catch (const fm::MapFileError& e) {
+    EXPECT_NE(std::string(e.what()).find("scalar_objects_objects.yaml"), std::string::npos) << e.what();
+  }
+}
