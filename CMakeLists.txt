@@ -86,6 +86,7 @@ add_library(fleet_mapping_mapping
   src/mapping/band_scan.cpp
   src/mapping/grid_inserter.cpp
   src/mapping/scan_matcher.cpp
+  src/mapping/depth_odometry.cpp
   src/mapping/mapper.cpp
   src/mapping/map_accuracy.cpp
   src/mapping/mapper_params.cpp
@@ -187,6 +188,7 @@ add_library(fleet_mapping_ros
   src/ros/obstacle_node.cpp
   src/ros/static_map_update_node.cpp
   src/ros/mapper_node.cpp
+  src/ros/depth_odometry_node.cpp
   src/ros/planner_node.cpp
   src/ros/merge_node.cpp
   src/ros/recogniser_node.cpp)
@@ -271,7 +273,7 @@ else()
 endif()
 
 # ---- nodes ----
-foreach(node sim_node depth_view_node scripted_drive_node mapper_node planner_node mission_node cmd_vel_tracks_node map_merge_node
+foreach(node sim_node depth_view_node scripted_drive_node mapper_node depth_odometry_node planner_node mission_node cmd_vel_tracks_node map_merge_node
     recogniser_node obstacle_node static_map_update_node)
   string(REGEX REPLACE "_node$" "" base ${node})
   add_executable(${node} src/nodes/${base}_main.cpp)  # the node's main; its class (if any) is in src/ros/

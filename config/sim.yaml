@@ -5,6 +5,7 @@ seed: 1                   # same seed, same noise, same run
 robots_visible: true      # robots see and block each other
 real_time_factor: 1.0     # 0 = as fast as possible
 odom_rate_hz: 50.0
+wheel_odometry: true      # false: no <robot>/odom nor odom -> base_link (robots without encoders: depth odometry)
 clock_start: 1.0          # sim time of the first step (s); 0 is "no time" to ROS
 publish_depth_image: false  # also camera/depth/image_raw (32FC1) + camera_info
 motor_topic: robot/motor   # <robot>/<motor_topic>/{left,right}/speed (m/s) drive the tracks; hardware/motor when

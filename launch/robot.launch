@@ -1,5 +1,6 @@
 <!-- One robot, in its own namespace with TF-prefixed links ("robot1/base_link") so several robots share
-     one TF tree: description, state publisher, (mapping:=true) the RGB-D band mapper publishing
+     one TF tree: description, state publisher, (odometry:=depth) odom -> base_link from the depth camera for a
+     robot without wheel encoders (the wheels' odometry comes from the simulator or the robot otherwise), (mapping:=true) the RGB-D band mapper publishing
      <ns>/map and <ns>/map -> <ns>/odom, (costmap:=true) the layered costmap on it (<ns>/costmap and
      <ns>/costmap_updates, the layers in costmap_config), (planning:=true) the planner (on the costmap, or on the
      raw map when costmap:=false): <ns>/goal_pose -> <ns>/goal_path, (mission:=true) the path follower
@@ -8,6 +9,7 @@
 <launch>
   <arg name="ns" default="robot1"/>
   <arg name="urdf" default="$(find fleet_mapping)/urdf/tracked_robot.urdf"/>
+  <arg name="odometry" default="wheels"/>  <!-- depth: odom -> base_link from the depth camera and the track commands -->
   <arg name="mapping" default="true"/>
   <arg name="mapper_config" default="$(find fleet_mapping)/config/mapper.yaml"/>
   <arg name="initial_pose" default="[0.0, 0.0, 0.0]"/>
@@ -29,6 +31,10 @@
     <param name="robot_description" command="$(find fleet_mapping)/scripts/prefix_urdf $(arg urdf) $(arg ns)"/>
     <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher">
       <param name="publish_frequency" value="20.0"/>
+    </node>
+    <node if="$(eval arg('odometry') == 'depth')" pkg="fleet_mapping" type="depth_odometry_node" name="depth_odometry"
+          output="screen" respawn="$(arg respawn)" respawn_delay="1">
+      <rosparam command="load" file="$(find fleet_mapping)/config/depth_odometry.yaml"/>
     </node>
     <node if="$(arg costmap)" pkg="fleet_mapping" type="costmap_node" name="costmap" output="screen"
           respawn="$(arg respawn)" respawn_delay="1">

@@ -8,6 +8,7 @@
   <arg name="seed" default="1"/>
   <arg name="publish_world_tf" default="false"/>
   <arg name="world_tf_from_truth" default="false"/>  <!-- world -> odom follows the truth: a perfect localiser -->
+  <arg name="wheel_odometry" default="true"/>  <!-- false: robots without encoders (robot.launch odometry:=depth) -->
   <arg name="motor_topic" default="robot/motor"/>  <!-- hardware/motor: the firmware in simavr drives the tracks -->
   <!-- cmd_vel drives the tracks too, unless the firmware does (then only its PWM moves them) -->
   <arg name="cmd_vel" default="$(eval arg('motor_topic') != 'hardware/motor')"/>
@@ -21,6 +22,7 @@
     <param name="publish_world_tf" value="$(arg publish_world_tf)"/>
     <param name="world_tf_from_truth" value="$(arg world_tf_from_truth)"/>
     <param name="motor_topic" value="$(arg motor_topic)"/>
+    <param name="wheel_odometry" value="$(arg wheel_odometry)"/>
     <param name="cmd_vel" value="$(arg cmd_vel)"/>
   </node>
 </launch>

@@ -1,6 +1,7 @@
 // Mapper figures on real and simulated data, one per line:
 //  - per-frame insertion (band scan + ray clearing, 1 cm) of ../shared/data/pcd/pcl_test/office1.pcd
 //    (640x480), median of many runs, without and with scan matching;
+//  - depth odometry on the same cloud (band scan matched against its local map), per frame;
 //  - OctoMap's insertion of the same cloud at 5 cm in the same run, when liboctomap-dev is installed;
 //  - grid memory after the demo drive through the office world, and for a 50 m x 50 m explored area;
 //  - loop closure: a 200-pose graph optimised (sparse Cholesky; dense QR as the baseline).
@@ -17,6 +18,7 @@
 #include "fleet_mapping/common/text_file.h"
 #include "fleet_mapping/eval/mapping_run.h"
 #include "fleet_mapping/io/pcd_file.h"
+#include "fleet_mapping/mapping/depth_odometry.h"
 #include "fleet_mapping/mapping/pose_graph.h"
 #include "fleet_mapping/sim/sim_params.h"
 #include "fleet_mapping/sim/world_loader.h"
@@ -49,6 +51,22 @@ double estimateSensorHeight(const std::vector<Eigen::Vector3f>& pts) {
   return ys[ys.size() * 98 / 100];
 }
 
+// Depth odometry on the same 640x480 cloud, the robot standing still: band scan, match against the local map
+// (windows 0.10 m / 4 deg), insertion out to 6 m; the sensor is the base frame here.
+void benchDepthOdometry(const std::vector<Eigen::Vector3f>& points, const Eigen::Isometry3d& base_T_sensor) {
+  fm::mapping::DepthOdometrySettings s;
+  s.map.robot_height = 0.34;
+  fm::mapping::DepthOdometry odometry(s, base_T_sensor);
+  std::vector<double> ms_per_frame;
+  for (int i = 0; i < 60; ++i) {
+    const auto t0 = Clock::now();
+    odometry.update(fm::PointView::of(points), i / 15.0, fm::Pose2D{});
+    if (i > 0) ms_per_frame.push_back(msSince(t0));
+  }
+  std::printf("depth_odometry_ms_per_frame: %.2f ms\n", median(ms_per_frame));
+  std::printf("depth_odometry_drift_standing_still: %.4f m\n", std::hypot(odometry.pose().x, odometry.pose().y));
+}
+
 void benchOffice(const std::string& path) {
   fm::io::XyzCloud cloud;
   std::string why;
@@ -78,6 +96,7 @@ void benchOffice(const std::string& path) {
                            "office1_per_frame_ms_median_with_exhaustive_matching"};
     std::printf("%s: %.2f ms\n", names[matching], median(ms_per_frame));
   }
+  benchDepthOdometry(cloud.points, T);
   std::vector<double> band;
   for (int i = 0; i < 30; ++i) {
     const auto t0 = Clock::now();

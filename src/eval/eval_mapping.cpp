@@ -1,9 +1,10 @@
 // Map accuracy in the simulator against the ground-truth world, with and without drift correction, over
 // several seeds (drift and sensor noise differ per seed; a single run says little: IoU ranges 0.3-0.5).
 // office: robot1 along config/demo_route.yaml (the demo drive); office_turn: robot2 turning on the spot
-// (config/demo_route_robot2.yaml). Drift of config/sim.yaml, 1 cm maps. Per case: mean and worst over seeds
+// (config/demo_route_robot2.yaml); office_depth_odometry: the demo drive with odom from the depth camera and the
+// track commands instead of the wheels (only: the mapper not matching; corrected: the mapper matching too). Drift of config/sim.yaml, 1 cm maps. Per case: mean and worst over seeds
 // of precision / recall / IoU (within 2 cells), the final pose error and the map's rotation against the truth.
-// Usage: eval_mapping [--seeds N] [results_dir]   (writes eval_<case>.png maps of the first seed there)
+// Usage: eval_mapping [--seeds N] [--case PREFIX] [results_dir]   (writes eval_<case>.png maps of the first seed)
 #include <cstdio>
 #include <cstring>
 #include <opencv2/imgcodecs.hpp>
@@ -38,7 +39,7 @@ struct Spread {
 };
 
 struct CaseFigures {
-  Spread precision, recall, iou, pose, yaw, rotation, ms, matches;
+  Spread precision, recall, iou, pose, yaw, rotation, ms, matches, odometry_ms, lost;
 };
 
 void report(const std::string& name, const CaseFigures& f) {
@@ -49,6 +50,10 @@ void report(const std::string& name, const CaseFigures& f) {
   std::printf("%s_final_yaw_error: %.3f deg\n", c, f.yaw.mean());
   std::printf("%s_map_rotation: %.3f deg\n%s_map_rotation_max: %.3f deg\n", c, f.rotation.mean(), c, f.rotation.hi);
   std::printf("%s_matches_applied: %.0f count\n%s_per_frame_ms_median: %.2f ms\n", c, f.matches.mean(), c, f.ms.mean());
+  if (f.odometry_ms.n && f.odometry_ms.mean() > 0) {
+    std::printf("%s_depth_odometry_ms_median: %.2f ms\n", c, f.odometry_ms.mean());
+    std::printf("%s_depth_odometry_frames_lost: %.1f count\n", c, f.lost.mean());
+  }
 }
 
 struct Case {
@@ -56,16 +61,18 @@ struct Case {
   const char* robot;
   const char* route;
   bool drift, correction;
+  bool depth = false;  // odometry from the depth camera and the track commands, not the wheels
 };
 
 }  // namespace
 
 int main(int argc, char** argv) {
   const std::string root = FM_SOURCE_DIR;
-  std::string out;
+  std::string out, only;  // only: run the cases whose names start with it
   int seeds = 5;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--seeds") && i + 1 < argc) seeds = std::max(1, std::atoi(argv[++i]));
+    else if (!std::strcmp(argv[i], "--case") && i + 1 < argc) only = argv[++i];
     else out = argv[i];
   }
   try {
@@ -79,12 +86,16 @@ int main(int argc, char** argv) {
                          Case{"office_corrected", "robot1", "demo_route", true, true},
                          Case{"office_reference", "robot1", "demo_route", false, false},
                          Case{"office_turn_raw", "robot2", "demo_route_robot2", true, false},
-                         Case{"office_turn_corrected", "robot2", "demo_route_robot2", true, true}}) {
+                         Case{"office_turn_corrected", "robot2", "demo_route_robot2", true, true},
+                         Case{"office_depth_odometry_only", "robot1", "demo_route", true, false, true},
+                         Case{"office_depth_odometry_corrected", "robot1", "demo_route", true, true, true}}) {
+      if (std::strncmp(c.name, only.c_str(), only.size()) != 0) continue;
       fm::eval::MappingRunOptions run = o;
       run.robot = c.robot;
       run.route = fm::sim::readRoute(fm::YamlParamSource::fromFile(root + "/config/" + c.route + ".yaml"));
       if (!c.drift) run.sim.drift = fm::sim::OdometryDriftSettings{};
       run.matcher.enabled = c.correction;
+      run.depth_odometry = c.depth;
       CaseFigures& f = figures[c.name];
       for (int seed = 1; seed <= seeds; ++seed) {
         run.sim.seed = seed;
@@ -94,6 +105,8 @@ int main(int argc, char** argv) {
         f.pose.add(r.final_position_error), f.yaw.add(r.final_yaw_error * 180.0 / M_PI);
         f.rotation.add(std::abs(fm::eval::mapRotationAgainst(map, r.truth)) * 180.0 / M_PI);
         f.ms.add(r.insert_ms_median), f.matches.add(static_cast<double>(r.matches));
+        f.odometry_ms.add(r.odometry_ms_median);
+        f.lost.add(r.odometry_states.count("lost") ? static_cast<double>(r.odometry_states.at("lost")) : 0.0);
         if (!out.empty() && seed == 1) savePicture(map, out + "/eval_" + c.name + ".png");
       }
       report(c.name, f);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <opencv2/imgproc.hpp>
 
 #include "fleet_mapping/common/pose_lift.h"
@@ -37,13 +38,59 @@ OccupancyGridData groundTruthGrid(const sim::World& world, double resolution, do
   return g;
 }
 
+namespace {
+
+double medianOf(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return v[v.size() / 2];
+}
+
+// The robot's odometry in the run: the simulator's wheels, or the depth camera fed the track commands.
+class RunOdometry {
+ public:
+  RunOdometry(const MappingRunOptions& o, const robot::RobotModel& model) {
+    if (!o.depth_odometry) return;
+    mapping::DepthOdometrySettings s = o.depth;
+    s.motion.track_width = model.track_width;
+    s.motion.turn_slip = o.sim.base.turn_slip;
+    s.motion.longitudinal_slip = o.sim.base.longitudinal_slip;
+    s.motion.max_track_accel = o.sim.base.max_track_accel;
+    s.map.robot_height = model.height;
+    depth_ = std::make_unique<mapping::DepthOdometry>(s, model.base_T_camera);
+    commands_ = std::make_unique<mapping::CommandedMotion>(s.motion);
+  }
+  void command(double t, double left, double right) {
+    if (commands_) commands_->command(t, left, right);
+  }
+  // The odom pose for this frame (the wheels' when there is no depth odometry).
+  Pose2D frame(const PointView& cloud, double t, const sim::SimRobot& robot, MappingRunResult& res) {
+    if (!depth_) return robot.odometry.pose();
+    const auto t0 = SteadyClock::now();
+    const mapping::OdometryEstimate e = depth_->update(cloud, t, commands_->takeUntil(t));
+    ms_.push_back(msSince(t0));
+    ++res.odometry_states[mapping::toString(e.state)];
+    return e.pose;
+  }
+  Pose2D pose(const sim::SimRobot& robot) const { return depth_ ? depth_->pose() : robot.odometry.pose(); }
+  double msMedian() const { return medianOf(ms_); }
+
+ private:
+  std::unique_ptr<mapping::DepthOdometry> depth_;
+  std::unique_ptr<mapping::CommandedMotion> commands_;
+  std::vector<double> ms_;
+};
+
+}  // namespace
+
 MappingRunResult runMappingInSim(const sim::World& world, const MappingRunOptions& o) {
   const sim::RobotSpawn* spawn = world.findRobot(o.robot);
   require(spawn != nullptr, "robot", "'" + o.robot + "' is not in the world file");
   const robot::RobotModel model = robot::parseRobotModel(o.urdf_xml);
   mapping::MapperSettings ms = o.mapper;
   ms.robot_height = model.height;
-  MappingRunResult res{mapping::Mapper(ms, o.matcher), {}, {}, 0, 0, 0, 0, 0, 0, {}};
+  MappingRunResult res{mapping::Mapper(ms, o.matcher), {}, {}, 0, 0, 0, 0, 0, 0, {}, {}, 0};
+  RunOdometry odometry(o, model);
   res.mapper.setMapToOdom(spawn->pose);  // known initial pose: the map frame is the world frame
   sim::Simulation sim(world, o.sim);
   const size_t r = sim.addRobot(o.robot, model, spawn->pose);
@@ -53,13 +100,15 @@ MappingRunResult runMappingInSim(const sim::World& world, const MappingRunOption
   size_t camera_frames = 0;
   for (double t = 0.0; o.route.commandAt(t, l, rr); t = sim.time()) {
     sim.commandTracks(r, l, rr);
+    odometry.command(sim.time(), l, rr);
     sim.step();
     if (sim.time() + 1e-9 < next_frame) continue;
     next_frame += period;
     if (camera_frames++ % o.frame_stride != 0) continue;
     const DepthImage img = sim.renderCamera(r);
     const std::vector<Eigen::Vector3f> pts = depthToPoints(img, sim.camera().intrinsics());
-    const Eigen::Isometry3d odom_T_sensor = liftPose(sim.robot(r).odometry.pose()) * model.base_T_camera;
+    const Pose2D odom = odometry.frame(PointView::of(pts), sim.time(), sim.robot(r), res);
+    const Eigen::Isometry3d odom_T_sensor = liftPose(odom) * model.base_T_camera;
     const auto t0 = SteadyClock::now();
     const mapping::InsertReport rep = res.mapper.insert(PointView::of(pts), odom_T_sensor);
     ms_per_frame.push_back(msSince(t0));
@@ -68,15 +117,13 @@ MappingRunResult runMappingInSim(const sim::World& world, const MappingRunOption
     if (!rep.match.ok && !rep.match.why.empty()) ++res.match_refusals[rep.match.why];
   }
   const Pose2D truth = sim.robot(r).base.pose();
-  const Pose2D estimate = compose(res.mapper.mapToOdom(), sim.robot(r).odometry.pose());
-  const Pose2D raw = compose(spawn->pose, sim.robot(r).odometry.pose());
+  const Pose2D estimate = compose(res.mapper.mapToOdom(), odometry.pose(sim.robot(r)));
+  const Pose2D raw = compose(spawn->pose, odometry.pose(sim.robot(r)));
+  res.odometry_ms_median = odometry.msMedian();
   res.final_position_error = std::hypot(estimate.x - truth.x, estimate.y - truth.y);
   res.final_yaw_error = std::abs(wrapAngle(estimate.yaw - truth.yaw));
   res.odom_position_error = std::hypot(raw.x - truth.x, raw.y - truth.y);
-  if (!ms_per_frame.empty()) {
-    std::nth_element(ms_per_frame.begin(), ms_per_frame.begin() + ms_per_frame.size() / 2, ms_per_frame.end());
-    res.insert_ms_median = ms_per_frame[ms_per_frame.size() / 2];
-  }
+  res.insert_ms_median = medianOf(ms_per_frame);
   res.truth = groundTruthGrid(world, ms.resolution, ms.floor_clearance, ms.robot_height, spawn->pose);
   res.accuracy = mapping::evaluateMap(res.mapper.occupancy(), res.truth);
   return res;

@@ -35,6 +35,12 @@ InsertReport Mapper::insert(const PointView& cloud, const Eigen::Isometry3d& odo
   return r;
 }
 
+void Mapper::insertScan(const BandScan& map_frame_scan) {
+  inserter_.insert(map_frame_scan, grid_);
+  last_scan_ = map_frame_scan;
+  ++inserted_;
+}
+
 OccupancyGridData Mapper::occupancy(const CellBox* canvas) const {
   return grid_.toOccupancy(s_.free_threshold, s_.occupied_threshold, canvas);
 }

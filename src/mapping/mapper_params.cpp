@@ -1,10 +1,11 @@
 #include "fleet_mapping/mapping/mapper_params.h"
 
+#include "fleet_mapping/mapping/depth_odometry.h"
+
 namespace fleet_mapping {
 namespace mapping {
 
-MapperSettings readMapperSettings(const ParamSource& p) {
-  MapperSettings s;
+MapperSettings readMapperSettings(const ParamSource& p, MapperSettings s) {
   p.read("resolution", s.resolution);
   p.read("floor_clearance", s.floor_clearance);
   p.read("robot_height", s.robot_height);
@@ -27,8 +28,7 @@ MapperSettings readMapperSettings(const ParamSource& p) {
   return s;
 }
 
-MatcherSettings readMatcherSettings(const ParamSource& p, const std::string& ns) {
-  MatcherSettings m;
+MatcherSettings readMatcherSettings(const ParamSource& p, const std::string& ns, MatcherSettings m) {
   p.read(ns + "enabled", m.enabled);
   p.read(ns + "linear_window", m.linear_window);
   double angular_window_deg = m.angular_window * 180.0 / M_PI, angular_step_deg = m.angular_step * 180.0 / M_PI;
@@ -47,6 +47,24 @@ MatcherSettings readMatcherSettings(const ParamSource& p, const std::string& ns)
   p.read(ns + "search_block", m.search_block);
   m.validate();
   return m;
+}
+
+DepthOdometrySettings readDepthOdometrySettings(const ParamSource& p, DepthOdometrySettings s) {
+  s.map = readMapperSettings(p, s.map);
+  s.matcher = readMatcherSettings(p, "matcher/", s.matcher);
+  p.read("motion/turn_slip", s.motion.turn_slip);
+  p.read("motion/longitudinal_slip", s.motion.longitudinal_slip);
+  p.read("motion/max_track_accel", s.motion.max_track_accel);
+  p.read("local_map_radius", s.local_map_radius);
+  p.read("reseed_scans", s.reseed_scans);
+  p.read("lost_after", s.lost_after);
+  p.read("max_frame_gap", s.max_frame_gap);
+  p.read("matched_sigma_xy", s.matched_sigma_xy);
+  p.read("matched_sigma_yaw", s.matched_sigma_yaw);
+  p.read("coast_sigma_fraction", s.coast_sigma_fraction);
+  p.read("degenerate_below", s.degenerate_below);
+  s.validate();
+  return s;
 }
 
 }  // namespace mapping

@@ -31,6 +31,7 @@ SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {
   params.read("world_frame", world_frame_);
   params.read("publish_world_tf", publish_world_tf_);
   params.read("world_tf_from_truth", world_tf_from_truth_);
+  params.read("wheel_odometry", wheel_odometry_);
   require(real_time_factor_ >= 0.0, "~real_time_factor", "must be >= 0 (0 = as fast as possible)");
   require(odom_rate_hz_ > 0.0, "~odom_rate_hz", "must be > 0");
   std::vector<std::string> names;
@@ -110,9 +111,11 @@ void SimNode::publishOdometry(size_t i, const ros::Time& stamp) {
   odom.twist.twist.linear.x = r.base.linearVelocity();
   odom.twist.twist.angular.z = r.base.angularVelocity();
   for (int d : {0, 7, 14, 21, 28, 35}) odom.pose.covariance[d] = odom.twist.covariance[d] = 1e-3;
-  io.odom.publish(odom);
-  tf_.sendTransform(ros_conv::toTransform(r.odometry.pose(), odom.header.frame_id, odom.child_frame_id, stamp));
-  if (publish_world_tf_ && world_tf_from_truth_)  // a perfect localiser: world -> base_link is the truth
+  if (wheel_odometry_) {  // else a robot without encoders: depth_odometry_node publishes odom
+    io.odom.publish(odom);
+    tf_.sendTransform(ros_conv::toTransform(r.odometry.pose(), odom.header.frame_id, odom.child_frame_id, stamp));
+  }
+  if (wheel_odometry_ && publish_world_tf_ && world_tf_from_truth_)  // a perfect localiser: world -> base_link is the truth
     tf_.sendTransform(ros_conv::toTransform(compose(r.base.pose(), inverse(r.odometry.pose())), world_frame_,
                                             odom.header.frame_id, stamp));
   geometry_msgs::PoseStamped truth;

@@ -13,6 +13,7 @@
 #include "fleet_mapping/common/param_source.h"
 #include "fleet_mapping/common/settings_error.h"
 #include "fleet_mapping/infrastructure/infrastructure_params.h"
+#include "fleet_mapping/mapping/depth_odometry.h"
 #include "fleet_mapping/mapping/mapper_params.h"
 #include "fleet_mapping/merging/merge_params.h"
 #include "fleet_mapping/planning/planner_params.h"
@@ -89,6 +90,11 @@ TEST(ConfigFiles, EveryNodeConfigHasAReaderAndValidates) {
          fi::readLocatorSettings(p);
          EXPECT_EQ(fi::readTrackerSettings(p).time_threshold, 60.0);
          fi::readMapEditSettings(p);
+       }},
+      {"depth_odometry.yaml",
+       [](const YamlParamSource& p) {
+         const auto s = fleet_mapping::mapping::readDepthOdometrySettings(p);
+         EXPECT_EQ(s.map.max_range, s.matcher.max_range);  // hits mapped as far as they are matched
        }},
       {"mapper.yaml",
        [](const YamlParamSource& p) {

@@ -4,6 +4,7 @@
 #include <map>
 #include <string>
 
+#include "fleet_mapping/mapping/depth_odometry.h"
 #include "fleet_mapping/mapping/map_accuracy.h"
 #include "fleet_mapping/mapping/mapper.h"
 #include "fleet_mapping/sim/route.h"
@@ -20,6 +21,10 @@ struct MappingRunOptions {
   mapping::MatcherSettings matcher;
   sim::Route route;
   int frame_stride = 1;            // map every n-th camera frame
+  // true: odom comes from the depth camera (DepthOdometry fed the route's track commands) instead of the wheels;
+  // its motion model is the simulator's slip (a calibrated robot), track width the URDF's.
+  bool depth_odometry = false;
+  mapping::DepthOdometrySettings depth;
 };
 
 struct MappingRunResult {
@@ -32,6 +37,8 @@ struct MappingRunResult {
   size_t frames = 0, matches = 0;
   double insert_ms_median = 0.0;      // band scan + matching + insertion
   std::map<std::string, size_t> match_refusals;  // why matches were not applied, counted
+  std::map<std::string, size_t> odometry_states;  // depth odometry: frames per state
+  double odometry_ms_median = 0.0;                 // depth odometry per frame
 };
 
 // The ground truth a 2D mapper should produce: obstacles reaching into [zmin, zmax], free where the robot

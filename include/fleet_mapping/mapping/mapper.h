@@ -39,6 +39,9 @@ class Mapper {
   // cloud in the sensor frame; odom_T_sensor from TF (z up, floor at z = 0 in odom).
   InsertReport insert(const PointView& cloud, const Eigen::Isometry3d& odom_T_sensor);
 
+  // A band scan already in the map frame, inserted as it is (no matching): a local map started from old scans.
+  void insertScan(const BandScan& map_frame_scan);
+
   const Pose2D& mapToOdom() const { return map_T_odom_; }
   // Where odom starts in the map (a known initial pose); identity by default.
   void setMapToOdom(const Pose2D& p) { map_T_odom_ = p; }

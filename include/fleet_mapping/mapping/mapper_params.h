@@ -8,8 +8,9 @@ namespace fleet_mapping {
 namespace mapping {
 
 // Both validate; they throw SettingsError naming the field.
-MapperSettings readMapperSettings(const ParamSource& p);
-MatcherSettings readMatcherSettings(const ParamSource& p, const std::string& ns = "matcher/");
+// Each key present overrides the given settings (the defaults when none are given).
+MapperSettings readMapperSettings(const ParamSource& p, MapperSettings s = {});
+MatcherSettings readMatcherSettings(const ParamSource& p, const std::string& ns = "matcher/", MatcherSettings m = {});
 
 }  // namespace mapping
 }  // namespace fleet_mapping

@@ -49,6 +49,7 @@ class SimNode {
   std::string motor_topic_ = "robot/motor";  // <robot>/<motor_topic>/{left,right}/speed drive the tracks
                                              // (hardware/motor when the firmware in simavr drives them)
   bool cmd_vel_ = true;  // <robot>/cmd_vel drives them too (off when the firmware drives: no way round its fail-safes)
+  bool wheel_odometry_ = true;     // false: no <robot>/odom nor odom -> base_link (the robots have no encoders)
   bool publish_world_tf_ = false;  // world -> <robot>/odom from ground truth (no mapper running)
   bool world_tf_from_truth_ = false;  // that transform follows the truth at the odometry rate (a perfect
                                       // localiser on a building map) instead of staying the spawn pose
