@@ -96,8 +96,8 @@ add_library(fleet_mapping_mapping
 target_link_libraries(fleet_mapping_mapping PUBLIC fleet_mapping_common)
 
 # Loop closure's pose graph: Ceres kept out of the mapping library's users until the mapper needs it.
-add_library(fleet_mapping_pose_graph src/mapping/pose_graph.cpp)
-target_link_libraries(fleet_mapping_pose_graph PUBLIC fleet_mapping_common ${CERES_LIBRARIES})  # Ceres::ceres on 2.x, ceres on 1.14
+add_library(fleet_mapping_pose_graph src/mapping/pose_graph.cpp src/mapping/loop_closure.cpp)
+target_link_libraries(fleet_mapping_pose_graph PUBLIC fleet_mapping_mapping ${CERES_LIBRARIES})  # Ceres::ceres on 2.x, ceres on 1.14
 
 # Layered costmap (costmap_2d's contract and cost values): costmap, layers, static and inflation layers.
 add_library(fleet_mapping_costmap
@@ -152,8 +152,8 @@ target_link_libraries(fleet_mapping_merge_eval PUBLIC fleet_mapping_merging)
 
 # Offline evaluation: the simulator driving the mapper, scored against ground truth (ROS-free).
 add_library(fleet_mapping_eval src/eval/mapping_run.cpp src/eval/exploration_run.cpp src/eval/map_rotation.cpp)
-target_link_libraries(fleet_mapping_eval PUBLIC fleet_mapping_sim fleet_mapping_mapping fleet_mapping_exploration
-  fleet_mapping_planning fleet_mapping_merging)
+target_link_libraries(fleet_mapping_eval PUBLIC fleet_mapping_sim fleet_mapping_mapping fleet_mapping_pose_graph
+  fleet_mapping_exploration fleet_mapping_planning fleet_mapping_merging)
 
 # Depth-only object recognition: PCL in its .cpp files only.
 add_library(fleet_mapping_recognition
@@ -193,7 +193,7 @@ add_library(fleet_mapping_ros
   src/ros/merge_node.cpp
   src/ros/recogniser_node.cpp)
 target_include_directories(fleet_mapping_ros PUBLIC ${catkin_INCLUDE_DIRS} ${CATKIN_DEVEL_PREFIX}/include)
-target_link_libraries(fleet_mapping_ros PUBLIC fleet_mapping_sim fleet_mapping_mapping fleet_mapping_planning
+target_link_libraries(fleet_mapping_ros PUBLIC fleet_mapping_sim fleet_mapping_mapping fleet_mapping_pose_graph fleet_mapping_planning
   fleet_mapping_planning_ompl fleet_mapping_merging fleet_mapping_recognition fleet_mapping_infrastructure
   fleet_mapping_sim_detectors ${catkin_LIBRARIES})
 add_dependencies(fleet_mapping_ros ${catkin_EXPORTED_TARGETS} ${PROJECT_NAME}_generate_messages_cpp)

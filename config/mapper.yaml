@@ -29,6 +29,22 @@ matcher:                    # drift correction: scan-to-map matching, publishes 
   min_map_cells: 50
   max_range: 6.0            # m: scan points matched (mapping stops at max_range)
   search_block: 16          # cells: branch and bound over blocks of translations, then 1/4 of them ... (1: score every candidate)
+loop_closure:               # submaps + pose graph: a loop found by matching a new scan against an old submap
+  enabled: false            # true: the map is drawn again from every kept scan after each loop (~1 ms a scan)
+  node_spacing: 0.25        # m of travel between kept scans (pose-graph nodes)
+  node_turn_deg: 10.0       # or this much turning
+  submap_nodes: 20          # kept scans per submap
+  skip_recent_submaps: 2    # the newest submaps are not searched (the live matching covers them)
+  search_radius: 5.0        # m: submaps starting this near the scan's estimate are searched (the nearest one)
+  min_loop_score: 0.55      # mean point score a loop's match must reach, pinned in both directions
+  matcher:                  # the wide search: branch and bound, every point counted (a shift cannot gain by
+    linear_window: 0.6      #   moving points onto the submap)
+    angular_window_deg: 8.0
+    angular_step_deg: 0.2
+    prior_weight: 0.01
+    min_score: 0.5
+    min_map_cells: 200
+    min_points: 80
 # node
 publish_rate: 1.0           # Hz (wall clock), when changed: the changed tiles on map_updates
 publish_updates: true       # false: the whole map every time instead (readers that ignore map_updates)

@@ -6,6 +6,7 @@
   <arg name="config" default="$(find fleet_mapping)/config/mapper.yaml"/>
   <arg name="initial_pose" default="[0.0, 0.0, 0.0]"/>
   <arg name="drift_correction" default="true"/>
+  <arg name="loop_closure" default="false"/>  <!-- submaps, loop search and a pose graph; the map redrawn after each loop -->
   <arg name="map_frame" default="$(arg ns)/map"/>
   <arg name="odom_frame" default="$(arg ns)/odom"/>
   <arg name="robot_height" default="0.40"/>
@@ -19,6 +20,7 @@
     <rosparam command="load" file="$(arg config)"/>
     <rosparam param="initial_pose" subst_value="true">$(arg initial_pose)</rosparam>
     <param name="matcher/enabled" value="$(arg drift_correction)"/>
+    <param name="loop_closure/enabled" value="$(arg loop_closure)"/>
     <param name="map_frame" value="$(arg map_frame)"/>
     <param name="odom_frame" value="$(arg odom_frame)"/>
     <param name="robot_height" value="$(arg robot_height)"/>

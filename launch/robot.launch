@@ -14,6 +14,7 @@
   <arg name="mapper_config" default="$(find fleet_mapping)/config/mapper.yaml"/>
   <arg name="initial_pose" default="[0.0, 0.0, 0.0]"/>
   <arg name="drift_correction" default="true"/>
+  <arg name="loop_closure" default="false"/>
   <arg name="costmap" default="true"/>
   <arg name="costmap_config" default="$(find fleet_mapping)/config/costmap.yaml"/>
   <arg name="planning" default="true"/>
@@ -65,6 +66,7 @@
     <arg name="config" value="$(arg mapper_config)"/>
     <arg name="initial_pose" value="$(arg initial_pose)"/>
     <arg name="drift_correction" value="$(arg drift_correction)"/>
+    <arg name="loop_closure" value="$(arg loop_closure)"/>
     <arg name="respawn" value="$(arg respawn)"/>
     <arg name="autosave_path" value="$(arg mapper_autosave)"/>
     <arg name="resume" value="$(arg mapper_resume)"/>

@@ -12,7 +12,7 @@ fm_unit_test(test_world_loader)
 fm_unit_test(test_robot_model)
 fm_unit_test(test_track_command)
 fm_unit_test(test_config_files)
-target_link_libraries(test_config_files fleet_mapping_merging fleet_mapping_recognition fleet_mapping_costmap
+target_link_libraries(test_config_files fleet_mapping_pose_graph fleet_mapping_merging fleet_mapping_recognition fleet_mapping_costmap
   fleet_mapping_infrastructure fleet_mapping_exploration)
 fm_unit_test(test_simulation)
 fm_unit_test(test_path_follower)
@@ -38,6 +38,9 @@ target_link_libraries(test_mapping_real_data fleet_mapping_mapping fleet_mapping
 catkin_add_gtest(test_depth_odometry test/unit/test_depth_odometry.cpp)
 target_link_libraries(test_depth_odometry fleet_mapping_eval GTest::gtest_main)
 target_include_directories(test_depth_odometry PRIVATE test)
+catkin_add_gtest(test_loop_closure test/unit/test_loop_closure.cpp)
+target_link_libraries(test_loop_closure fleet_mapping_eval GTest::gtest_main)
+target_include_directories(test_loop_closure PRIVATE test)
 catkin_add_gtest(test_mapping_sim test/unit/test_mapping_sim.cpp)
 target_link_libraries(test_mapping_sim fleet_mapping_eval GTest::gtest_main)
 target_include_directories(test_mapping_sim PRIVATE test)

@@ -6,6 +6,7 @@
 // of precision / recall / IoU (within 2 cells), the final pose error and the map's rotation against the truth.
 // Usage: eval_mapping [--seeds N] [--case PREFIX] [results_dir]   (writes eval_<case>.png maps of the first seed)
 #include <cstdio>
+#include <cmath>
 #include <cstring>
 #include <opencv2/imgcodecs.hpp>
 
@@ -39,7 +40,8 @@ struct Spread {
 };
 
 struct CaseFigures {
-  Spread precision, recall, iou, pose, yaw, rotation, ms, matches, odometry_ms, lost;
+  Spread precision, recall, iou, pose, yaw, rotation, ms, matches, odometry_ms, lost, loops, wall_mean, wall_p95, search_ms, optimise_ms,
+      render_ms;
 };
 
 void report(const std::string& name, const CaseFigures& f) {
@@ -50,6 +52,15 @@ void report(const std::string& name, const CaseFigures& f) {
   std::printf("%s_final_yaw_error: %.3f deg\n", c, f.yaw.mean());
   std::printf("%s_map_rotation: %.3f deg\n%s_map_rotation_max: %.3f deg\n", c, f.rotation.mean(), c, f.rotation.hi);
   std::printf("%s_matches_applied: %.0f count\n%s_per_frame_ms_median: %.2f ms\n", c, f.matches.mean(), c, f.ms.mean());
+  if (f.loops.mean() > 0) {
+    std::printf("%s_loops_closed: %.1f count\n", c, f.loops.mean());
+    std::printf("%s_loop_search_ms_max: %.1f ms\n%s_loop_optimise_ms_max: %.1f ms\n%s_loop_render_ms_max: %.1f ms\n", c,
+                f.search_ms.hi, c, f.optimise_ms.hi, c, f.render_ms.hi);
+  }
+  if (f.wall_mean.n) {
+    std::printf("%s_wall_error_at_loop: %.4f m\n", c, f.wall_mean.mean());
+    std::printf("%s_wall_error_at_loop_p95: %.4f m\n%s_wall_error_at_loop_p95_max: %.4f m\n", c, f.wall_p95.mean(), c, f.wall_p95.hi);
+  }
   if (f.odometry_ms.n && f.odometry_ms.mean() > 0) {
     std::printf("%s_depth_odometry_ms_median: %.2f ms\n", c, f.odometry_ms.mean());
     std::printf("%s_depth_odometry_frames_lost: %.1f count\n", c, f.lost.mean());
@@ -59,10 +70,16 @@ void report(const std::string& name, const CaseFigures& f) {
 struct Case {
   const char* name;
   const char* robot;
-  const char* route;
+  const char* route;  // config/<route>.yaml; "ring": round the loop world's corridor by a path follower
   bool drift, correction;
   bool depth = false;  // odometry from the depth camera and the track commands, not the wheels
+  bool loops = false;  // loop closure
 };
+
+// Round the loop world's corridor on its centre line from robot1's spawn point, then 5 m on past the start (43 m).
+std::vector<Eigen::Vector2d> ringPath() {
+  return {{2.0, 0.75}, {13.25, 0.75}, {13.25, 7.25}, {0.75, 7.25}, {0.75, 0.75}, {7.0, 0.75}};
+}
 
 }  // namespace
 
@@ -77,6 +94,7 @@ int main(int argc, char** argv) {
   }
   try {
     const fm::sim::World world = fm::sim::loadWorldFile(root + "/config/worlds/office.yaml");
+    const fm::sim::World loop_world = fm::sim::loadWorldFile(root + "/config/worlds/loop.yaml");
     fm::eval::MappingRunOptions o;
     o.urdf_xml = fm::readTextFile(root + "/urdf/tracked_robot.urdf");
     o.sim = fm::sim::readSimSettings(fm::YamlParamSource::fromFile(root + "/config/sim.yaml"));
@@ -88,19 +106,34 @@ int main(int argc, char** argv) {
                          Case{"office_turn_raw", "robot2", "demo_route_robot2", true, false},
                          Case{"office_turn_corrected", "robot2", "demo_route_robot2", true, true},
                          Case{"office_depth_odometry_only", "robot1", "demo_route", true, false, true},
-                         Case{"office_depth_odometry_corrected", "robot1", "demo_route", true, true, true}}) {
+                         Case{"office_depth_odometry_corrected", "robot1", "demo_route", true, true, true},
+                         Case{"loop_raw", "robot1", "ring", true, false},
+                         Case{"loop_corrected", "robot1", "ring", true, true},
+                         Case{"loop_closed", "robot1", "ring", true, true, false, true},
+                         Case{"loop_depth_odometry_only", "robot1", "ring", true, false, true},
+                         Case{"loop_depth_odometry_closed", "robot1", "ring", true, false, true, true}}) {
       if (std::strncmp(c.name, only.c_str(), only.size()) != 0) continue;
       fm::eval::MappingRunOptions run = o;
       run.robot = c.robot;
-      run.route = fm::sim::readRoute(fm::YamlParamSource::fromFile(root + "/config/" + c.route + ".yaml"));
+      const bool ring = std::string(c.route) == "ring";
+      if (ring) run.waypoints = ringPath();
+      else run.route = fm::sim::readRoute(fm::YamlParamSource::fromFile(root + "/config/" + c.route + ".yaml"));
+      run.loop_closure = c.loops;
       if (!c.drift) run.sim.drift = fm::sim::OdometryDriftSettings{};
       run.matcher.enabled = c.correction;
       run.depth_odometry = c.depth;
       CaseFigures& f = figures[c.name];
       for (int seed = 1; seed <= seeds; ++seed) {
         run.sim.seed = seed;
-        const fm::eval::MappingRunResult r = fm::eval::runMappingInSim(world, run);
+        const fm::eval::MappingRunResult r = fm::eval::runMappingInSim(ring ? loop_world : world, run);
+        if (ring && !r.reached_last_waypoint) std::fprintf(stderr, "%s seed %d: the drive did not reach its end\n", c.name, seed);
+        f.loops.add(static_cast<double>(r.loops_closed));
+        f.search_ms.add(r.loop_search_ms_max), f.optimise_ms.add(r.loop_optimise_ms_max), f.render_ms.add(r.loop_render_ms_max);
         const fm::OccupancyGridData map = r.mapper.occupancy();
+        if (ring) {  // where the loop closes: the start of the ring, driven at the start and again at the end
+          const fm::eval::WallError w = fm::eval::wallErrorIn(map, r.truth, {1.0, -0.2}, {7.5, 1.6});
+          f.wall_mean.add(w.mean), f.wall_p95.add(w.p95);
+        }
         f.precision.add(r.accuracy.precision), f.recall.add(r.accuracy.recall), f.iou.add(r.accuracy.iou);
         f.pose.add(r.final_position_error), f.yaw.add(r.final_yaw_error * 180.0 / M_PI);
         f.rotation.add(std::abs(fm::eval::mapRotationAgainst(map, r.truth)) * 180.0 / M_PI);
@@ -114,6 +147,7 @@ int main(int argc, char** argv) {
     }
     std::printf("office_corrected_over_raw_final_pose_error: %.3f ratio\n",
                 figures["office_corrected"].pose.mean() / std::max(1e-9, figures["office_raw"].pose.mean()));
+    if (figures.count("loop_closed")) std::printf("large_loop_closed_iou: %.4f ratio\n", figures["loop_closed"].iou.mean());
     std::printf("office_turn_corrected_over_raw_map_rotation: %.3f ratio\n",
                 figures["office_turn_corrected"].rotation.mean() / std::max(1e-9, figures["office_turn_raw"].rotation.mean()));
   } catch (const std::exception& e) {

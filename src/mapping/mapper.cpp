@@ -41,6 +41,12 @@ void Mapper::insertScan(const BandScan& map_frame_scan) {
   ++inserted_;
 }
 
+void Mapper::rebuild(const std::vector<BandScan>& map_frame_scans) {
+  grid_.clear();
+  inserted_ = 0;
+  for (const BandScan& b : map_frame_scans) insertScan(b);
+}
+
 OccupancyGridData Mapper::occupancy(const CellBox* canvas) const {
   return grid_.toOccupancy(s_.free_threshold, s_.occupied_threshold, canvas);
 }

@@ -45,6 +45,7 @@ MatcherSettings readMatcherSettings(const ParamSource& p, const std::string& ns,
   p.read(ns + "min_map_cells", m.min_map_cells);
   p.read(ns + "max_range", m.max_range);
   p.read(ns + "search_block", m.search_block);
+  p.read(ns + "score_over_all_points", m.score_over_all_points);
   m.validate();
   return m;
 }

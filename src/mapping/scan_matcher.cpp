@@ -244,7 +244,7 @@ MatchResult ScanMatcher::match(const std::vector<Eigen::Vector2d>& all, const Ei
   const int lin = static_cast<int>(std::lround(s_.linear_window / res_m));
   const int ang = static_cast<int>(std::lround(s_.angular_window / s_.angular_step));
   const std::vector<RotatedScan> rots = rotations(pts, centre, grid, field, ang, s_.angular_step);
-  const CandidateScorer scorer(field, rots, known_points, s_, res_m);
+  const CandidateScorer scorer(field, rots, s_.score_over_all_points ? pts.size() : known_points, s_, res_m);
   const int angles = static_cast<int>(rots.size());
   const Candidate best = s_.search_block > 1 ? bestCandidate(scorer, angles, lin) : exhaustiveBest(scorer, angles, lin);
   res.score = best.score;

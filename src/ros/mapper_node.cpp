@@ -24,7 +24,16 @@ MapperNode::MapperNode(ros::NodeHandle nh, ros::NodeHandle pnh)
   const ros_conv::RosParamSource params(pnh_);
   mapping::MapperSettings ms = mapping::readMapperSettings(params);
   ms.robot_height = robotHeight(ms.robot_height);
-  mapper_ = std::make_unique<mapping::Mapper>(ms, mapping::readMatcherSettings(params));
+  bool loop_closure = false;
+  params.read("loop_closure/enabled", loop_closure);
+  if (loop_closure) {
+    loops_ = std::make_unique<mapping::LoopClosingMapper>(ms, mapping::readMatcherSettings(params),
+                                                          mapping::readLoopClosureSettings(params));
+    mapper_ = &loops_->live();
+  } else {
+    own_mapper_ = std::make_unique<mapping::Mapper>(ms, mapping::readMatcherSettings(params));
+    mapper_ = own_mapper_.get();
+  }
   std::string prefix = ros_conv::tfPrefixForNamespace(nh_.getNamespace());
   params.read("tf_prefix", prefix);
   map_frame_ = prefix + "map", odom_frame_ = prefix + "odom";
@@ -194,7 +203,13 @@ void MapperNode::onCloud(const sensor_msgs::PointCloud2::ConstPtr& msg) {
   }
   if (!lookupSensor(*msg, odom_T_sensor)) return;
   std::lock_guard<std::mutex> lock(mutex_);
-  const mapping::InsertReport rep = mapper_->insert(view, odom_T_sensor);
+  const mapping::InsertReport rep = loops_ ? loops_->insert(view, odom_T_sensor) : mapper_->insert(view, odom_T_sensor);
+  if (loops_ && loops_->lastLoopReport().loop_closed) {
+    const mapping::LoopClosureReport& lr = loops_->lastLoopReport();
+    ROS_INFO("mapper: loop closed (submap %zu, score %.2f, %zu loops): the newest pose moved %.3f m, %.2f deg; "
+             "map drawn again from %zu scans in %.0f ms", lr.submap, lr.score, loops_->loopsClosed(),
+             std::hypot(lr.correction.x, lr.correction.y), lr.correction.yaw * 180.0 / M_PI, loops_->nodes(), lr.render_ms);
+  }  // the re-drawn tiles go out as map updates like any others
   if (!rep.inserted) {
     ++clouds_not_inserted_;
     ROS_WARN_THROTTLE(5.0, "mapper: cloud not inserted: %s", rep.why.c_str());

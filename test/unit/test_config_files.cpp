@@ -14,6 +14,7 @@
 #include "fleet_mapping/common/settings_error.h"
 #include "fleet_mapping/infrastructure/infrastructure_params.h"
 #include "fleet_mapping/mapping/depth_odometry.h"
+#include "fleet_mapping/mapping/loop_closure.h"
 #include "fleet_mapping/mapping/mapper_params.h"
 #include "fleet_mapping/merging/merge_params.h"
 #include "fleet_mapping/planning/planner_params.h"
@@ -100,6 +101,7 @@ TEST(ConfigFiles, EveryNodeConfigHasAReaderAndValidates) {
        [](const YamlParamSource& p) {
          fleet_mapping::mapping::readMapperSettings(p);
          fleet_mapping::mapping::readMatcherSettings(p);
+         EXPECT_TRUE(fleet_mapping::mapping::readLoopClosureSettings(p).matcher.score_over_all_points);
        }},
   };
   size_t checked = 0;

@@ -41,6 +41,8 @@ class Mapper {
 
   // A band scan already in the map frame, inserted as it is (no matching): a local map started from old scans.
   void insertScan(const BandScan& map_frame_scan);
+  // The grid drawn again from these scans alone (map frame): after a loop closure moved them.
+  void rebuild(const std::vector<BandScan>& map_frame_scans);
 
   const Pose2D& mapToOdom() const { return map_T_odom_; }
   // Where odom starts in the map (a known initial pose); identity by default.

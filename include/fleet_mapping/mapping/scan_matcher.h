@@ -29,6 +29,10 @@ struct MatcherSettings {
   int min_map_cells = 50;         // occupied cells needed near the scan before matching
   double max_range = 6.0;         // scan points this far are matched (noisier than the 4 m that is mapped)
   int search_block = 16;          // cells: branch and bound over blocks of this side, then a quarter of it, ...; 1 = exhaustive
+  // false: a candidate's score is its sum over the points that land on known ground at the prediction (the live
+  // map's edge says nothing); true: over every point, so a shift cannot score more by moving points onto the map
+  // (a loop search's wide window against a submap).
+  bool score_over_all_points = false;
   void validate() const;
 };
 

@@ -16,6 +16,7 @@
 #include "fleet_mapping/SaveMap.h"
 #include "fleet_mapping/common/map_changes.h"
 #include "fleet_mapping/common/param_source.h"
+#include "fleet_mapping/mapping/loop_closure.h"
 #include "fleet_mapping/mapping/map_canvas.h"
 #include "fleet_mapping/mapping/mapper.h"
 #include "fleet_mapping/mapping/voxel_point_map.h"
@@ -47,7 +48,9 @@ class MapperNode {
   void autosave();
 
   ros::NodeHandle nh_, pnh_;
-  std::unique_ptr<mapping::Mapper> mapper_;
+  std::unique_ptr<mapping::Mapper> own_mapper_;        // without loop closure
+  std::unique_ptr<mapping::LoopClosingMapper> loops_;  // with it (its live mapper is the map)
+  mapping::Mapper* mapper_ = nullptr;
   std::unique_ptr<mapping::VoxelPointMap> point_map_;  // when ~publish_point_map
   std::mutex mutex_;  // the mapper, between the cloud callback, timers and services
   std::string map_frame_, odom_frame_;
