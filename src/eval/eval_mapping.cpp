@@ -107,6 +107,8 @@ int main(int argc, char** argv) {
                          Case{"office_turn_corrected", "robot2", "demo_route_robot2", true, true},
                          Case{"office_depth_odometry_only", "robot1", "demo_route", true, false, true},
                          Case{"office_depth_odometry_corrected", "robot1", "demo_route", true, true, true},
+                         Case{"office_turn_depth_odometry_only", "robot2", "demo_route_robot2", true, false, true},
+                         Case{"office_loop_closed", "robot1", "demo_route", true, true, false, true},
                          Case{"loop_raw", "robot1", "ring", true, false},
                          Case{"loop_corrected", "robot1", "ring", true, true},
                          Case{"loop_closed", "robot1", "ring", true, true, false, true},

@@ -133,39 +133,51 @@ OdometryState DepthOdometry::stateAfter(const InsertReport& r, bool had_map) {
   return ++misses_ >= s_.lost_after ? OdometryState::kLost : OdometryState::kCoasting;
 }
 
+// Why a frame must be refused before it touches anything, or empty.
+std::string DepthOdometry::refusal(double stamp, const Pose2D& step) const {
+  if (!std::isfinite(stamp) || !std::isfinite(step.x) || !std::isfinite(step.y) || !std::isfinite(step.yaw))
+    return "stamp or commanded motion is not finite";
+  if (started_ && stamp < last_stamp_) return "stamp went backwards";
+  return "";
+}
+
+// Tracking that the scan's shape pins one direction only is degenerate.
+OdometryState DepthOdometry::shapeChecked(OdometryState state, const InsertReport& r, const Eigen::Matrix2d& constraint) const {
+  const bool one_way = constraint.eigenvalues().real().minCoeff() < s_.degenerate_below;
+  return state == OdometryState::kTracking && r.match.ok && one_way ? OdometryState::kDegenerate : state;
+}
+
+// Lost: a new local map where it is (the old one no longer lines up); far from the local map's start: a new
+// one from the newest scans.
+void DepthOdometry::manageLocalMap(OdometryState state) {
+  if (state == OdometryState::kLost) {
+    ++frames_lost_;
+    if (misses_ == s_.lost_after) startLocalMap(false);
+  } else if (std::hypot(pose_.x - local_start_.x, pose_.y - local_start_.y) > s_.local_map_radius) {
+    startLocalMap(true);
+  }
+}
+
 OdometryEstimate DepthOdometry::update(const PointView& cloud, double stamp, const Pose2D& step) {
   OdometryEstimate e;
-  if (!std::isfinite(stamp) || !std::isfinite(step.x) || !std::isfinite(step.y) || !std::isfinite(step.yaw))
-    return e.why = "stamp or commanded motion is not finite", e;
-  if (started_ && stamp < last_stamp_) return e.why = "stamp went backwards", e;
+  e.why = refusal(stamp, step);
+  if (!e.why.empty()) return e;
   const double dt = started_ ? stamp - last_stamp_ : 0.0;
   const Pose2D before = pose_;
   commanded_ = compose(commanded_, step);
   const bool had_map = local_->grid().tileCount() > 0;
   const InsertReport r = dt > s_.max_frame_gap ? InsertReport{} : local_->insert(cloud, liftPose(commanded_) * base_T_camera_);
-  e.state = stateAfter(r, had_map);
   pose_ = compose(local_->mapToOdom(), commanded_);
   const Eigen::Matrix2d constraint = r.inserted ? scanConstraint(local_->lastScan(), s_.matcher.max_range) : Eigen::Matrix2d::Zero();
-  if (e.state == OdometryState::kTracking && r.match.ok && constraint.eigenvalues().real().minCoeff() < s_.degenerate_below)
-    e.state = OdometryState::kDegenerate;
+  e.state = shapeChecked(stateAfter(r, had_map), r, constraint);
   if (r.inserted) recent_.push_back(local_->lastScan());
   while (static_cast<int>(recent_.size()) > s_.reseed_scans) recent_.pop_front();
   addCovariance(before, step, r.match, constraint);
-  if (e.state == OdometryState::kLost) {
-    ++frames_lost_;
-    if (misses_ == s_.lost_after) startLocalMap(false);  // the old map no longer lines up: begin again here
-  } else if (std::hypot(pose_.x - local_start_.x, pose_.y - local_start_.y) > s_.local_map_radius) {
-    startLocalMap(true);
-  }
-  started_ = true;
-  last_stamp_ = stamp;
+  manageLocalMap(e.state);
+  started_ = true, last_stamp_ = stamp;
   const Pose2D moved = compose(inverse(before), pose_);
-  e.v = dt > 0 ? moved.x / dt : 0.0;
-  e.w = dt > 0 ? moved.yaw / dt : 0.0;
-  e.ok = true;
-  e.pose = pose_;
-  e.covariance = covariance_;
-  e.match = r.match;
+  e.v = dt > 0 ? moved.x / dt : 0.0, e.w = dt > 0 ? moved.yaw / dt : 0.0;
+  e.ok = true, e.pose = pose_, e.covariance = covariance_, e.match = r.match;
   e.why = r.inserted ? r.match.why : r.why.empty() ? "frame gap of " + std::to_string(dt) + " s" : r.why;
   return e;
 }

@@ -111,12 +111,8 @@ void LoopClosingMapper::addNode(const Pose2D& odom) {
   nodes_.push_back(std::move(n));
 }
 
-// The node's scan matched against the nearest finished submap within reach; a good, well-pinned match becomes a
-// loop edge from the submap's first node.
-bool LoopClosingMapper::tryLoop(size_t k) {
-  const Node& n = nodes_[k];
-  const double degenerate = scanConstraint(n.scan, s_.matcher.max_range).eigenvalues().real().minCoeff();
-  if (degenerate < s_.degenerate_below) return last_.why = "scan pins one direction only", false;
+// The submap old enough to be a loop whose first node is nearest the node's estimate, within reach; -1: none.
+long LoopClosingMapper::nearestOldSubmap(const Node& n) const {
   const long newest_candidate = static_cast<long>(n.submap) - s_.skip_recent_submaps;
   double best_d = s_.search_radius;
   long pick = -1;
@@ -125,6 +121,16 @@ bool LoopClosingMapper::tryLoop(size_t k) {
     const double d = std::hypot(o.x - n.estimate.x, o.y - n.estimate.y);
     if (d < best_d) best_d = d, pick = j;
   }
+  return pick;
+}
+
+// The node's scan matched against the nearest old submap within reach; a good, well-pinned match becomes a loop
+// edge from the submap's first node.
+bool LoopClosingMapper::tryLoop(size_t k) {
+  const Node& n = nodes_[k];
+  const double degenerate = scanConstraint(n.scan, s_.matcher.max_range).eigenvalues().real().minCoeff();
+  if (degenerate < s_.degenerate_below) return last_.why = "scan pins one direction only", false;
+  const long pick = nearestOldSubmap(n);
   if (pick < 0) return last_.why = "no old submap within reach", false;
   const Submap& sm = submaps_[pick];
   const Pose2D predicted = compose(inverse(nodes_[sm.first_node].estimate), n.estimate);  // in the submap

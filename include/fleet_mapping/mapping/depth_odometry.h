@@ -119,6 +119,9 @@ class DepthOdometry {
   size_t framesLost() const { return frames_lost_; }
 
  private:
+  std::string refusal(double stamp, const Pose2D& step) const;
+  OdometryState shapeChecked(OdometryState state, const InsertReport& r, const Eigen::Matrix2d& constraint) const;
+  void manageLocalMap(OdometryState state);
   void startLocalMap(bool reseed);
   // The frame's own covariance along each direction of the scan's constraint, then propagated.
   void addCovariance(const Pose2D& before, const Pose2D& motion, const MatchResult& m, const Eigen::Matrix2d& constraint);

@@ -90,6 +90,7 @@ class LoopClosingMapper {
 
   bool dueForNode(const Pose2D& odom) const;
   void addNode(const Pose2D& odom);
+  long nearestOldSubmap(const Node& n) const;
   bool tryLoop(size_t node);
   void optimiseAndRender();
 
