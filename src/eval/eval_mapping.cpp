@@ -147,11 +147,14 @@ int main(int argc, char** argv) {
       report(c.name, f);
       std::fflush(stdout);
     }
-    std::printf("office_corrected_over_raw_final_pose_error: %.3f ratio\n",
-                figures["office_corrected"].pose.mean() / std::max(1e-9, figures["office_raw"].pose.mean()));
+    const auto ran = [&](const char* a, const char* b) { return figures.count(a) && figures.count(b); };  // --case
+    if (ran("office_corrected", "office_raw"))
+      std::printf("office_corrected_over_raw_final_pose_error: %.3f ratio\n",
+                  figures["office_corrected"].pose.mean() / std::max(1e-9, figures["office_raw"].pose.mean()));
     if (figures.count("loop_closed")) std::printf("large_loop_closed_iou: %.4f ratio\n", figures["loop_closed"].iou.mean());
-    std::printf("office_turn_corrected_over_raw_map_rotation: %.3f ratio\n",
-                figures["office_turn_corrected"].rotation.mean() / std::max(1e-9, figures["office_turn_raw"].rotation.mean()));
+    if (ran("office_turn_corrected", "office_turn_raw"))
+      std::printf("office_turn_corrected_over_raw_map_rotation: %.3f ratio\n",
+                  figures["office_turn_corrected"].rotation.mean() / std::max(1e-9, figures["office_turn_raw"].rotation.mean()));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "eval_mapping: %s\n", e.what());
     return 1;

@@ -44,9 +44,7 @@ void LoopClosureSettings::validate() const {
 LoopClosureSettings readLoopClosureSettings(const ParamSource& p, const std::string& ns) {
   LoopClosureSettings s;
   p.read(ns + "node_spacing", s.node_spacing);
-  double turn_deg = s.node_turn * 180.0 / M_PI;
-  p.read(ns + "node_turn_deg", turn_deg);
-  s.node_turn = turn_deg * M_PI / 180.0;
+  p.readDegrees(ns + "node_turn_deg", s.node_turn);
   p.read(ns + "submap_nodes", s.submap_nodes);
   p.read(ns + "skip_recent_submaps", s.skip_recent_submaps);
   p.read(ns + "search_radius", s.search_radius);

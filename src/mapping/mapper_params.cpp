@@ -11,9 +11,7 @@ MapperSettings readMapperSettings(const ParamSource& p, MapperSettings s) {
   p.read("robot_height", s.robot_height);
   p.read("min_range", s.min_range);
   p.read("max_range", s.max_range);
-  double bearing_step_deg = s.bearing_step * 180.0 / M_PI;
-  p.read("bearing_step_deg", bearing_step_deg);
-  s.bearing_step = bearing_step_deg * M_PI / 180.0;
+  p.readDegrees("bearing_step_deg", s.bearing_step);
   p.read("log_odds_hit", s.log_odds_hit);
   p.read("log_odds_miss", s.log_odds_miss);
   p.read("log_odds_min", s.log_odds_min);
@@ -31,11 +29,8 @@ MapperSettings readMapperSettings(const ParamSource& p, MapperSettings s) {
 MatcherSettings readMatcherSettings(const ParamSource& p, const std::string& ns, MatcherSettings m) {
   p.read(ns + "enabled", m.enabled);
   p.read(ns + "linear_window", m.linear_window);
-  double angular_window_deg = m.angular_window * 180.0 / M_PI, angular_step_deg = m.angular_step * 180.0 / M_PI;
-  p.read(ns + "angular_window_deg", angular_window_deg);
-  p.read(ns + "angular_step_deg", angular_step_deg);
-  m.angular_window = angular_window_deg * M_PI / 180.0;
-  m.angular_step = angular_step_deg * M_PI / 180.0;
+  p.readDegrees(ns + "angular_window_deg", m.angular_window);
+  p.readDegrees(ns + "angular_step_deg", m.angular_step);
   p.read(ns + "sigma", m.sigma);
   p.read(ns + "min_score", m.min_score);
   p.read(ns + "min_points", m.min_points);

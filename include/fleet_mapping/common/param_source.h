@@ -1,6 +1,7 @@
 #pragma once
 // Where settings come from: the ROS parameter server in nodes, a YAML file in tests and tools. Settings
 // readers are written once against this interface. Keys are '/'-separated ("camera/width").
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,11 @@ class ParamSource {
   void read(const std::string& key, uint64_t& v) const {
     int i;
     if (get(key, i)) v = static_cast<uint64_t>(i);
+  }
+  // An angle given in degrees under key into radians (kept when absent).
+  void readDegrees(const std::string& key, double& radians) const {
+    double deg;
+    if (get(key, deg)) radians = deg * M_PI / 180.0;
   }
 };
 
