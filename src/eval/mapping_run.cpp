@@ -164,7 +164,6 @@ MappingRunResult runMappingInSim(const sim::World& world, const MappingRunOption
   res.mapper.setMapToOdom(spawn->pose);  // known initial pose: the map frame is the world frame
   std::unique_ptr<mapping::LoopClosingMapper> loops;
   if (o.loop_closure) loops = std::make_unique<mapping::LoopClosingMapper>(ms, o.matcher, o.loops), loops->setMapToOdom(spawn->pose);
-  mapping::Mapper& live = loops ? loops->live() : res.mapper;
   sim::Simulation sim(world, o.sim);
   const size_t r = sim.addRobot(o.robot, model, spawn->pose);
   const double period = 1.0 / o.sim.camera.rate_hz;
@@ -183,16 +182,15 @@ MappingRunResult runMappingInSim(const sim::World& world, const MappingRunOption
     const Pose2D odom = odometry.frame(PointView::of(pts), sim.time(), sim.robot(r), res);
     const Eigen::Isometry3d odom_T_sensor = liftPose(odom) * model.base_T_camera;
     const auto t0 = SteadyClock::now();
-    const mapping::InsertReport rep = loops ? loops->insert(PointView::of(pts), odom_T_sensor) : live.insert(PointView::of(pts), odom_T_sensor);
+    const mapping::InsertReport rep = loops ? loops->insert(PointView::of(pts), odom_T_sensor) : res.mapper.insert(PointView::of(pts), odom_T_sensor);
     ms_per_frame.push_back(msSince(t0));
     if (loops) {
       const mapping::LoopClosureReport& lr = loops->lastLoopReport();
       res.loop_search_ms_max = std::max(res.loop_search_ms_max, lr.search_ms);
       res.loop_optimise_ms_max = std::max(res.loop_optimise_ms_max, lr.optimise_ms);
       res.loop_render_ms_max = std::max(res.loop_render_ms_max, lr.render_ms);
+      if (lr.node_added) ++res.loop_searches[lr.loop_closed ? "closed" : lr.why];
     }
-    if (loops && loops->lastLoopReport().node_added)
-      ++res.loop_searches[loops->lastLoopReport().loop_closed ? "closed" : loops->lastLoopReport().why];
     res.frames += rep.inserted;
     res.matches += rep.match.ok;
     if (!rep.match.ok && !rep.match.why.empty()) ++res.match_refusals[rep.match.why];

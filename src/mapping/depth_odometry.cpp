@@ -97,6 +97,10 @@ Eigen::Matrix2d scanConstraint(const BandScan& scan, double max_range, int span)
   return used > 0 ? Eigen::Matrix2d(info / used) : Eigen::Matrix2d::Zero();
 }
 
+bool pinsOneWayOnly(const Eigen::Matrix2d& constraint, double below) {
+  return Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(constraint, Eigen::EigenvaluesOnly).eigenvalues().minCoeff() < below;
+}
+
 const char* toString(OdometryState s) {
   switch (s) {
     case OdometryState::kTracking: return "tracking";
@@ -143,7 +147,7 @@ std::string DepthOdometry::refusal(double stamp, const Pose2D& step) const {
 
 // Tracking that the scan's shape pins one direction only is degenerate.
 OdometryState DepthOdometry::shapeChecked(OdometryState state, const InsertReport& r, const Eigen::Matrix2d& constraint) const {
-  const bool one_way = constraint.eigenvalues().real().minCoeff() < s_.degenerate_below;
+  const bool one_way = pinsOneWayOnly(constraint, s_.degenerate_below);
   return state == OdometryState::kTracking && r.match.ok && one_way ? OdometryState::kDegenerate : state;
 }
 

@@ -1,9 +1,9 @@
 #include "fleet_mapping/mapping/loop_closure.h"
 
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 
+#include "fleet_mapping/common/pose_lift.h"
 #include "fleet_mapping/common/settings_error.h"
 #include "fleet_mapping/common/stopwatch.h"
 #include "fleet_mapping/mapping/depth_odometry.h"
@@ -13,18 +13,8 @@ namespace fleet_mapping {
 namespace mapping {
 namespace {
 
-// The sensor's planar pose: its position and the heading of its optical axis (z) on the floor.
-Pose2D planar(const Eigen::Isometry3d& T) {
-  const Eigen::Vector3d forward = T.linear().col(2);
-  return {T.translation().x(), T.translation().y(), std::atan2(forward.y(), forward.x())};
-}
-
 BandScan placed(const BandScan& scan, const Pose2D& parent_T_scan) {
   return scan.transformed(parent_T_scan.x, parent_T_scan.y, parent_T_scan.yaw);
-}
-
-int occupiedSteps(const MapperSettings& s) {
-  return static_cast<int>(std::lround(std::log(s.occupied_threshold / (1 - s.occupied_threshold)) * TiledGrid::kScale));
 }
 
 }  // namespace
@@ -59,7 +49,7 @@ LoopClosureSettings readLoopClosureSettings(const ParamSource& p, const std::str
 
 LoopClosingMapper::LoopClosingMapper(const MapperSettings& mapping, const MatcherSettings& live_matching,
                                      const LoopClosureSettings& loops)
-    : ms_(mapping), s_(loops), live_(mapping, live_matching), inserter_(mapping), loop_matcher_(loops.matcher) {
+    : s_(loops), live_(mapping, live_matching), inserter_(mapping), loop_matcher_(loops.matcher) {
   s_.validate();
 }
 
@@ -67,7 +57,7 @@ InsertReport LoopClosingMapper::insert(const PointView& cloud, const Eigen::Isom
   InsertReport r = live_.insert(cloud, odom_T_sensor);
   last_ = {};
   if (!r.inserted) return last_.why = "frame not inserted", r;
-  const Pose2D odom = planar(odom_T_sensor);
+  const Pose2D odom = flattenPose(odom_T_sensor);  // the sensor's frame: any fixed heading on it will do
   if (!dueForNode(odom)) return last_.why = "not a node", r;
   addNode(odom);
   last_.node_added = true;
@@ -93,7 +83,7 @@ void LoopClosingMapper::addNode(const Pose2D& odom) {
   n.estimate = compose(live_.mapToOdom(), odom);
   n.scan = placed(live_.lastScan(), inverse(n.estimate));
   const size_t k = nodes_.size();
-  if (k % static_cast<size_t>(s_.submap_nodes) == 0) submaps_.push_back(Submap{k, TiledGrid(ms_.resolution), 0});
+  if (k % static_cast<size_t>(s_.submap_nodes) == 0) submaps_.push_back(Submap{k, TiledGrid(live_.settings().resolution)});
   n.submap = submaps_.size() - 1;
   graph_.addPose(n.estimate);
   if (k > 0) {
@@ -105,7 +95,6 @@ void LoopClosingMapper::addNode(const Pose2D& odom) {
   Submap& sm = submaps_.back();
   const Pose2D& submap_origin = sm.first_node == k ? n.estimate : nodes_[sm.first_node].estimate;
   inserter_.insert(placed(n.scan, compose(inverse(submap_origin), n.estimate)), sm.grid);
-  ++sm.nodes;
   nodes_.push_back(std::move(n));
 }
 
@@ -126,14 +115,14 @@ long LoopClosingMapper::nearestOldSubmap(const Node& n) const {
 // edge from the submap's first node.
 bool LoopClosingMapper::tryLoop(size_t k) {
   const Node& n = nodes_[k];
-  const double degenerate = scanConstraint(n.scan, s_.matcher.max_range).eigenvalues().real().minCoeff();
-  if (degenerate < s_.degenerate_below) return last_.why = "scan pins one direction only", false;
+  if (pinsOneWayOnly(scanConstraint(n.scan, s_.matcher.max_range), s_.degenerate_below))
+    return last_.why = "scan pins one direction only", false;
   const long pick = nearestOldSubmap(n);
   if (pick < 0) return last_.why = "no old submap within reach", false;
   const Submap& sm = submaps_[pick];
   const Pose2D predicted = compose(inverse(nodes_[sm.first_node].estimate), n.estimate);  // in the submap
   const BandScan scan = placed(n.scan, predicted);
-  const MatchResult m = loop_matcher_.match(scan.hitPoints(s_.matcher.max_range), scan.origin, sm.grid, occupiedSteps(ms_));
+  const MatchResult m = loop_matcher_.match(scan.hitPoints(s_.matcher.max_range), scan.origin, sm.grid, occupiedSteps(live_.settings()));
   last_.submap = static_cast<size_t>(pick), last_.score = m.score;
   if (!m.ok) return last_.why = "loop match refused: " + m.why, false;
   if (m.score < s_.min_loop_score || !m.pinned_x || !m.pinned_y) return last_.why = "loop match too weak or unpinned", false;

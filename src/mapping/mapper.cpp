@@ -7,6 +7,10 @@
 namespace fleet_mapping {
 namespace mapping {
 
+int occupiedSteps(const MapperSettings& s) {
+  return static_cast<int>(std::lround(std::log(s.occupied_threshold / (1 - s.occupied_threshold)) * TiledGrid::kScale));
+}
+
 Mapper::Mapper(const MapperSettings& mapping, const MatcherSettings& matching)
     : s_(mapping), grid_(mapping.resolution), inserter_(mapping), matcher_(matching), m_(matching) {}
 
@@ -19,9 +23,7 @@ InsertReport Mapper::insert(const PointView& cloud, const Eigen::Isometry3d& odo
   BandScan scan = in_odom.transformed(map_T_odom_.x, map_T_odom_.y, map_T_odom_.yaw);
   // Match against what is already mapped, before this scan touches the grid.
   if (m_.enabled && inserted_ > 0) {
-    const int occupied_above = static_cast<int>(std::lround(std::log(s_.occupied_threshold / (1 - s_.occupied_threshold)) *
-                                                            TiledGrid::kScale));
-    r.match = matcher_.match(scan.hitPoints(m_.max_range), scan.origin, grid_, occupied_above);
+    r.match = matcher_.match(scan.hitPoints(m_.max_range), scan.origin, grid_, occupiedSteps(s_));
     if (r.match.ok) {
       const Pose2D& c = r.match.correction;
       map_T_odom_ = compose(c, map_T_odom_);

@@ -92,6 +92,8 @@ DepthOdometrySettings readDepthOdometrySettings(const ParamSource& p, DepthOdome
 // neighbours `span` bins either side), so eigenvalues are 0..1 and sum to 1. One wall in view: one is ~0, the
 // direction along the wall. Points beyond max_range or next to a gap are left out.
 Eigen::Matrix2d scanConstraint(const BandScan& scan, double max_range, int span = 8);
+// A constraint with an eigenvalue under `below`: the scan pins one direction at most.
+bool pinsOneWayOnly(const Eigen::Matrix2d& constraint, double below);
 
 enum class OdometryState { kTracking, kDegenerate, kCoasting, kLost };
 const char* toString(OdometryState s);

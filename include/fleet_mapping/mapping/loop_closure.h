@@ -85,7 +85,6 @@ class LoopClosingMapper {
   struct Submap {
     size_t first_node = 0;
     TiledGrid grid;    // in the first node's frame
-    size_t nodes = 0;
   };
 
   bool dueForNode(const Pose2D& odom) const;
@@ -94,7 +93,6 @@ class LoopClosingMapper {
   bool tryLoop(size_t node);
   void optimiseAndRender();
 
-  MapperSettings ms_;
   LoopClosureSettings s_;
   Mapper live_;
   GridInserter inserter_;

@@ -32,6 +32,9 @@ struct MapObject {
   double belief = 0.0;
 };
 
+// The grid value (int8 log-odds steps) above which a cell counts as occupied (MapperSettings::occupied_threshold).
+int occupiedSteps(const MapperSettings& s);
+
 class Mapper {
  public:
   Mapper(const MapperSettings& mapping, const MatcherSettings& matching);
