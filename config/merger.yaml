@@ -30,10 +30,12 @@ evidence_range: 1.0               # m: a wall in the other map's open space conf
 min_overlap_walls: 50             # cells
 search: true                      # a pair ORB cannot place: the correlative search (wall spectra + correlation)
 search_cell: 0.2                  # m: its coarse cell
-search_hypotheses: 4
+search_hypotheses: 8
 min_hit_share: 0.8                # a searched placement: walls on walls both ways, at most weak_max_conflict in
 surface_cells: 2                  # open space, 4x min_overlap_walls and min_overlap_share of one map's walls;
 min_overlap_share: 0.25           # refused when another place agrees over half as much (ambiguous)
+changed_min_hit_share: 0.7        # or, maps of a changed building (another run or sensor): this share both ways, at most
+min_distinctness: 1.5             # max_conflict, and net agreement this many times any other place's with half its overlap
 min_wall_across: 1.5              # m of agreeing wall across the weakest direction, both ways
 occupied_threshold: 50
 crop_padding: 32                  # cells of unknown kept round each map's known area

@@ -28,6 +28,8 @@ void MergeSettings::validate() const {
   require(std::isfinite(search_cell) && search_cell > 0.0, "search_cell", "must be > 0 m");
   require(search_hypotheses >= 1 && search_hypotheses <= 50, "search_hypotheses", "must be in [1, 50]");
   require(min_hit_share > 0.0 && min_hit_share <= 1.0, "min_hit_share", "must be in (0, 1]");
+  require(changed_min_hit_share > 0.0 && changed_min_hit_share <= 1.0, "changed_min_hit_share", "must be in (0, 1]");
+  require(std::isfinite(min_distinctness) && min_distinctness >= 1.0, "min_distinctness", "must be >= 1");
   require(surface_cells >= 0, "surface_cells", "must be >= 0");
   require(min_overlap_share >= 0.0 && min_overlap_share <= 1.0, "min_overlap_share", "must be in [0, 1]");
   require(std::isfinite(min_wall_across) && min_wall_across >= 0.0, "min_wall_across", "must be >= 0 m");

@@ -17,14 +17,24 @@ struct Judged {
   MutualAgreement a;
 };
 
-// All but the walls across (measured only for a placement that passes the rest).
-bool agreesBarAcross(const MutualAgreement& a, const MergeSettings& s) {
-  return a.hitShare() >= s.min_hit_share && a.conflictShare() <= s.weak_max_conflict &&
-         a.overlap() >= 4 * s.min_overlap_walls && std::max(a.on_i.overlapShare(), a.on_j.overlapShare()) >= s.min_overlap_share;
+// Overlap enough to judge a placement by: 4x min_overlap_walls both ways, min_overlap_share of one grid's walls.
+bool judgeable(const MutualAgreement& a, const MergeSettings& s) {
+  return a.overlap() >= 4 * s.min_overlap_walls && std::max(a.on_i.overlapShare(), a.on_j.overlapShare()) >= s.min_overlap_share;
 }
 
-bool agrees(const Judged& h, const MergeSettings& s, double metres_per_cell) {
-  return agreesBarAcross(h.a, s) && std::min(h.a.on_i.across, h.a.on_j.across) * metres_per_cell >= s.min_wall_across;
+// Both ways: hits and conflicts as the strict rule (or the changed-building rule) asks, overlap enough.
+bool agreesBarAcross(const MutualAgreement& a, const MergeSettings& s, bool changed) {
+  return a.hitShare() >= (changed ? s.changed_min_hit_share : s.min_hit_share) &&
+         a.conflictShare() <= (changed ? s.max_conflict : s.weak_max_conflict) && judgeable(a, s);
+}
+
+bool agrees(const Judged& h, const MergeSettings& s, double metres_per_cell, bool changed = false) {
+  return agreesBarAcross(h.a, s, changed) && std::min(h.a.on_i.across, h.a.on_j.across) * metres_per_cell >= s.min_wall_across;
+}
+
+// How well a placement agrees, the weaker way: the share of walls on walls less the share in open space.
+double netAgreement(const MutualAgreement& a) {
+  return std::min(a.on_i.hitShare() - a.on_i.conflictShare(), a.on_j.hitShare() - a.on_j.conflictShare());
 }
 
 // Two placements of one grid more than 2 deg or two conflict margins (at the grid's centre) apart: another place,
@@ -43,25 +53,49 @@ std::string summary(const char* what, const MutualAgreement& a, double m) {
   return buf;
 }
 
+// Each hypothesis refined and judged; the walls across measured where the rest passes (either rule).
+std::vector<Judged> judgedHypotheses(const cv::Mat& cells_i, const cv::Mat& cells_j, double metres_per_cell,
+                                     const MergeSettings& s, const AgreementRule& rule) {
+  SearchSettings ss;
+  ss.cell = s.search_cell, ss.hypotheses = s.search_hypotheses, ss.occupied_threshold = s.occupied_threshold;
+  std::vector<Judged> judged;
+  const WallView view_i = wallView(cells_i, rule), view_j = wallView(cells_j, rule);
+  for (const SearchHypothesis& h : correlativeSearch(cells_i, cells_j, metres_per_cell, ss)) {
+    Judged j;
+    j.j_to_i = refineAlignment(cells_i, cells_j, h.j_to_i, s.occupied_threshold);
+    j.a = mutualAgreement(view_i, view_j, j.j_to_i, rule);
+    if (agreesBarAcross(j.a, s, true) || agreesBarAcross(j.a, s, false)) {
+      AgreementRule measured = rule;
+      measured.measure_across = true;
+      j.a = mutualAgreement(view_i, view_j, j.j_to_i, measured);
+    }
+    judged.push_back(j);
+  }
+  return judged;
+}
+
+// The placement with the largest overlap that agrees under the changed-building rule, when every other place with
+// over half its overlap agrees (net) at most 1 / min_distinctness as well (maps of a changed building or another sensor: agreement alone is not enough, the
+// placement must also stand out, as Lowe's ratio test for a keypoint); nullptr when none does.
+const Judged* distinctPlacement(const std::vector<Judged>& judged, const MergeSettings& s, double metres_per_cell,
+                                const cv::Point2d& centre, int margin_cells) {
+  const Judged* best = nullptr;
+  for (const Judged& h : judged)
+    if (agrees(h, s, metres_per_cell, true) && (!best || h.a.overlap() > best->a.overlap())) best = &h;
+  if (!best) return nullptr;
+  for (const Judged& h : judged)
+    if (2 * h.a.overlap() > best->a.overlap() && elsewhere(best->j_to_i, h.j_to_i, centre, margin_cells) &&
+        netAgreement(best->a) < s.min_distinctness * netAgreement(h.a))
+      return nullptr;
+  return best;
+}
+
 }  // namespace
 
 PairEstimate searchPair(const cv::Mat& cells_i, const cv::Mat& cells_j, double metres_per_cell, const MergeSettings& s,
                         int margin_cells, int evidence_cells) {
-  SearchSettings ss;
-  ss.cell = s.search_cell, ss.hypotheses = s.search_hypotheses, ss.occupied_threshold = s.occupied_threshold;
   const AgreementRule rule{s.occupied_threshold, margin_cells, evidence_cells, s.surface_cells};
-  std::vector<Judged> judged;
-  for (const SearchHypothesis& h : correlativeSearch(cells_i, cells_j, metres_per_cell, ss)) {
-    Judged j;
-    j.j_to_i = refineAlignment(cells_i, cells_j, h.j_to_i, s.occupied_threshold);
-    j.a = mutualAgreement(cells_i, cells_j, j.j_to_i, rule);
-    if (agreesBarAcross(j.a, s)) {
-      AgreementRule measured = rule;
-      measured.measure_across = true;
-      j.a = mutualAgreement(cells_i, cells_j, j.j_to_i, measured);
-    }
-    judged.push_back(j);
-  }
+  const std::vector<Judged> judged = judgedHypotheses(cells_i, cells_j, metres_per_cell, s, rule);
   PairEstimate e;
   e.scale = 1.0;
   if (judged.empty()) return e.reason = "search: no walls to search with", e;
@@ -74,14 +108,16 @@ PairEstimate searchPair(const cv::Mat& cells_i, const cv::Mat& cells_j, double m
     if (best && &h != best && agrees(h, s, metres_per_cell) && 2 * h.a.overlap() > best->a.overlap() &&
         elsewhere(best->j_to_i, h.j_to_i, centre, margin_cells))
       return e.j_to_i = best->j_to_i, e.reason = summary("search: two places agree, ambiguous", best->a, metres_per_cell), e;
-  const Judged& top = best ? *best : judged.front();
+  const Judged* changed = best ? nullptr : distinctPlacement(judged, s, metres_per_cell, centre, margin_cells);
+  const Judged& top = best ? *best : changed ? *changed : judged.front();
   e.j_to_i = top.j_to_i;
   e.overlap_walls = top.a.overlap();
   e.conflict = top.a.conflictShare();
   e.confidence = top.a.hitShare();  // the spanning tree's weight
-  if (!best) return e.reason = summary("search: no placement agrees", top.a, metres_per_cell), e;
+  if (!best && !changed) return e.reason = summary("search: no placement agrees", top.a, metres_per_cell), e;
   e.ok = true;
-  e.reason = summary("ok, by the correlative search", top.a, metres_per_cell);
+  e.reason = summary(best ? "ok, by the correlative search" : "ok, by the correlative search, standing out from every other place",
+                     top.a, metres_per_cell);
   return e;
 }
 

@@ -95,30 +95,36 @@ double weakestNormalSpread(const cv::Mat& walls, const cv::Mat& cells) {
 
 }  // namespace
 
-Agreement agreementOf(const cv::Mat& fixed, const cv::Mat& moved, const cv::Matx23d& moved_to_fixed, const AgreementRule& r) {
+WallView wallView(const cv::Mat& cells, const AgreementRule& r) {
+  WallView v;
+  v.cells = cells;
+  v.walls = seenWalls(cells, r);
+  cv::distanceTransform(~v.walls, v.dist, cv::DIST_L2, cv::DIST_MASK_PRECISE);  // in cells
+  return v;
+}
+
+Agreement agreementOf(const WallView& fixed, const cv::Mat& moved, const cv::Matx23d& moved_to_fixed, const AgreementRule& r) {
   cv::Mat warped;
-  cv::warpAffine(moved, warped, cv::Mat(moved_to_fixed), fixed.size(), cv::INTER_NEAREST, cv::BORDER_CONSTANT,
+  cv::warpAffine(moved, warped, cv::Mat(moved_to_fixed), fixed.cells.size(), cv::INTER_NEAREST, cv::BORDER_CONSTANT,
                  cv::Scalar(kUnknownCell));
-  const cv::Mat moved_walls = seenWalls(warped, r), fixed_walls = seenWalls(fixed, r);
-  cv::Mat dist;  // to the fixed walls, in cells
-  cv::distanceTransform(~fixed_walls, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE);
-  const cv::Mat on_known = moved_walls & (fixed != kUnknownCell), near = dist <= r.margin_cells;
-  cv::Mat open = on_known & ~near;
-  if (r.evidence_cells > 0) open &= dist <= r.evidence_cells;
+  const cv::Mat moved_walls = seenWalls(warped, r);
+  const cv::Mat on_known = moved_walls & (fixed.cells != kUnknownCell), near = fixed.dist <= r.margin_cells;
+  cv::Mat open = on_known & ~near, judged = on_known.clone();
+  if (r.evidence_cells > 0) open &= fixed.dist <= r.evidence_cells, judged &= fixed.dist <= r.evidence_cells;
   Agreement a;
   if (r.measure_across) a.across = weakestNormalSpread(moved_walls, on_known & near);
   a.walls = cv::countNonZero(moved_walls);
   a.overlap = cv::countNonZero(on_known);
+  a.judged = cv::countNonZero(judged);
   a.hits = cv::countNonZero(on_known & near);
   a.conflicts = cv::countNonZero(open);
   return a;
 }
 
-MutualAgreement mutualAgreement(const cv::Mat& cells_i, const cv::Mat& cells_j, const cv::Matx23d& j_to_i,
-                                const AgreementRule& r) {
+MutualAgreement mutualAgreement(const WallView& i, const WallView& j, const cv::Matx23d& j_to_i, const AgreementRule& r) {
   cv::Matx23d inv;
   cv::invertAffineTransform(j_to_i, inv);
-  return {agreementOf(cells_i, cells_j, j_to_i, r), agreementOf(cells_j, cells_i, inv, r)};
+  return {agreementOf(i, j.cells, j_to_i, r), agreementOf(j, i.cells, inv, r)};
 }
 
 cv::Matx23d refineAlignment(const cv::Mat& fixed, const cv::Mat& moved, const cv::Matx23d& moved_to_fixed,

@@ -363,6 +363,45 @@ TEST(CorrelativeSearch, OnePlaceThatAgreesIsAcceptedTwoAreAmbiguous) {
   EXPECT_NEAR(one.j_to_i(1, 2), 0.0, 1.0);
 }
 
+// A map of a changed building (furniture in j that i has not got: walls in i's open space, more than a strict
+// match allows) is placed when that place stands out, and refused when another place fits it as well.
+TEST(CorrelativeSearch, AChangedMapIsPlacedWhenItsPlaceStandsOutNotWhenAnotherFitsAsWell) {
+  cv::Mat room(60, 80, CV_8U, cv::Scalar(0));
+  cv::rectangle(room, cv::Rect(5, 5, 70, 50), cv::Scalar(100), 1);
+  cv::rectangle(room, cv::Rect(20, 5, 1, 40), cv::Scalar(100), cv::FILLED);
+  cv::rectangle(room, cv::Rect(60, 40, 15, 1), cv::Scalar(100), cv::FILLED);  // and one stub: no half-turn fits
+  cv::Mat furnished = room.clone();
+  cv::rectangle(furnished, cv::Rect(40, 18, 18, 18), cv::Scalar(100), 1);  // a cabinet i never saw
+  cv::Mat once(60, 160, CV_8U, cv::Scalar(0)), twice(60, 160, CV_8U, cv::Scalar(0));
+  room.copyTo(once(cv::Rect(0, 0, 80, 60)));
+  room.copyTo(twice(cv::Rect(0, 0, 80, 60))), room.copyTo(twice(cv::Rect(80, 0, 80, 60)));
+  mg::MergeSettings s;
+  s.min_overlap_walls = 10;
+  const mg::PairEstimate one = mg::searchPair(once, furnished, 0.05, s, 1, 20);
+  ASSERT_TRUE(one.ok) << one.reason;
+  EXPECT_NE(one.reason.find("standing out"), std::string::npos) << one.reason;  // not the strict rule
+  EXPECT_GT(one.conflict, s.weak_max_conflict);
+  EXPECT_NEAR(one.j_to_i(0, 2), 0.0, 1.0);
+  EXPECT_NEAR(one.j_to_i(1, 2), 0.0, 1.0);
+  const mg::PairEstimate two = mg::searchPair(twice, furnished, 0.05, s, 1, 20);
+  EXPECT_FALSE(two.ok) << two.reason;
+}
+
+// olin_ac109 (two runs, a door and a box moved): ORB finds too few inliers (confidence 0.43); the search places it
+// where ORB's own weak estimate put it (-3.3 deg, 0.16 m), with more walls in the other's open space than a strict
+// match allows.
+TEST(Merging, TwoRunsOfAChangedRoomArePlacedByTheSearchWhereTheirWallsAgree) {
+  REQUIRE_DATA(data("olin_ac109/ac109_2.yaml"));
+  mg::MergingPipeline p{mg::MergeSettings{}};
+  p.feed({fm::loadMapFile(data("olin_ac109/ac109_1.yaml")), fm::loadMapFile(data("olin_ac109/ac109_2.yaml"))});
+  ASSERT_TRUE(p.estimateTransforms(0)) << p.results()[1].reason;
+  ASSERT_EQ(p.pairs().size(), 1u);
+  EXPECT_NE(p.pairs()[0].estimate.reason.find("standing out"), std::string::npos) << p.pairs()[0].estimate.reason;
+  const fm::Pose2D& t = p.results()[1].global_T_grid;
+  EXPECT_NEAR(t.yaw / kDeg, -3.3, 1.5);
+  EXPECT_LT(std::hypot(t.x + 0.04, t.y - 0.16), 0.2);
+}
+
 TEST(Merging, DifferentBuildingsAreNotMerged) {
   REQUIRE_DATA(data("upenn_levine/levinelobby.yaml"));
   mg::MergingPipeline p{mg::MergeSettings{}};

@@ -29,9 +29,13 @@ struct MergeSettings {
   int min_overlap_walls = 50;         // wall cells in the overlap needed to confirm a merge
   bool search = true;                 // a pair ORB cannot place: the correlative search's hypotheses (see searchPair)
   double search_cell = 0.2;           // m: its coarse cell (larger on big grids: at most 256 cells a side)
-  int search_hypotheses = 4;
+  int search_hypotheses = 8;
   double min_hit_share = 0.8;         // a searched placement: this share of each grid's walls on the other's, both
                                       // ways, at most weak_max_conflict in open space, 4x min_overlap_walls overlap
+  double changed_min_hit_share = 0.7;  // or, maps of a changed building (another run or sensor: furniture moved, a
+                                       // door shut), this share both ways, at most max_conflict in open space, and
+  double min_distinctness = 1.5;       // standing out: its net agreement (walls on walls less walls in open space,
+                                       // the weaker way) this many times that of every other place
   int surface_cells = 2;              // there walls are cells this near a free cell (a filled-in solid is no wall)
   double min_overlap_share = 0.25;    // and of one grid's walls at least this share in the overlap
   double min_wall_across = 1.5;       // m of agreeing wall across the weakest direction, both ways (a straight

@@ -12,13 +12,14 @@ namespace merging {
 struct Agreement {
   int walls = 0;      // moved walls (seen, see AgreementRule)
   int overlap = 0;    // of them, on fixed known cells
+  int judged = 0;     // of those, where the fixed grid has evidence (within the evidence range of its walls)
   int hits = 0;       // of them, within the margin of a fixed wall
   int conflicts = 0;  // of them, in fixed open space (see above)
   double across = 0.0;  // how well the hits pin the transform down: the smaller eigenvalue of the scatter of their
                         // unit wall normals, in cells: wall across the weakest direction (0: one straight wall,
                         // that slides along itself; a room's corner: the shorter of its two walls)
-  double hitShare() const { return overlap > 0 ? static_cast<double>(hits) / overlap : 0.0; }
-  double conflictShare() const { return overlap > 0 ? static_cast<double>(conflicts) / overlap : 0.0; }
+  double hitShare() const { return judged > 0 ? static_cast<double>(hits) / judged : 0.0; }
+  double conflictShare() const { return judged > 0 ? static_cast<double>(conflicts) / judged : 0.0; }
   double overlapShare() const { return walls > 0 ? static_cast<double>(overlap) / walls : 0.0; }
 };
 
@@ -30,8 +31,19 @@ struct AgreementRule {
   bool measure_across = false;  // Agreement::across too (blurs and gradients of the whole image: not cheap)
 };
 
+// A fixed grid as agreement sees it: its cells, its walls (as the rule takes them) and the distance to them, made
+// once for judging many transforms.
+struct WallView {
+  cv::Mat cells, walls, dist;
+};
+WallView wallView(const cv::Mat& cells, const AgreementRule& r);
+
 // cells: images of one resolution (0..100, kUnknownCell); q_fixed = T q_moved in pixels.
-Agreement agreementOf(const cv::Mat& fixed, const cv::Mat& moved, const cv::Matx23d& moved_to_fixed, const AgreementRule& r);
+Agreement agreementOf(const WallView& fixed, const cv::Mat& moved, const cv::Matx23d& moved_to_fixed, const AgreementRule& r);
+inline Agreement agreementOf(const cv::Mat& fixed, const cv::Mat& moved, const cv::Matx23d& moved_to_fixed,
+                             const AgreementRule& r) {
+  return agreementOf(wallView(fixed, r), moved, moved_to_fixed, r);
+}
 
 // Both ways under one transform: j's walls on i (under j_to_i) and i's walls on j (under its inverse).
 struct MutualAgreement {
@@ -40,8 +52,11 @@ struct MutualAgreement {
   double hitShare() const { return std::min(on_i.hitShare(), on_j.hitShare()); }
   double conflictShare() const { return std::max(on_i.conflictShare(), on_j.conflictShare()); }
 };
-MutualAgreement mutualAgreement(const cv::Mat& cells_i, const cv::Mat& cells_j, const cv::Matx23d& j_to_i,
-                                const AgreementRule& r);
+MutualAgreement mutualAgreement(const WallView& i, const WallView& j, const cv::Matx23d& j_to_i, const AgreementRule& r);
+inline MutualAgreement mutualAgreement(const cv::Mat& cells_i, const cv::Mat& cells_j, const cv::Matx23d& j_to_i,
+                                       const AgreementRule& r) {
+  return mutualAgreement(wallView(cells_i, r), wallView(cells_j, r), j_to_i, r);
+}
 
 // T applied to a point.
 inline cv::Point2d applied(const cv::Matx23d& T, const cv::Point2d& p) {
