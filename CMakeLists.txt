@@ -342,13 +342,38 @@ if(SIMAVR_INCLUDE_DIR AND SIMAVR_LIBRARY)
   add_executable(firmware_sim_node src/nodes/firmware_sim_main.cpp)
   target_include_directories(firmware_sim_node PRIVATE ${catkin_INCLUDE_DIRS})
   target_link_libraries(firmware_sim_node fleet_mapping_firmware_sim ${catkin_LIBRARIES})
-  target_compile_definitions(firmware_sim_node PRIVATE FM_FIRMWARE_ELF="${FM_FIRMWARE_ELF}")
+  target_compile_definitions(firmware_sim_node PRIVATE FM_FIRMWARE_ELF="${FM_FIRMWARE_ELF}"
+    FM_FIRMWARE_INSTALLED_ELF="${CMAKE_INSTALL_PREFIX}/${CATKIN_PACKAGE_SHARE_DESTINATION}/firmware/tracked_robot.elf")
   add_executable(bench_serial src/bench/bench_serial.cpp)
   target_link_libraries(bench_serial fleet_mapping_firmware_sim fleet_mapping_serial_bridge)
   target_compile_definitions(bench_serial PRIVATE FM_FIRMWARE_DIR="${CMAKE_BINARY_DIR}/firmware")
   add_dependencies(bench_serial firmware)
 else()
   message(STATUS "libsimavr not found: no firmware-in-the-loop (scripts/test installs libsimavr-dev)")
+endif()
+
+# ---- install (catkin_make install: a robot's own ROS) ----
+# Every library and program defined above (the tests and fuzz targets come after), the headers, what launch
+# files find under $(find fleet_mapping) and the plugin descriptions.
+get_property(FM_TARGETS DIRECTORY PROPERTY BUILDSYSTEM_TARGETS)
+foreach(target ${FM_TARGETS})
+  get_target_property(type ${target} TYPE)
+  if(type MATCHES "^(EXECUTABLE|SHARED_LIBRARY|STATIC_LIBRARY|MODULE_LIBRARY)$")
+    list(APPEND FM_INSTALLED ${target})
+  endif()
+endforeach()
+install(TARGETS ${FM_INSTALLED}
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/ DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION})
+install(DIRECTORY launch config urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(FILES costmap_plugins.xml costmap_2d_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(PROGRAMS scripts/prefix_urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/scripts)
+catkin_install_python(PROGRAMS scripts/objectron_detector scripts/soak_patrol.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+if(FM_AVR_GXX)
+  install(DIRECTORY ${CMAKE_BINARY_DIR}/firmware/ DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/firmware
+    FILES_MATCHING PATTERN "*.elf" PATTERN "*.hex" PATTERN "CMakeFiles" EXCLUDE)
 endif()
 
 if(FM_FUZZ)
@@ -358,6 +383,23 @@ endif()
 # ---- tests ----
 if(CATKIN_ENABLE_TESTING)
   find_package(GTest REQUIRED)
+  # gtest's main: GTest::gtest_main from CMake 3.20; before, GTest::Main (FindGTest) or gtest_main (Noetic's catkin
+  # builds it from /usr/src/googletest). Debian's catkin looks only for GTest::gtest: with CMake < 3.20 it finds no
+  # gtest although FindGTest did, so GTest::gtest is made here.
+  if(TARGET GTest::gtest_main)
+    set(FM_GTEST_MAIN GTest::gtest_main)
+  elseif(TARGET gtest_main)
+    set(FM_GTEST_MAIN gtest_main)
+  else()
+    set(FM_GTEST_MAIN GTest::Main)
+  endif()
+  if(NOT TARGET GTest::gtest AND TARGET GTest::GTest)
+    add_library(GTest::gtest INTERFACE IMPORTED)
+    set_target_properties(GTest::gtest PROPERTIES INTERFACE_LINK_LIBRARIES GTest::GTest)
+    set(GTEST_FOUND TRUE)
+    set(GTEST_INCLUDE_DIRS "")
+    set(GTEST_LIBRARIES GTest::gtest)
+  endif()
   find_package(rostest REQUIRED)
   add_compile_definitions(FM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   include(test/tests.cmake)

@@ -1,7 +1,7 @@
 # Included from CMakeLists.txt when CATKIN_ENABLE_TESTING. Unit tests link the cores only.
 function(fm_unit_test name)
   catkin_add_gtest(${name} test/unit/${name}.cpp ${ARGN})
-  target_link_libraries(${name} fleet_mapping_sim fleet_mapping_mapping fleet_mapping_planning GTest::gtest_main)
+  target_link_libraries(${name} fleet_mapping_sim fleet_mapping_mapping fleet_mapping_planning ${FM_GTEST_MAIN})
   target_include_directories(${name} PRIVATE test)
 endfunction()
 
@@ -18,55 +18,55 @@ fm_unit_test(test_simulation)
 fm_unit_test(test_path_follower)
 
 catkin_add_gtest(test_map_file test/unit/test_map_file.cpp)
-target_link_libraries(test_map_file fleet_mapping_common GTest::gtest_main)
+target_link_libraries(test_map_file fleet_mapping_common ${FM_GTEST_MAIN})
 target_include_directories(test_map_file PRIVATE test)
 
 catkin_add_gtest(test_planning test/unit/test_planning.cpp)
-target_link_libraries(test_planning fleet_mapping_planning fleet_mapping_planning_ompl GTest::gtest_main)
+target_link_libraries(test_planning fleet_mapping_planning fleet_mapping_planning_ompl ${FM_GTEST_MAIN})
 
 # The mapping core on its own.
 catkin_add_gtest(test_mapper_state_file test/unit/test_mapper_state_file.cpp)
-target_link_libraries(test_mapper_state_file fleet_mapping_mapping GTest::gtest_main)
+target_link_libraries(test_mapper_state_file fleet_mapping_mapping ${FM_GTEST_MAIN})
 catkin_add_gtest(test_mapping_grid test/unit/test_mapping_grid.cpp)
-target_link_libraries(test_mapping_grid fleet_mapping_mapping GTest::gtest_main)
+target_link_libraries(test_mapping_grid fleet_mapping_mapping ${FM_GTEST_MAIN})
 catkin_add_gtest(test_scan_matcher test/unit/test_scan_matcher.cpp)
-target_link_libraries(test_scan_matcher fleet_mapping_mapping GTest::gtest_main)
+target_link_libraries(test_scan_matcher fleet_mapping_mapping ${FM_GTEST_MAIN})
 catkin_add_gtest(test_pose_graph test/unit/test_pose_graph.cpp)
-target_link_libraries(test_pose_graph fleet_mapping_pose_graph GTest::gtest_main)
+target_link_libraries(test_pose_graph fleet_mapping_pose_graph ${FM_GTEST_MAIN})
 catkin_add_gtest(test_mapping_real_data test/unit/test_mapping_real_data.cpp)
-target_link_libraries(test_mapping_real_data fleet_mapping_mapping fleet_mapping_pcd_io GTest::gtest_main)
+target_link_libraries(test_mapping_real_data fleet_mapping_mapping fleet_mapping_pcd_io ${FM_GTEST_MAIN})
 catkin_add_gtest(test_depth_odometry test/unit/test_depth_odometry.cpp)
-target_link_libraries(test_depth_odometry fleet_mapping_eval GTest::gtest_main)
+target_link_libraries(test_depth_odometry fleet_mapping_eval ${FM_GTEST_MAIN})
 target_include_directories(test_depth_odometry PRIVATE test)
 catkin_add_gtest(test_loop_closure test/unit/test_loop_closure.cpp)
-target_link_libraries(test_loop_closure fleet_mapping_eval GTest::gtest_main)
+target_link_libraries(test_loop_closure fleet_mapping_eval ${FM_GTEST_MAIN})
 target_include_directories(test_loop_closure PRIVATE test)
 catkin_add_gtest(test_mapping_sim test/unit/test_mapping_sim.cpp)
-target_link_libraries(test_mapping_sim fleet_mapping_eval GTest::gtest_main)
+target_link_libraries(test_mapping_sim fleet_mapping_eval ${FM_GTEST_MAIN})
 target_include_directories(test_mapping_sim PRIVATE test)
 
 # Map merging: real maps from ../shared/data (skipped when absent) and hand-made grids.
 catkin_add_gtest(test_merging test/unit/test_merging.cpp)
-target_link_libraries(test_merging fleet_mapping_merge_eval GTest::gtest_main)
+target_link_libraries(test_merging fleet_mapping_merge_eval ${FM_GTEST_MAIN})
 
 # Recognition: real clouds from ../shared/data (skipped when absent) and hand-made input.
 catkin_add_gtest(test_recognition test/unit/test_recognition.cpp)
-target_link_libraries(test_recognition fleet_mapping_recognition fleet_mapping_pcd_io GTest::gtest_main)
+target_link_libraries(test_recognition fleet_mapping_recognition fleet_mapping_pcd_io ${FM_GTEST_MAIN})
 
 catkin_add_gtest(test_pcd_header test/unit/test_pcd_header.cpp)
-target_link_libraries(test_pcd_header fleet_mapping_pcd_io ${PCL_LIBRARIES} GTest::gtest_main)  # PCL: the reference reader
+target_link_libraries(test_pcd_header fleet_mapping_pcd_io ${PCL_LIBRARIES} ${FM_GTEST_MAIN})  # PCL: the reference reader
 target_include_directories(test_pcd_header PRIVATE ${PCL_INCLUDE_DIRS} test)
 target_compile_definitions(test_pcd_header PRIVATE ${PCL_DEFINITIONS})
 
 catkin_add_gtest(test_recognition_sim test/unit/test_recognition_sim.cpp)
-target_link_libraries(test_recognition_sim fleet_mapping_recognition fleet_mapping_sim GTest::gtest_main)
+target_link_libraries(test_recognition_sim fleet_mapping_recognition fleet_mapping_sim ${FM_GTEST_MAIN})
 target_include_directories(test_recognition_sim PRIVATE test)
 
 # Conversions and params: the ROS layer without a roscore.
 catkin_add_gtest(test_conversions test/unit/test_conversions.cpp)
-target_link_libraries(test_conversions fleet_mapping_ros GTest::gtest_main)
+target_link_libraries(test_conversions fleet_mapping_ros ${FM_GTEST_MAIN})
 catkin_add_gtest(test_tf_policy test/unit/test_tf_policy.cpp)
-target_link_libraries(test_tf_policy fleet_mapping_ros GTest::gtest_main)
+target_link_libraries(test_tf_policy fleet_mapping_ros ${FM_GTEST_MAIN})
 
 # rostests: few, short, each launching the real launch files.
 function(fm_rostest name)
@@ -121,13 +121,13 @@ roslaunch_add_file_check(launch)
 # The rosserial wire header shared with the firmware (firmware/protocol), checked against roscpp.
 catkin_add_gtest(test_rosserial_wire test/unit/test_rosserial_wire.cpp)
 target_include_directories(test_rosserial_wire PRIVATE firmware/protocol test ${catkin_INCLUDE_DIRS})
-target_link_libraries(test_rosserial_wire ${catkin_LIBRARIES} GTest::gtest_main)
+target_link_libraries(test_rosserial_wire ${catkin_LIBRARIES} ${FM_GTEST_MAIN})
 
 # The firmware's behaviour (firmware/logic), compiled for the laptop.
 catkin_add_gtest(test_firmware_logic test/unit/test_firmware_logic.cpp firmware/logic/robot_logic.cpp
   firmware/logic/serial_node.cpp)
 target_include_directories(test_firmware_logic PRIVATE firmware/logic firmware/protocol test)
-target_link_libraries(test_firmware_logic GTest::gtest_main)
+target_link_libraries(test_firmware_logic ${FM_GTEST_MAIN})
 
 # The real firmware in simavr (needs avr-gcc for the ELF and libsimavr for the rig).
 if(TARGET fleet_mapping_firmware_sim AND FM_FIRMWARE_ELF)
@@ -135,29 +135,29 @@ if(TARGET fleet_mapping_firmware_sim AND FM_FIRMWARE_ELF)
   target_include_directories(test_firmware_in_simavr PRIVATE firmware/protocol test)
   target_compile_definitions(test_firmware_in_simavr PRIVATE FM_FIRMWARE_ELF="${FM_FIRMWARE_ELF}"
     FM_FIRMWARE_TEST_ELF="${CMAKE_BINARY_DIR}/firmware/tracked_robot_test_hooks.elf")
-  target_link_libraries(test_firmware_in_simavr fleet_mapping_firmware_sim fleet_mapping_serial_bridge GTest::gtest_main)
+  target_link_libraries(test_firmware_in_simavr fleet_mapping_firmware_sim fleet_mapping_serial_bridge ${FM_GTEST_MAIN})
   add_dependencies(test_firmware_in_simavr firmware)
 endif()
 
 # The bridge's rosserial session against the firmware's end, in memory.
 catkin_add_gtest(test_firmware_health test/unit/test_firmware_health.cpp)
-target_link_libraries(test_firmware_health fleet_mapping_serial_bridge GTest::gtest_main)
+target_link_libraries(test_firmware_health fleet_mapping_serial_bridge ${FM_GTEST_MAIN})
 catkin_add_gtest(test_serial_bridge test/unit/test_serial_bridge.cpp firmware/logic/robot_logic.cpp firmware/logic/serial_node.cpp)
 target_include_directories(test_serial_bridge PRIVATE firmware/logic test)
-target_link_libraries(test_serial_bridge fleet_mapping_serial_bridge GTest::gtest_main)
+target_link_libraries(test_serial_bridge fleet_mapping_serial_bridge ${FM_GTEST_MAIN})
 
 # The layered costmap core (costmap_2d's contract) on hand-made grids.
 catkin_add_gtest(test_costmap test/unit/test_costmap.cpp)
-target_link_libraries(test_costmap fleet_mapping_costmap GTest::gtest_main)
+target_link_libraries(test_costmap fleet_mapping_costmap ${FM_GTEST_MAIN})
 
 catkin_add_gtest(test_map_changes test/unit/test_map_changes.cpp)
-target_link_libraries(test_map_changes fleet_mapping_common GTest::gtest_main)
+target_link_libraries(test_map_changes fleet_mapping_common ${FM_GTEST_MAIN})
 
 catkin_add_gtest(test_infrastructure test/unit/test_infrastructure.cpp)
-target_link_libraries(test_infrastructure fleet_mapping_infrastructure GTest::gtest_main)
+target_link_libraries(test_infrastructure fleet_mapping_infrastructure ${FM_GTEST_MAIN})
 
 catkin_add_gtest(test_block_corridor test/unit/test_block_corridor.cpp)
-target_link_libraries(test_block_corridor fleet_mapping_planning GTest::gtest_main)
+target_link_libraries(test_block_corridor fleet_mapping_planning ${FM_GTEST_MAIN})
 
 # A third party's layer from its own package, built against this one and loaded by name (fleet_mapping unchanged).
 add_test(NAME third_party_layer COMMAND bash ${PROJECT_SOURCE_DIR}/test/third_party_layer.sh ${CMAKE_BINARY_DIR})
@@ -180,15 +180,15 @@ add_test(NAME objectron_detector_refuses
   COMMAND bash ${PROJECT_SOURCE_DIR}/test/objectron_detector_refuses.sh ${CMAKE_BINARY_DIR})
 
 catkin_add_gtest(test_infrastructure_tracking test/unit/test_infrastructure_tracking.cpp)
-target_link_libraries(test_infrastructure_tracking fleet_mapping_infrastructure GTest::gtest_main)
+target_link_libraries(test_infrastructure_tracking fleet_mapping_infrastructure ${FM_GTEST_MAIN})
 
 catkin_add_gtest(test_sim_box_detector test/unit/test_sim_box_detector.cpp)
-target_link_libraries(test_sim_box_detector fleet_mapping_sim_detectors GTest::gtest_main)
+target_link_libraries(test_sim_box_detector fleet_mapping_sim_detectors ${FM_GTEST_MAIN})
 
 catkin_add_gtest(test_infrastructure_map test/unit/test_infrastructure_map.cpp)
-target_link_libraries(test_infrastructure_map fleet_mapping_infrastructure GTest::gtest_main)
+target_link_libraries(test_infrastructure_map fleet_mapping_infrastructure ${FM_GTEST_MAIN})
 
 catkin_add_gtest(test_explorer test/unit/test_explorer.cpp)
-target_link_libraries(test_explorer fleet_mapping_exploration GTest::gtest_main)
+target_link_libraries(test_explorer fleet_mapping_exploration ${FM_GTEST_MAIN})
 catkin_add_gtest(test_exploration test/unit/test_exploration.cpp)
-target_link_libraries(test_exploration fleet_mapping_exploration GTest::gtest_main)
+target_link_libraries(test_exploration fleet_mapping_exploration ${FM_GTEST_MAIN})

@@ -12,6 +12,8 @@
 
 #include <cmath>
 
+#include <fstream>
+
 #include "fleet_mapping/firmware_sim/avr_rig.h"
 
 namespace fsim = fleet_mapping::firmware_sim;
@@ -20,7 +22,9 @@ int main(int argc, char** argv) {
   ros::init(argc, argv, "firmware_sim");
   ros::NodeHandle nh, pnh("~");
   fsim::AvrRigSettings s;
-  s.elf = pnh.param<std::string>("elf", FM_FIRMWARE_ELF);  // default: the one this build made
+  // default: the one this build made, or where `catkin_make install` put it when the build tree is gone
+  const bool built = std::ifstream(FM_FIRMWARE_ELF).good();
+  s.elf = pnh.param<std::string>("elf", built ? FM_FIRMWARE_ELF : FM_FIRMWARE_INSTALLED_ELF);
   s.pty_link = pnh.param<std::string>("pty", "/tmp/fleet_mapping_robot_tty");
   s.real_time_factor = pnh.param("real_time_factor", 1.0);
   const double max_speed = pnh.param("max_track_speed", 0.5), full_amps = pnh.param("amps_at_full_duty", 1.5);
