@@ -74,14 +74,20 @@ std::vector<Judged> judgedHypotheses(const cv::Mat& cells_i, const cv::Mat& cell
   return judged;
 }
 
-// The placement with the largest overlap that agrees under the changed-building rule, when every other place with
-// over half its overlap agrees (net) at most 1 / min_distinctness as well (maps of a changed building or another sensor: agreement alone is not enough, the
-// placement must also stand out, as Lowe's ratio test for a keypoint); nullptr when none does.
-const Judged* distinctPlacement(const std::vector<Judged>& judged, const MergeSettings& s, double metres_per_cell,
-                                const cv::Point2d& centre, int margin_cells) {
+// The agreeing placement (by the strict or the changed-building rule) with the largest overlap; nullptr: none.
+const Judged* largestAgreeing(const std::vector<Judged>& judged, const MergeSettings& s, double metres_per_cell, bool changed) {
   const Judged* best = nullptr;
   for (const Judged& h : judged)
-    if (agrees(h, s, metres_per_cell, true) && (!best || h.a.overlap() > best->a.overlap())) best = &h;
+    if (agrees(h, s, metres_per_cell, changed) && (!best || h.a.overlap() > best->a.overlap())) best = &h;
+  return best;
+}
+
+// Maps of a changed building or another sensor: agreement alone is not enough, the placement must also stand out
+// (as Lowe's ratio test for a keypoint): every other place with over half its overlap agrees (net) at most
+// 1 / min_distinctness as well. The largest such placement agreeing by the changed-building rule; nullptr: none.
+const Judged* distinctPlacement(const std::vector<Judged>& judged, const MergeSettings& s, double metres_per_cell,
+                                const cv::Point2d& centre, int margin_cells) {
+  const Judged* best = largestAgreeing(judged, s, metres_per_cell, true);
   if (!best) return nullptr;
   for (const Judged& h : judged)
     if (2 * h.a.overlap() > best->a.overlap() && elsewhere(best->j_to_i, h.j_to_i, centre, margin_cells) &&
@@ -99,10 +105,8 @@ PairEstimate searchPair(const cv::Mat& cells_i, const cv::Mat& cells_j, double m
   PairEstimate e;
   e.scale = 1.0;
   if (judged.empty()) return e.reason = "search: no walls to search with", e;
-  // The agreeing placement with the largest overlap; another place agreeing over half as much makes it ambiguous.
-  const Judged* best = nullptr;
-  for (const Judged& h : judged)
-    if (agrees(h, s, metres_per_cell) && (!best || h.a.overlap() > best->a.overlap())) best = &h;
+  // The strict rule's largest placement; another place agreeing over half as much makes it ambiguous.
+  const Judged* best = largestAgreeing(judged, s, metres_per_cell, false);
   const cv::Point2d centre(0.5 * cells_j.cols, 0.5 * cells_j.rows);
   for (const Judged& h : judged)
     if (best && &h != best && agrees(h, s, metres_per_cell) && 2 * h.a.overlap() > best->a.overlap() &&

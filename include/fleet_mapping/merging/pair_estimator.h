@@ -39,7 +39,9 @@ PairEstimate estimatePair(const GridFeatures& i, const GridFeatures& j, const Me
 // A pair ORB could not place: the correlative search's hypotheses (correlative_search.h), each refined
 // (wall_agreement.h) and scored both ways on walls a sensor saw (surface_cells); placed when one agrees (at least
 // min_hit_share of each grid's overlapping walls on the other's, at most weak_max_conflict in its open space, 4x
-// min_overlap_walls of overlap, both ways) and no other hypothesis that agrees lies elsewhere (ambiguous: refused).
+// min_overlap_walls of overlap, both ways) and no other hypothesis that agrees lies elsewhere (ambiguous: refused);
+// or, failing that, when one agrees by the changed-building rule (changed_min_hit_share, max_conflict) and stands
+// out: its net agreement min_distinctness times that of every other place with over half its overlap.
 PairEstimate searchPair(const cv::Mat& cells_i, const cv::Mat& cells_j, double metres_per_cell, const MergeSettings& s,
                         int margin_cells, int evidence_cells);
 
