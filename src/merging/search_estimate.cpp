@@ -60,9 +60,10 @@ std::vector<Judged> judgedHypotheses(const cv::Mat& cells_i, const cv::Mat& cell
   ss.cell = s.search_cell, ss.hypotheses = s.search_hypotheses, ss.occupied_threshold = s.occupied_threshold;
   std::vector<Judged> judged;
   const WallView view_i = wallView(cells_i, rule), view_j = wallView(cells_j, rule);
+  const AlignmentRefiner refiner(cells_i, cells_j, s.occupied_threshold);
   for (const SearchHypothesis& h : correlativeSearch(cells_i, cells_j, metres_per_cell, ss)) {
     Judged j;
-    j.j_to_i = refineAlignment(cells_i, cells_j, h.j_to_i, s.occupied_threshold);
+    j.j_to_i = refiner.refine(h.j_to_i);
     j.a = mutualAgreement(view_i, view_j, j.j_to_i, rule);
     if (agreesBarAcross(j.a, s, true) || agreesBarAcross(j.a, s, false)) {
       AgreementRule measured = rule;

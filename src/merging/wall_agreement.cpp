@@ -127,16 +127,19 @@ MutualAgreement mutualAgreement(const WallView& i, const WallView& j, const cv::
   return {agreementOf(i, j.cells, j_to_i, r), agreementOf(j, i.cells, inv, r)};
 }
 
-cv::Matx23d refineAlignment(const cv::Mat& fixed, const cv::Mat& moved, const cv::Matx23d& moved_to_fixed,
-                            int occupied_threshold) {
-  Chamfer f;
-  cv::distanceTransform(~wallMask(fixed, occupied_threshold), f.dist, cv::DIST_L2, cv::DIST_MASK_PRECISE);
-  f.known = fixed != kUnknownCell;
+AlignmentRefiner::AlignmentRefiner(const cv::Mat& fixed, const cv::Mat& moved, int occupied_threshold) {
+  cv::distanceTransform(~wallMask(fixed, occupied_threshold), dist_, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+  known_ = fixed != kUnknownCell;
   std::vector<cv::Point> px;
   cv::findNonZero(wallMask(moved, occupied_threshold), px);
   const size_t stride = px.size() / 4000 + 1;  // a few thousand walls measure it as well as all
+  for (size_t k = 0; k < px.size(); k += stride) moved_walls_.emplace_back(px[k].x, px[k].y);
+}
+
+cv::Matx23d AlignmentRefiner::refine(const cv::Matx23d& moved_to_fixed) const {
+  Chamfer f;
+  f.dist = dist_, f.known = known_, f.all = moved_walls_;
   cv::Point2d c(0, 0);
-  for (size_t k = 0; k < px.size(); k += stride) f.all.emplace_back(px[k].x, px[k].y);
   f.choose(moved_to_fixed);
   if (f.walls.empty()) return moved_to_fixed;
   for (const auto& p : f.walls) c += applied(moved_to_fixed, p);

@@ -11,7 +11,6 @@
 #include <std_srvs/Trigger.h>
 
 #include <cmath>
-
 #include <fstream>
 
 #include "fleet_mapping/firmware_sim/avr_rig.h"

@@ -5,6 +5,7 @@
 // moves the transform to bring the moved walls nearest the fixed ones (sub-cell, sub-degree).
 #include <algorithm>
 #include <opencv2/core.hpp>
+#include <vector>
 
 namespace fleet_mapping {
 namespace merging {
@@ -65,8 +66,20 @@ inline cv::Point2d applied(const cv::Matx23d& T, const cv::Point2d& p) {
 
 // Moves T (rotation about the moved walls' centre, translation) by descending the mean distance, capped at
 // 5 cells, from the moved walls on fixed known cells to the fixed walls: steps of 1 cell / 1 deg halved to 1/8.
-cv::Matx23d refineAlignment(const cv::Mat& fixed, const cv::Mat& moved, const cv::Matx23d& moved_to_fixed,
-                            int occupied_threshold);
+// Made once per pair of grids (the fixed walls' distance field, the moved walls), then refine() per transform.
+class AlignmentRefiner {
+ public:
+  AlignmentRefiner(const cv::Mat& fixed, const cv::Mat& moved, int occupied_threshold);
+  cv::Matx23d refine(const cv::Matx23d& moved_to_fixed) const;
+
+ private:
+  cv::Mat dist_, known_;
+  std::vector<cv::Point2d> moved_walls_;  // pixels of moved, thinned to a few thousand
+};
+inline cv::Matx23d refineAlignment(const cv::Mat& fixed, const cv::Mat& moved, const cv::Matx23d& moved_to_fixed,
+                                   int occupied_threshold) {
+  return AlignmentRefiner(fixed, moved, occupied_threshold).refine(moved_to_fixed);
+}
 
 }  // namespace merging
 }  // namespace fleet_mapping
