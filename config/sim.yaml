@@ -10,6 +10,8 @@ clock_start: 1.0          # sim time of the first step (s); 0 is "no time" to RO
 publish_depth_image: false  # also camera/depth/image_raw (32FC1) + camera_info
 motor_topic: robot/motor   # <robot>/<motor_topic>/{left,right}/speed (m/s) drive the tracks; hardware/motor when
                            # the firmware in simavr drives them (launch/firmware_sim.launch)
+firmware_robots: []       # robots whose tracks follow <robot>/hardware/motor only, whatever motor_topic says (a
+                           # fleet where one robot's firmware runs in simavr)
 world_frame: world        # frame of ground_truth/pose
 publish_world_tf: false   # true: world -> <robot>/odom on /tf_static (only when no mapper publishes map -> odom)
 camera:                   # Kinect-like structured-light sensor

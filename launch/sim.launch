@@ -10,6 +10,7 @@
   <arg name="world_tf_from_truth" default="false"/>  <!-- world -> odom follows the truth: a perfect localiser -->
   <arg name="wheel_odometry" default="true"/>  <!-- false: robots without encoders (robot.launch odometry:=depth) -->
   <arg name="motor_topic" default="robot/motor"/>  <!-- hardware/motor: the firmware in simavr drives the tracks -->
+  <arg name="firmware_robots" default="[]"/>  <!-- these robots' tracks follow <robot>/hardware/motor only (firmware_sim.launch) -->
   <!-- cmd_vel drives the tracks too, unless the firmware does (then only its PWM moves them) -->
   <arg name="cmd_vel" default="$(eval arg('motor_topic') != 'hardware/motor')"/>
   <param name="/use_sim_time" value="true"/>
@@ -17,6 +18,7 @@
     <rosparam command="load" file="$(arg config)"/>
     <param name="world" value="$(arg world)"/>
     <rosparam param="robots" subst_value="true">$(arg robots)</rosparam>
+    <rosparam param="firmware_robots" subst_value="true">$(arg firmware_robots)</rosparam>
     <param name="real_time_factor" value="$(arg real_time_factor)"/>
     <param name="seed" value="$(arg seed)"/>
     <param name="publish_world_tf" value="$(arg publish_world_tf)"/>

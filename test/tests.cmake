@@ -192,3 +192,6 @@ catkin_add_gtest(test_explorer test/unit/test_explorer.cpp)
 target_link_libraries(test_explorer fleet_mapping_exploration ${FM_GTEST_MAIN})
 catkin_add_gtest(test_exploration test/unit/test_exploration.cpp)
 target_link_libraries(test_exploration fleet_mapping_exploration ${FM_GTEST_MAIN})
+# The demo's run log, scoring against the world and report (fleet_run).
+fm_unit_test(test_fleet_run)
+target_link_libraries(test_fleet_run fleet_mapping_fleet_run)

@@ -9,10 +9,10 @@
 
 #include "bench_maps.h"
 #include "bench_util.h"
-#include "coverage_plot.h"
 #include "fleet_mapping/common/map_file.h"
 #include "fleet_mapping/common/param_source.h"
 #include "fleet_mapping/common/text_file.h"
+#include "fleet_mapping/eval/coverage_plot.h"
 #include "fleet_mapping/eval/exploration_run.h"
 #include "fleet_mapping/exploration/rrt_frontier_detector.h"
 #include "fleet_mapping/exploration/travel_distance.h"
@@ -31,7 +31,7 @@ struct Case {
 };
 
 Case runCase(const std::string& root, const std::string& world_name, int robots, bool rrt, int seed,
-            double time_limit, unsigned& collisions, std::vector<fm_bench::CoverageCurve>& curves) {
+            double time_limit, unsigned& collisions, std::vector<fm::eval::CoverageCurve>& curves) {
   const fm::sim::World world = fm::sim::loadWorldFile(root + "/config/worlds/" + world_name + ".yaml");
   fm::eval::ExplorationRunOptions o;
   o.urdf_xml = fm::readTextFile(root + "/urdf/tracked_robot.urdf");
@@ -97,7 +97,7 @@ void benchWorld(const std::string& root, const std::string& world, const std::st
   double coverage_min = 1.0;
   int unfinished = 0;
   std::vector<double> one, three;  // RRT time to 95 % over the seeds
-  std::vector<fm_bench::CoverageCurve> curves;
+  std::vector<fm::eval::CoverageCurve> curves;
   for (const bool rrt : {true, false})
     for (int robots = 1; robots <= 3; ++robots)
       for (int seed = 1; seed <= seeds; ++seed) {  // the simulator's noise and the RRT's samples
@@ -114,7 +114,7 @@ void benchWorld(const std::string& root, const std::string& world, const std::st
   std::printf("%s_coverage_min: %.3f fraction\n", label.c_str(), coverage_min);
   const std::string plot = root + "/results/exploration_coverage_" + label + ".png";
   std::system(("mkdir -p '" + root + "/results'").c_str());
-  if (!fm_bench::writeCoveragePlot(curves, world + ", " + std::to_string(6 * seeds) + " runs", plot))
+  if (!fm::eval::writeCoveragePlot(curves, world + ", " + std::to_string(6 * seeds) + " runs", plot))
     std::printf("coverage plot: cannot write %s\n", plot.c_str());
   std::fflush(stdout);
 }

@@ -20,16 +20,12 @@
 
 namespace fleet_mapping {
 namespace eval {
-namespace {
 
-namespace fx = exploration;
-
-// The free area a robot can drive over: its footprint anywhere its centre can get to from start (clear of walls
-// by radius); other free cells (slivers of a real plan a laser saw into) become -1.
+// Where the centre gets to (standable cells), then the footprint round those.
 OccupancyGridData drivableArea(OccupancyGridData truth, double radius, const Eigen::Vector2d& start) {
   OccupancyGridData walls = truth;
   for (int8_t& v : walls.data) v = v == 0 ? 0 : 100;
-  const fx::TravelDistance reach(walls, fx::standableCells(walls, radius), start, 0.0);
+  const exploration::TravelDistance reach(walls, exploration::standableCells(walls, radius), start, 0.0);
   cv::Mat away(truth.height, truth.width, CV_8U);  // 0 where the centre can get to: the distances measure to those
   for (int y = 0; y < truth.height; ++y)
     for (int x = 0; x < truth.width; ++x) away.at<uint8_t>(y, x) = reach.reaches(x, y) ? 0 : 255;
@@ -40,6 +36,10 @@ OccupancyGridData drivableArea(OccupancyGridData truth, double radius, const Eig
     if (truth.data[i] == 0 && cells.at<float>(static_cast<int>(i)) > n) truth.data[i] = -1;
   return truth;
 }
+
+namespace {
+
+namespace fx = exploration;
 
 struct Bot {
   size_t index;  // in the simulation

@@ -39,6 +39,8 @@ OccupancyGridData cropToKnown(const OccupancyGridData& g, int padding) {
 
 OccupancyGridData resampled(const OccupancyGridData& g, double resolution) {
   if (std::abs(resolution - g.resolution) < 1e-9 * g.resolution) return g;
+  const int whole = static_cast<int>(std::floor(resolution / g.resolution + 1e-6));
+  if (whole >= 2) return resampled(maxPooled(g, whole), resolution);  // coarser: keep walls thinner than a cell
   const double k = g.resolution / resolution;
   const cv::Size size(std::max(1, static_cast<int>(std::lround(g.width * k))), std::max(1, static_cast<int>(std::lround(g.height * k))));
   cv::Mat out;

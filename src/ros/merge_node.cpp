@@ -215,6 +215,8 @@ void MergeNode::compose() {
 
 void MergeNode::publishTf() {
   const ros::Time now = ros::Time::now();
+  if (now <= last_tf_stamp_) return;  // sim time: the timer can fire twice within one /clock tick
+  last_tf_stamp_ = now;
   std::lock_guard<std::mutex> lock(mutex_);
   for (const auto& [name, r] : robots_)
     if (r.world_T_map && r.have_grid) tf_.sendTransform(ros_conv::toTransform(*r.world_T_map, node_.world_frame, r.map_frame, now));

@@ -6,7 +6,9 @@
 #include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/Image.h>
 #include <sensor_msgs/PointCloud2.h>
+#include <std_msgs/UInt32.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "fleet_mapping/common/settings_error.h"
@@ -28,6 +30,7 @@ SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {
   params.read("publish_depth_image", publish_depth_image_);
   params.read("motor_topic", motor_topic_);
   params.read("cmd_vel", cmd_vel_);
+  params.read("firmware_robots", firmware_robots_);
   params.read("world_frame", world_frame_);
   params.read("publish_world_tf", publish_world_tf_);
   params.read("world_tf_from_truth", world_tf_from_truth_);
@@ -64,12 +67,15 @@ void SimNode::addRobot(const std::string& name) {
     io.depth = rn.advertise<sensor_msgs::Image>("camera/depth/image_raw", 2);
     io.info = rn.advertise<sensor_msgs::CameraInfo>("camera/depth/camera_info", 2);
   }
-  io.subs.push_back(rn.subscribe<std_msgs::Float32>(motor_topic_ + "/left/speed", 10,
+  io.collisions = rn.advertise<std_msgs::UInt32>("ground_truth/collisions", 1, true);
+  const bool firmware = std::find(firmware_robots_.begin(), firmware_robots_.end(), name) != firmware_robots_.end();
+  const std::string motor = firmware ? "hardware/motor" : motor_topic_;
+  io.subs.push_back(rn.subscribe<std_msgs::Float32>(motor + "/left/speed", 10,
                                                     [this, i](const auto& m) { onTrack(i, true, m); }));
-  io.subs.push_back(rn.subscribe<std_msgs::Float32>(motor_topic_ + "/right/speed", 10,
+  io.subs.push_back(rn.subscribe<std_msgs::Float32>(motor + "/right/speed", 10,
                                                     [this, i](const auto& m) { onTrack(i, false, m); }));
-  if (cmd_vel_) io.subs.push_back(rn.subscribe<geometry_msgs::Twist>("cmd_vel", 10, [this, i](const auto& m) { onTwist(i, m); }));
-  else ROS_INFO("sim: %s's tracks follow %s only (cmd_vel not subscribed)", name.c_str(), (motor_topic_ + "/*/speed").c_str());
+  if (cmd_vel_ && !firmware) io.subs.push_back(rn.subscribe<geometry_msgs::Twist>("cmd_vel", 10, [this, i](const auto& m) { onTwist(i, m); }));
+  else ROS_INFO("sim: %s's tracks follow %s only (cmd_vel not subscribed)", name.c_str(), rn.resolveName(motor + "/*/speed").c_str());
   io_.push_back(std::move(io));
 }
 
@@ -102,7 +108,7 @@ ros::Time SimNode::stamp() const { return ros::Time(clock_start_ + sim_->time())
 
 void SimNode::publishOdometry(size_t i, const ros::Time& stamp) {
   const sim::SimRobot& r = sim_->robot(i);
-  const RobotIo& io = io_[i];
+  RobotIo& io = io_[i];
   nav_msgs::Odometry odom;
   odom.header.stamp = stamp;
   odom.header.frame_id = io.prefix + "odom";
@@ -123,6 +129,11 @@ void SimNode::publishOdometry(size_t i, const ros::Time& stamp) {
   truth.header.frame_id = world_frame_;
   truth.pose = ros_conv::toPose(r.base.pose());
   io.truth.publish(truth);
+  if (static_cast<long>(r.collisions) == io.collisions_sent) return;
+  std_msgs::UInt32 c;  // steps refused because the footprint would touch something (latched, sent when it changes)
+  c.data = r.collisions;
+  io.collisions.publish(c);
+  io.collisions_sent = r.collisions;
 }
 
 void SimNode::publishCamera(size_t i, const ros::Time& stamp) {

@@ -70,6 +70,11 @@ TEST(ConfigFiles, EveryNodeConfigHasAReaderAndValidates) {
          fleet_mapping::merging::readMergeNodeSettings(p);
          EXPECT_TRUE(fleet_mapping::merging::readInitialPose(p, "robot2"));
        }},
+      {"merger_willow.yaml",
+       [](const YamlParamSource& p) {
+         fleet_mapping::merging::readMergeNodeSettings(p);
+         EXPECT_TRUE(fleet_mapping::merging::readInitialPose(p, "robot3"));
+       }},
       {"costmap.yaml", readCostmap},
       {"exploration.yaml",
        [](const YamlParamSource& p) {

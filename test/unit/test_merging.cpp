@@ -172,6 +172,18 @@ TEST(GridImage, MaxPoolingKeepsWallsAndUnknownOnlyWhereNothingIsKnown) {
   EXPECT_EQ(p.at(1, 0), -1);   // nothing known
 }
 
+TEST(GridImage, ResamplingFiveTimesCoarserKeepsAOneCellWall) {
+  fm::OccupancyGridData g = filled(100, 100, 0);  // 1 cm cells, free, a wall one cell thick at column 36
+  g.resolution = 0.01;
+  for (int y = 0; y < g.height; ++y) g.data[static_cast<size_t>(y) * g.width + 36] = 100;
+  const auto r = mg::resampled(g, 0.05);
+  ASSERT_EQ(r.width, 20);
+  for (int y = 0; y < r.height; ++y) {
+    EXPECT_EQ(r.at(7, y), 100) << "row " << y;  // 36 cm falls in the 35-40 cm cell (whose nearest sample is 37 cm)
+    EXPECT_EQ(r.at(8, y), 0);
+  }
+}
+
 TEST(Merging, ThreeGridsChainThroughTheSpanningTree) {
   REQUIRE_DATA(data("willow/navigation_stage_willow-full-0.05.pgm"));
   const auto known = mg::cropToKnown(willow(), 0);

@@ -54,6 +54,9 @@ struct ExplorationRunResult {
 ExplorationRunResult runExplorationInSim(const sim::World& world, const ExplorationRunOptions& options);
 // Fraction of truth's free cells (0) that map (any geometry) knows free: the runs' coverage, and exploration.test's.
 double coverageOf(const OccupancyGridData& truth, const OccupancyGridData& map);
+// The free area a robot of this radius can drive over: its footprint anywhere its centre can get to from start
+// (clear of walls by radius); truth's other free cells (slivers of a real plan a laser saw into) become -1.
+OccupancyGridData drivableArea(OccupancyGridData truth, double radius, const Eigen::Vector2d& start);
 
 }  // namespace eval
 }  // namespace fleet_mapping

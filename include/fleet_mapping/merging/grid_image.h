@@ -19,7 +19,8 @@ std::string gridProblem(const OccupancyGridData& g);
 // the origin moved so every kept cell stays where it was in the grid's frame.
 OccupancyGridData cropToKnown(const OccupancyGridData& g, int padding);
 
-// The same area at another resolution (nearest cell).
+// The same area at another resolution: the nearest cell, but at 2x coarser or more max-pooled first (a wall
+// thinner than the new cells stays a wall).
 OccupancyGridData resampled(const OccupancyGridData& g, double resolution);
 
 // factor x factor blocks -> one cell: the largest known value (a wall anywhere in the block is a wall),

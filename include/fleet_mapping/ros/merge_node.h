@@ -64,6 +64,7 @@ class MergeNode {
   OccupancyGridData merged_;
   cv::Mat overlay_;
   tf2_ros::TransformBroadcaster tf_;
+  ros::Time last_tf_stamp_;  // one TF per clock tick: a repeated stamp makes every listener warn (TF_REPEATED_DATA)
   ros::Timer discover_timer_, merge_timer_, tf_timer_;
   std::mutex mutex_;  // robots_, reference_, merged_, overlay_ between the spinner and the estimation thread
   std::unique_ptr<merging::MergingPipeline> estimator_;  // the estimation thread's only

@@ -24,7 +24,8 @@ class SimNode {
  private:
   struct RobotIo {
     std::string prefix;  // TF prefix, "robot1/"
-    ros::Publisher cloud, depth, info, odom, truth;
+    ros::Publisher cloud, depth, info, odom, truth, collisions;
+    long collisions_sent = -1;  // the count last published on ground_truth/collisions
     std::vector<ros::Subscriber> subs;
     double left = 0.0, right = 0.0;
   };
@@ -48,6 +49,8 @@ class SimNode {
   bool publish_depth_image_ = false;
   std::string motor_topic_ = "robot/motor";  // <robot>/<motor_topic>/{left,right}/speed drive the tracks
                                              // (hardware/motor when the firmware in simavr drives them)
+  std::vector<std::string> firmware_robots_;  // their tracks follow <robot>/hardware/motor only (the firmware in
+                                              // simavr drives them), whatever motor_topic says
   bool cmd_vel_ = true;  // <robot>/cmd_vel drives them too (off when the firmware drives: no way round its fail-safes)
   bool wheel_odometry_ = true;     // false: no <robot>/odom nor odom -> base_link (the robots have no encoders)
   bool publish_world_tf_ = false;  // world -> <robot>/odom from ground truth (no mapper running)

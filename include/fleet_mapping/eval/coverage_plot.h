@@ -1,6 +1,6 @@
 #pragma once
-// bench_exploration's coverage-over-time plot: one line per run (colour by robot count, solid RRT, thin the
-// wavefront baseline), time on x, coverage 0..1 on y, the 95 % line dashed. Written as a PNG.
+// Coverage over time as a PNG: one line per run (colour by robot count, thick RRT, thin the wavefront baseline),
+// time on x, coverage 0..1 on y, the 95 % line dashed. bench_exploration's runs and the demo's report.
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -9,7 +9,8 @@
 #include <utility>
 #include <vector>
 
-namespace fm_bench {
+namespace fleet_mapping {
+namespace eval {
 
 struct CoverageCurve {
   int robots = 1;
@@ -17,7 +18,10 @@ struct CoverageCurve {
   std::vector<std::pair<double, double>> points;  // (s, fraction)
 };
 
-inline bool writeCoveragePlot(const std::vector<CoverageCurve>& curves, const std::string& title, const std::string& path) {
+inline const char* kCoverageLegend = "(red 1, green 2, blue 3 robots; thick RRT, thin wavefront; dashed 95 %; time s)";
+
+inline bool writeCoveragePlot(const std::vector<CoverageCurve>& curves, const std::string& title, const std::string& path,
+                              const std::string& legend = kCoverageLegend) {
   const int w = 900, h = 520, left = 60, bottom = 50, top = 40, right = 20;
   cv::Mat img(h, w, CV_8UC3, cv::Scalar(255, 255, 255));
   double t_max = 1.0;
@@ -37,9 +41,10 @@ inline bool writeCoveragePlot(const std::vector<CoverageCurve>& curves, const st
     for (size_t i = 1; i < c.points.size(); ++i)
       cv::line(img, px(c.points[i - 1].first, c.points[i - 1].second), px(c.points[i].first, c.points[i].second),
                colour[std::clamp(c.robots, 0, 3)], c.rrt ? 2 : 1, cv::LINE_AA);
-  cv::putText(img, title + "  (red 1, green 2, blue 3 robots; thick RRT, thin wavefront; dashed 95 %; time s)",
+  cv::putText(img, title + "  " + legend,
               cv::Point(left, 25), cv::FONT_HERSHEY_SIMPLEX, 0.45, {0, 0, 0});
   return cv::imwrite(path, img);
 }
 
-}  // namespace fm_bench
+}  // namespace eval
+}  // namespace fleet_mapping

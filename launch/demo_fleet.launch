@@ -1,0 +1,61 @@
+<!-- The main job (scripts/demo): three robots map a building they do not know by themselves. Each robot has
+     odometry from its depth camera (no wheel encoders, as the thesis robot), its mapper, costmap, planner and
+     mission; the fleet has the merger (the robots' spawn poses unknown to it unless known_poses:=true; robot1's
+     map frame is the merged map's) and exploration on the merged /map. fleet_monitor_node prints a progress line
+     every few seconds, ends the run when exploration says "explored" or at time_limit (s of sim time), saves the
+     maps and writes the run's log to results_dir; then scripts/demo runs fleet_report on it. robots:=2 runs
+     robot1 and robot2 only (the quick demo). -->
+<launch>
+  <arg name="world" default="$(find fleet_mapping)/config/worlds/willow_offices.yaml"/>
+  <arg name="robots" default="3"/>  <!-- 2 or 3 -->
+  <arg name="results_dir" default="$(find fleet_mapping)/results"/>
+  <arg name="time_limit" default="780"/>
+  <arg name="known_poses" default="false"/>  <!-- true: the merger places maps by the spawn poses in known_poses_file -->
+  <arg name="known_poses_file" default="$(find fleet_mapping)/config/merger_willow.yaml"/>
+  <arg name="odometry" default="depth"/>  <!-- wheels: the simulator's wheel odometry (with drift) and the mapper's matching -->
+  <arg name="detector" default="rrt"/>
+  <arg name="rviz" default="false"/>
+  <arg name="robot_names" value="$(eval '[robot1, robot2, robot3]' if int(robots) == 3 else '[robot1, robot2]')"/>
+  <arg name="depth" value="$(eval odometry == 'depth')"/>
+  <include file="$(find fleet_mapping)/launch/sim.launch">
+    <arg name="world" value="$(arg world)"/>
+    <arg name="robots" value="$(arg robot_names)"/>
+    <arg name="wheel_odometry" value="$(eval not depth)"/>
+  </include>
+  <include file="$(find fleet_mapping)/launch/robot.launch">
+    <arg name="ns" value="robot1"/>
+    <arg name="mission" value="true"/>
+    <arg name="align_at_goal" value="true"/>
+    <arg name="odometry" value="$(arg odometry)"/>
+    <arg name="drift_correction" value="$(eval not depth)"/>
+  </include>
+  <include file="$(find fleet_mapping)/launch/robot.launch">
+    <arg name="ns" value="robot2"/>
+    <arg name="mission" value="true"/>
+    <arg name="align_at_goal" value="true"/>
+    <arg name="odometry" value="$(arg odometry)"/>
+    <arg name="drift_correction" value="$(eval not depth)"/>
+  </include>
+  <include if="$(eval int(robots) == 3)" file="$(find fleet_mapping)/launch/robot.launch">
+    <arg name="ns" value="robot3"/>
+    <arg name="mission" value="true"/>
+    <arg name="align_at_goal" value="true"/>
+    <arg name="odometry" value="$(arg odometry)"/>
+    <arg name="drift_correction" value="$(eval not depth)"/>
+  </include>
+  <include file="$(find fleet_mapping)/launch/merger.launch">
+    <arg name="poses" value="$(eval known_poses_file if known_poses else '')"/>
+  </include>
+  <param name="/map_merge/reference_robot" value="robot1"/>
+  <include file="$(find fleet_mapping)/launch/exploration.launch">
+    <arg name="robots" value="$(arg robot_names)"/>
+    <arg name="detector" value="$(arg detector)"/>
+  </include>
+  <node pkg="fleet_mapping" type="fleet_monitor_node" name="fleet_monitor" output="screen" required="true">
+    <rosparam param="robots" subst_value="true">$(arg robot_names)</rosparam>
+    <param name="world" value="$(arg world)"/>
+    <param name="results_dir" value="$(arg results_dir)"/>
+    <param name="time_limit" value="$(arg time_limit)"/>
+  </node>
+  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find fleet_mapping)/config/fleet.rviz"/>
+</launch>

@@ -1,0 +1,152 @@
+#include "fleet_mapping/fleet_run/run_figures.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cstdio>
+
+#include "fleet_mapping/common/pose_lift.h"
+#include "fleet_mapping/common/settings_error.h"
+#include "fleet_mapping/eval/exploration_run.h"
+#include "fleet_mapping/eval/mapping_run.h"
+
+namespace fleet_mapping {
+namespace fleet_run {
+
+void ScoringSettings::validate() const {
+  require(resolution > 0.0, "resolution", "must be > 0 m");
+  require(wall_tolerance >= 0.0, "wall_tolerance", "must be >= 0 m");
+  require(band_high > band_low, "band_high", "must be above band_low");
+  require(robot_radius >= 0.0, "robot_radius", "must be >= 0 m");
+}
+
+namespace {
+
+// The merged map resampled onto the truth's grid (world frame): per truth cell 1 free, 2 wall, 0 unknown, as the
+// merged map's cells that fall in it say (a wall anywhere in it wins, then free).
+cv::Mat mergedOnTruth(const OccupancyGridData& merged, const Pose2D& world_T_merged, const GridGeometry& truth) {
+  cv::Mat out = cv::Mat::zeros(truth.height, truth.width, CV_8U);
+  for (int y = 0; y < merged.height; ++y)
+    for (int x = 0; x < merged.width; ++x) {
+      const int8_t v = merged.at(x, y);
+      if (v < 0) continue;
+      const Eigen::Vector2i c = truth.cellOf(transformPoint(world_T_merged, merged.centreOf({x, y})));
+      if (!truth.inside(c.x(), c.y())) continue;
+      uint8_t& o = out.at<uint8_t>(c.y(), c.x());
+      o = std::max<uint8_t>(o, v >= 65 ? 2 : (v <= 19 ? 1 : o));
+    }
+  return out;
+}
+
+// Distance (m) from each cell to the nearest cell where mask is set.
+cv::Mat distanceTo(const cv::Mat& mask, double resolution) {
+  cv::Mat d;
+  cv::distanceTransform(mask == 0, d, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+  return d * resolution;
+}
+
+// Precision: mapped walls near a true wall; recall: true wall faces (walls beside reachable free space) near a
+// mapped wall; coverage: reachable free cells the merged map knows.
+void scoreWalls(const OccupancyGridData& truth, const cv::Mat& mapped, const ScoringSettings& s, RunFigures& f) {
+  cv::Mat true_wall(truth.height, truth.width, CV_8U), reach(truth.height, truth.width, CV_8U);
+  for (int y = 0; y < truth.height; ++y)
+    for (int x = 0; x < truth.width; ++x) true_wall.at<uint8_t>(y, x) = truth.at(x, y) == 100, reach.at<uint8_t>(y, x) = truth.at(x, y) == 0;
+  cv::Mat near_reach;
+  cv::dilate(reach, near_reach, cv::Mat::ones(3, 3, CV_8U));
+  const cv::Mat to_true = distanceTo(true_wall, truth.resolution), to_mapped = distanceTo(mapped == 2, truth.resolution);
+  size_t walls = 0, right = 0, faces = 0, found = 0, free = 0, known = 0;
+  for (int y = 0; y < truth.height; ++y)
+    for (int x = 0; x < truth.width; ++x) {
+      const uint8_t m = mapped.at<uint8_t>(y, x);
+      if (m == 2) ++walls, right += to_true.at<float>(y, x) <= s.wall_tolerance;
+      if (true_wall.at<uint8_t>(y, x) && near_reach.at<uint8_t>(y, x)) ++faces, found += to_mapped.at<float>(y, x) <= s.wall_tolerance;
+      if (reach.at<uint8_t>(y, x)) ++free, known += m != 0;
+    }
+  f.merged_wall_precision = walls ? static_cast<double>(right) / walls : 0.0;
+  f.merged_wall_recall = faces ? static_cast<double>(found) / faces : 0.0;
+  f.coverage = free ? static_cast<double>(known) / free : 0.0;
+}
+
+void scoreObjects(const RunInputs& in, RunFigures& f) {
+  for (const auto& [robot, objects] : in.robot_objects) {
+    const sim::RobotSpawn* spawn = in.world->findRobot(robot);
+    if (!spawn) continue;
+    for (const mapping::MapObject& o : objects) {
+      ObjectFound found{robot, o.name};
+      const Eigen::Vector2d p = transformPoint(spawn->pose, o.position.head<2>());
+      found.x = p.x(), found.y = p.y();
+      for (const sim::WorldObject& w : in.world->objects)
+        if (w.name == o.name) {
+          const double e = (w.position.head<2>() - p).norm();
+          found.error = found.error < 0.0 ? e : std::min(found.error, e);
+        }
+      f.objects.push_back(found);
+      f.object_error_max_m = std::max(f.object_error_max_m, found.error);
+    }
+  }
+}
+
+void scoreLog(const RunLog& log, RunFigures& f) {
+  f.robots = log.robots.size();
+  for (const auto& [name, r] : log.robots) {
+    f.robots_placed += placedAtEnd(log, name);
+    f.collisions += r.collisions;
+    f.bytes_per_s_per_robot_max = std::max(f.bytes_per_s_per_robot_max, r.bytes_sent + r.bytes_received);
+  }
+  f.run_minutes = log.wall_minutes;
+  f.end_reason = log.end_reason;
+}
+
+std::string fixed(double v, int digits) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.*f", digits, v);
+  return b;
+}
+
+}  // namespace
+
+RunFigures scoreRun(const RunInputs& in, const ScoringSettings& s) {
+  s.validate();
+  if (!in.world || !in.log) throw SettingsError("scoreRun: the world and the run's log are required");
+  if (in.world->robots.empty()) throw SettingsError("scoreRun: the world has no robots");
+  RunFigures f;
+  const Pose2D start = in.world->robots.front().pose;
+  OccupancyGridData truth = eval::groundTruthGrid(*in.world, s.resolution, s.band_low, s.band_high, start);
+  if (s.robot_radius > 0.0) truth = eval::drivableArea(std::move(truth), s.robot_radius, {start.x, start.y});
+  scoreWalls(truth, mergedOnTruth(in.merged, in.world_T_merged, truth), s, f);
+  scoreObjects(in, f);
+  scoreLog(*in.log, f);
+  return f;
+}
+
+std::vector<Check> checkRun(const RunFigures& f, const Bounds& b) {
+  std::vector<Check> c;
+  c.push_back({"coverage", fixed(f.coverage, 3), ">= " + fixed(b.coverage, 2), f.coverage >= b.coverage});
+  c.push_back({"robots placed", std::to_string(f.robots_placed) + " of " + std::to_string(f.robots), "all",
+               f.robots > 0 && f.robots_placed == f.robots});
+  c.push_back({"merged wall precision", fixed(f.merged_wall_precision, 3), ">= " + fixed(b.precision, 2), f.merged_wall_precision >= b.precision});
+  c.push_back({"merged wall recall", fixed(f.merged_wall_recall, 3), ">= " + fixed(b.recall, 2), f.merged_wall_recall >= b.recall});
+  if (b.objects_expected)
+    c.push_back({"object error max", f.object_error_max_m < 0.0 ? "none found" : fixed(f.object_error_max_m, 3) + " m",
+                 "<= " + fixed(b.object_error_m, 2) + " m", f.object_error_max_m >= 0.0 && f.object_error_max_m <= b.object_error_m});
+  c.push_back({"collisions", std::to_string(f.collisions), "<= " + std::to_string(b.collisions), f.collisions <= b.collisions});
+  c.push_back({"run time", fixed(f.run_minutes, 1) + " min", "<= " + fixed(b.minutes, 0) + " min", f.run_minutes <= b.minutes});
+  c.push_back({"ended by itself", f.end_reason, "explored", f.end_reason == "explored"});
+  return c;
+}
+
+std::string summaryText(const RunFigures& f) {
+  std::string s;
+  s += "coverage: " + fixed(f.coverage, 3) + " fraction\n";
+  s += "robots_placed: " + std::to_string(f.robots_placed) + " count (of " + std::to_string(f.robots) + ")\n";
+  s += "merged_wall_precision: " + fixed(f.merged_wall_precision, 3) + " fraction\n";
+  s += "merged_wall_recall: " + fixed(f.merged_wall_recall, 3) + " fraction\n";
+  s += "object_error_max_m: " + (f.object_error_max_m < 0.0 ? std::string("none") : fixed(f.object_error_max_m, 3)) + " m\n";
+  s += "collisions: " + std::to_string(f.collisions) + " count\n";
+  s += "run_minutes: " + fixed(f.run_minutes, 1) + " min\n";
+  s += "bytes_per_s_per_robot_max: " + fixed(f.bytes_per_s_per_robot_max, 0) + " B/s\n";
+  return s;
+}
+
+}  // namespace fleet_run
+}  // namespace fleet_mapping
