@@ -1,4 +1,5 @@
-<!-- The main job (scripts/demo): three robots map a building they do not know by themselves. Each robot has
+<!-- The main job (scripts/demo): three robots map a building they do not know by themselves. robot1's tracks
+     are driven by its firmware running in simavr, through the serial bridge (firmware:=false: directly). Each robot has
      odometry from its depth camera (no wheel encoders, as the thesis robot), its mapper, costmap, planner and
      mission; the fleet has the merger (the robots' spawn poses unknown to it unless known_poses:=true; robot1's
      map frame is the merged map's) and exploration on the merged /map. fleet_monitor_node prints a progress line
@@ -14,6 +15,7 @@
   <arg name="known_poses_file" default="$(find fleet_mapping)/config/merger_willow.yaml"/>
   <arg name="odometry" default="depth"/>  <!-- wheels: the simulator's wheel odometry (with drift) and the mapper's matching -->
   <arg name="detector" default="rrt"/>
+  <arg name="firmware" default="true"/>  <!-- robot1's tracks driven by its firmware in simavr through the serial bridge -->
   <arg name="rviz" default="false"/>
   <arg name="robot_names" value="$(eval '[robot1, robot2, robot3]' if int(robots) == 3 else '[robot1, robot2]')"/>
   <arg name="depth" value="$(eval odometry == 'depth')"/>
@@ -21,10 +23,12 @@
     <arg name="world" value="$(arg world)"/>
     <arg name="robots" value="$(arg robot_names)"/>
     <arg name="wheel_odometry" value="$(eval not depth)"/>
+    <arg name="firmware_robots" value="$(eval '[robot1]' if firmware else '[]')"/>
   </include>
   <include file="$(find fleet_mapping)/launch/robot.launch">
     <arg name="ns" value="robot1"/>
     <arg name="mission" value="true"/>
+    <arg name="mission_tracks" value="$(eval not firmware)"/>  <!-- cmd_vel -> cmd_vel_tracks -> the bridge -> the firmware -->
     <arg name="align_at_goal" value="true"/>
     <arg name="odometry" value="$(arg odometry)"/>
     <arg name="drift_correction" value="$(eval not depth)"/>
@@ -43,10 +47,16 @@
     <arg name="odometry" value="$(arg odometry)"/>
     <arg name="drift_correction" value="$(eval not depth)"/>
   </include>
+  <include if="$(arg firmware)" file="$(find fleet_mapping)/launch/firmware_sim.launch">
+    <arg name="ns" value="robot1"/>
+    <arg name="pty" value="/tmp/$(anon fleet_mapping_demo_tty)"/>
+  </include>
   <include file="$(find fleet_mapping)/launch/merger.launch">
     <arg name="poses" value="$(eval known_poses_file if known_poses else '')"/>
   </include>
   <param name="/map_merge/reference_robot" value="robot1"/>
+  <!-- the merged map at 5 cm, as exploration coarsens it anyway: the mappers' 1 cm maps max-pooled -->
+  <param name="/map_merge/resolution" value="0.05"/>
   <include file="$(find fleet_mapping)/launch/exploration.launch">
     <arg name="robots" value="$(arg robot_names)"/>
     <arg name="detector" value="$(arg detector)"/>

@@ -59,14 +59,21 @@ void objectTable(std::ostream& o, const RunFigures& f) {
   o << "</table>\n";
 }
 
-void robotTable(std::ostream& o, const RunLog& log) {
-  o << "<h2>Robots</h2>\n<table><tr><th>robot</th><th>last state</th><th>placed</th><th>collisions</th><th>objects</th>"
-    << "<th>sent (B/s)</th><th>received (B/s)</th></tr>\n";
+void robotTable(std::ostream& o, const RunLog& log, const RunFigures& f) {
+  o << "<h2>Robots</h2>\n<p>Own map: the robot's map laid at its true spawn pose, its walls against the world's (what its "
+    << "odometry and mapper got wrong); placement: where the merger put its map against the spawn poses.</p>\n<table><tr>"
+    << "<th>robot</th><th>last state</th><th>own map precision</th><th>own map recall</th><th>placement error</th>"
+    << "<th>collisions</th><th>objects</th><th>sent (B/s)</th><th>received (B/s)</th></tr>\n";
   size_t index = 0;
-  for (const auto& [name, r] : log.robots)
-    o << "<tr><td style='color:" << css(robotColour(index++)) << "'><b>" << escaped(name) << "</b></td><td>" << escaped(r.state)
-      << "</td><td>" << (placedAtEnd(log, name) ? "yes" : "no") << "</td><td>" << r.collisions << "</td><td>" << r.objects
-      << "</td><td>" << number(r.bytes_sent, 0) << "</td><td>" << number(r.bytes_received, 0) << "</td></tr>\n";
+  for (const RobotFigures& rf : f.robot_figures) {
+    const auto r = log.robots.find(rf.robot);
+    if (r == log.robots.end()) continue;
+    o << "<tr><td style='color:" << css(robotColour(index++)) << "'><b>" << escaped(rf.robot) << "</b></td><td>"
+      << escaped(r->second.state) << "</td><td>" << number(rf.own_precision, 3) << "</td><td>" << number(rf.own_recall, 3)
+      << "</td><td>" << (rf.placed ? number(rf.placement_error_m, 3) + " m, " + number(rf.placement_error_deg, 2) + " deg" : "not placed")
+      << "</td><td>" << r->second.collisions << "</td><td>" << r->second.objects << "</td><td>" << number(r->second.bytes_sent, 0)
+      << "</td><td>" << number(r->second.bytes_received, 0) << "</td></tr>\n";
+  }
   o << "</table>\n";
 }
 
@@ -82,7 +89,7 @@ std::string pictures(const ReportInputs& in, const std::string& dir) {
   }
   writeCoverage(*in.run->log, dir + "/report_coverage.png");
   o << "<h2>Coverage over time</h2>\n<img src='report_coverage.png'>\n<h2>Each robot's map</h2>\n<div>";
-  for (const auto& [robot, map] : in.robot_maps) {
+  for (const auto& [robot, map] : in.run->robot_maps) {
     writePicture(dir + "/report_" + robot + ".png", mapImage(map, shrinkFactor(map, 450)));
     o << "<figure><img src='report_" << robot << ".png'><figcaption>" << escaped(robot) << "</figcaption></figure>";
   }
@@ -107,7 +114,7 @@ void writeReport(const ReportInputs& in, const std::string& dir) {
   summaryTable(o, in.checks);
   o << pictures(in, dir);
   placementTable(o, log);
-  robotTable(o, log);
+  robotTable(o, log, *in.figures);
   objectTable(o, *in.figures);
   o << "</body></html>\n";
   std::ofstream out(dir + "/report.html");

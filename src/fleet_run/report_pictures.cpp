@@ -20,10 +20,13 @@ cv::Scalar robotColour(size_t index) {
 }
 
 int shrinkFactor(const GridGeometry& g, int max_side) {
-  return std::max(1, (std::max(g.width, g.height) + max_side - 1) / max_side);
+  const int side = std::max(1, std::max(g.width, g.height));
+  if (2 * side <= max_side) return -(max_side / side);  // a coarse map: cells drawn several pixels wide
+  return std::max(1, (side + max_side - 1) / max_side);
 }
 
-// Grey map image (walls black, free white, unknown grey), top row = highest y, shrunk by k keeping the darkest.
+// Grey map image (walls black, free white, unknown grey), top row = highest y; k > 1: shrunk by k keeping the
+// darkest, k < -1: each cell -k pixels wide.
 cv::Mat mapImage(const OccupancyGridData& g, int k) {
   cv::Mat img(g.height, g.width, CV_8U);
   for (int y = 0; y < g.height; ++y)
@@ -34,6 +37,8 @@ cv::Mat mapImage(const OccupancyGridData& g, int k) {
   if (k > 1) {
     cv::erode(img, img, cv::Mat::ones(k, k, CV_8U));
     cv::resize(img, img, cv::Size(std::max(1, g.width / k), std::max(1, g.height / k)), 0, 0, cv::INTER_NEAREST);
+  } else if (k < -1) {
+    cv::resize(img, img, cv::Size(), -k, -k, cv::INTER_NEAREST);
   }
   cv::Mat colour;
   cv::cvtColor(img, colour, cv::COLOR_GRAY2BGR);
@@ -45,7 +50,8 @@ cv::Mat mergedWithPaths(const OccupancyGridData& merged, const Pose2D& world_T_m
   cv::Mat img = mapImage(merged, k);
   const Pose2D merged_T_world = inverse(world_T_merged);
   auto px = [&](double x, double y) {
-    const Eigen::Vector2d q = merged.toGrid(transformPoint(merged_T_world, {x, y})) / (merged.resolution * k);
+    const double cells_per_px = k < -1 ? -1.0 / k : k;
+    const Eigen::Vector2d q = merged.toGrid(transformPoint(merged_T_world, {x, y})) / (merged.resolution * cells_per_px);
     return cv::Point(static_cast<int>(q.x()), img.rows - 1 - static_cast<int>(q.y()));
   };
   size_t index = 0;

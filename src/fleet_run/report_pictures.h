@@ -12,7 +12,7 @@ namespace fleet_mapping {
 namespace fleet_run {
 
 cv::Scalar robotColour(size_t index);  // BGR, by the robot's order in the log
-int shrinkFactor(const GridGeometry& g, int max_side);  // cells per pixel so the longer side fits max_side
+int shrinkFactor(const GridGeometry& g, int max_side);  // cells per pixel to fit max_side; < -1: pixels per cell
 cv::Mat mapImage(const OccupancyGridData& g, int k);
 cv::Mat mergedWithPaths(const OccupancyGridData& merged, const Pose2D& world_T_merged, const RunLog& log, int k);
 void writePicture(const std::string& path, const cv::Mat& img);

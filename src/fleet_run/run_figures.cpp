@@ -3,6 +3,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "fleet_mapping/common/pose_lift.h"
@@ -22,9 +23,9 @@ void ScoringSettings::validate() const {
 
 namespace {
 
-// The merged map resampled onto the truth's grid (world frame): per truth cell 1 free, 2 wall, 0 unknown, as the
-// merged map's cells that fall in it say (a wall anywhere in it wins, then free).
-cv::Mat mergedOnTruth(const OccupancyGridData& merged, const Pose2D& world_T_merged, const GridGeometry& truth) {
+// A map (its frame at world_T_map) resampled onto the truth's grid: per truth cell 1 free, 2 wall, 0 unknown, as
+// the map's cells that fall in it say (a wall anywhere in it wins, then free).
+cv::Mat mappedOnTruth(const OccupancyGridData& merged, const Pose2D& world_T_merged, const GridGeometry& truth) {
   cv::Mat out = cv::Mat::zeros(truth.height, truth.width, CV_8U);
   for (int y = 0; y < merged.height; ++y)
     for (int x = 0; x < merged.width; ++x) {
@@ -45,9 +46,13 @@ cv::Mat distanceTo(const cv::Mat& mask, double resolution) {
   return d * resolution;
 }
 
+struct WallScore {
+  double precision = 0.0, recall = 0.0, coverage = 0.0;
+};
+
 // Precision: mapped walls near a true wall; recall: true wall faces (walls beside reachable free space) near a
-// mapped wall; coverage: reachable free cells the merged map knows.
-void scoreWalls(const OccupancyGridData& truth, const cv::Mat& mapped, const ScoringSettings& s, RunFigures& f) {
+// mapped wall; coverage: reachable free cells the map knows.
+WallScore scoreWalls(const OccupancyGridData& truth, const cv::Mat& mapped, const ScoringSettings& s) {
   cv::Mat true_wall(truth.height, truth.width, CV_8U), reach(truth.height, truth.width, CV_8U);
   for (int y = 0; y < truth.height; ++y)
     for (int x = 0; x < truth.width; ++x) true_wall.at<uint8_t>(y, x) = truth.at(x, y) == 100, reach.at<uint8_t>(y, x) = truth.at(x, y) == 0;
@@ -62,9 +67,29 @@ void scoreWalls(const OccupancyGridData& truth, const cv::Mat& mapped, const Sco
       if (true_wall.at<uint8_t>(y, x) && near_reach.at<uint8_t>(y, x)) ++faces, found += to_mapped.at<float>(y, x) <= s.wall_tolerance;
       if (reach.at<uint8_t>(y, x)) ++free, known += m != 0;
     }
-  f.merged_wall_precision = walls ? static_cast<double>(right) / walls : 0.0;
-  f.merged_wall_recall = faces ? static_cast<double>(found) / faces : 0.0;
-  f.coverage = free ? static_cast<double>(known) / free : 0.0;
+  auto share = [](size_t a, size_t b) { return b ? static_cast<double>(a) / b : 0.0; };
+  return {share(right, walls), share(found, faces), share(known, free)};
+}
+
+// Each robot's own map at its true spawn pose (its mapping error alone), and how far the merger's placement of it
+// is from the truth (the reference frame's spawn to the robot's).
+void scoreRobots(const RunInputs& in, const OccupancyGridData& truth, const ScoringSettings& s, RunFigures& f) {
+  for (const auto& [name, r] : in.log->robots) {
+    RobotFigures rf;
+    rf.robot = name, rf.placed = r.placed;
+    const sim::RobotSpawn* spawn = in.world->findRobot(name);
+    const auto map = in.robot_maps.find(name);
+    if (spawn && map != in.robot_maps.end()) {
+      const WallScore w = scoreWalls(truth, mappedOnTruth(map->second, spawn->pose, truth), s);
+      rf.own_precision = w.precision, rf.own_recall = w.recall;
+    }
+    if (spawn && r.placed) {
+      const Pose2D truth_T = compose(inverse(in.world_T_merged), spawn->pose), placed{r.placed_x, r.placed_y, r.placed_yaw};
+      rf.placement_error_m = std::hypot(truth_T.x - placed.x, truth_T.y - placed.y);
+      rf.placement_error_deg = std::abs(wrapAngle(truth_T.yaw - placed.yaw)) * 180.0 / M_PI;
+    }
+    f.robot_figures.push_back(rf);
+  }
 }
 
 void scoreObjects(const RunInputs& in, RunFigures& f) {
@@ -113,7 +138,9 @@ RunFigures scoreRun(const RunInputs& in, const ScoringSettings& s) {
   const Pose2D start = in.world->robots.front().pose;
   OccupancyGridData truth = eval::groundTruthGrid(*in.world, s.resolution, s.band_low, s.band_high, start);
   if (s.robot_radius > 0.0) truth = eval::drivableArea(std::move(truth), s.robot_radius, {start.x, start.y});
-  scoreWalls(truth, mergedOnTruth(in.merged, in.world_T_merged, truth), s, f);
+  const WallScore w = scoreWalls(truth, mappedOnTruth(in.merged, in.world_T_merged, truth), s);
+  f.merged_wall_precision = w.precision, f.merged_wall_recall = w.recall, f.coverage = w.coverage;
+  scoreRobots(in, truth, s, f);
   scoreObjects(in, f);
   scoreLog(*in.log, f);
   return f;

@@ -65,7 +65,7 @@ std::ofstream openForWriting(const std::string& path) {
 const char* kCoverageHeader = "t,known_free_m2,coverage";
 const char* kPosesHeader = "t,robot,x,y,yaw";
 const char* kPlacementsHeader = "t,robot,placed,confidence";
-const char* kRobotsHeader = "robot,state,collisions,objects,bytes_sent,bytes_received";
+const char* kRobotsHeader = "robot,state,collisions,objects,bytes_sent,bytes_received,placed,placed_x,placed_y,placed_yaw";
 const char* kRunHeader = "duration,wall_minutes,end_reason";
 
 }  // namespace
@@ -83,7 +83,8 @@ void writeRunLog(const RunLog& log, const std::string& dir) {
   std::ofstream r = openForWriting(dir + "/robots.csv");
   r << kRobotsHeader << "\n";
   for (const auto& [name, rr] : log.robots)
-    r << field(name) << "," << field(rr.state) << "," << rr.collisions << "," << rr.objects << "," << rr.bytes_sent << "," << rr.bytes_received << "\n";
+    r << field(name) << "," << field(rr.state) << "," << rr.collisions << "," << rr.objects << "," << rr.bytes_sent << "," << rr.bytes_received << ","
+      << rr.placed << "," << rr.placed_x << "," << rr.placed_y << "," << rr.placed_yaw << "\n";
   std::ofstream run = openForWriting(dir + "/run.csv");
   run << kRunHeader << "\n" << log.duration << "," << log.wall_minutes << "," << field(log.end_reason) << "\n";
 }
@@ -98,9 +99,9 @@ RunLog readRunLog(const std::string& dir) {
   CsvReader m(dir + "/placements.csv", kPlacementsHeader);
   while (m.next(f, 4)) log.placements.push_back({m.number(f[0]), f[1], m.number(f[2]) != 0.0, m.number(f[3])});
   CsvReader r(dir + "/robots.csv", kRobotsHeader);
-  while (r.next(f, 6))
+  while (r.next(f, 10))
     log.robots[f[0]] = {f[1], static_cast<unsigned>(r.number(f[2])), static_cast<unsigned>(r.number(f[3])), r.number(f[4]),
-                        r.number(f[5])};
+                        r.number(f[5]), r.number(f[6]) != 0.0, r.number(f[7]), r.number(f[8]), r.number(f[9])};
   CsvReader run(dir + "/run.csv", kRunHeader);
   if (!run.next(f, 3)) run.fail("no row");
   log.duration = run.number(f[0]), log.wall_minutes = run.number(f[1]), log.end_reason = f[2];

@@ -31,6 +31,10 @@ double reachableFreeArea(const std::string& world_path, double radius) {
   return free * res * res;
 }
 
+double yawOf(const geometry_msgs::Quaternion& q) {
+  return std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
+}
+
 std::string substitute(const std::string& pattern, const std::string& robot) {
   return std::regex_replace(pattern, std::regex("<robot>"), robot);
 }
@@ -135,9 +139,7 @@ void FleetMonitorNode::sample() {
   for (auto& [robot, w] : watched_) {
     samplePlacement(robot, w, t);
     if (!w.have_truth) continue;
-    const auto& q = w.truth.pose.orientation;
-    const double yaw = std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
-    log_.poses.push_back({t, robot, w.truth.pose.position.x, w.truth.pose.position.y, yaw});
+    log_.poses.push_back({t, robot, w.truth.pose.position.x, w.truth.pose.position.y, yawOf(w.truth.pose.orientation)});
   }
   if (t >= time_limit_ && !finished_) finish("time limit");
 }
@@ -152,12 +154,25 @@ void FleetMonitorNode::samplePlacement(const std::string& robot, Watched& w, dou
               w.confidence > 0.0 ? (" (confidence " + std::to_string(w.confidence).substr(0, 4) + ")").c_str() : "");
 }
 
+// Where the merger put the robot's map frame in the merged map at the end (the report scores it against the truth).
+void FleetMonitorNode::recordPlacement(const std::string& robot, fleet_run::RobotRecord& r) {
+  try {
+    const auto t = tf_buffer_.lookupTransform(map_frame_, robot + "/map", ros::Time(0)).transform;
+    r.placed = true, r.placed_x = t.translation.x, r.placed_y = t.translation.y, r.placed_yaw = yawOf(t.rotation);
+  } catch (const tf2::TransformException&) {
+    r.placed = false;
+  }
+}
+
 void FleetMonitorNode::finish(const std::string& reason) {
   finished_ = true;
   const double t = elapsed(), span = std::max(1.0, t - warm_up_);
   log_.duration = t, log_.end_reason = reason;
   log_.wall_minutes = (ros::WallTime::now() - wall_start_).toSec() / 60.0;
-  for (auto& [robot, w] : watched_) log_.robots[robot].bytes_sent = w.sent / span, log_.robots[robot].bytes_received = w.received / span;
+  for (auto& [robot, w] : watched_) {
+    log_.robots[robot].bytes_sent = w.sent / span, log_.robots[robot].bytes_received = w.received / span;
+    recordPlacement(robot, log_.robots[robot]);
+  }
   std::printf("%s\nrun ended (%s) after %.0f s of sim time, %.1f min wall\n", fleet_run::progressLine(log_, t).c_str(),
               reason.c_str(), t, log_.wall_minutes);
   saveMaps();

@@ -75,7 +75,7 @@ void SimNode::addRobot(const std::string& name) {
   io.subs.push_back(rn.subscribe<std_msgs::Float32>(motor + "/right/speed", 10,
                                                     [this, i](const auto& m) { onTrack(i, false, m); }));
   if (cmd_vel_ && !firmware) io.subs.push_back(rn.subscribe<geometry_msgs::Twist>("cmd_vel", 10, [this, i](const auto& m) { onTwist(i, m); }));
-  else ROS_INFO("sim: %s's tracks follow %s only (cmd_vel not subscribed)", name.c_str(), rn.resolveName(motor + "/*/speed").c_str());
+  else ROS_INFO("sim: %s's tracks follow %s only (cmd_vel not subscribed)", name.c_str(), (rn.resolveName(motor) + "/*/speed").c_str());
   io_.push_back(std::move(io));
 }
 

@@ -53,7 +53,7 @@ void readRobots(const Options& o, const fm::fleet_run::RunLog& log, fm::fleet_ru
   for (const auto& [robot, r] : log.robots) {
     const std::string base = o.dir + "/" + robot + "_map";
     try {
-      rep.robot_maps[robot] = fm::loadMapFile(base + ".yaml");
+      run.robot_maps[robot] = fm::loadMapFile(base + ".yaml");
       if (std::ifstream(fm::mapping::mapObjectsPath(base))) run.robot_objects.push_back({robot, fm::mapping::loadMapObjects(fm::mapping::mapObjectsPath(base))});
     } catch (const std::exception& e) {
       std::fprintf(stderr, "fleet_report: %s's map: %s\n", robot.c_str(), e.what());
@@ -90,6 +90,9 @@ int main(int argc, char** argv) {
     const std::string summary = fm::fleet_run::summaryText(f);
     std::ofstream(o.dir + "/summary.txt") << summary;
     std::fputs(summary.c_str(), stdout);
+    for (const auto& r : f.robot_figures)
+      std::printf("# %s: own map precision %.3f recall %.3f; placement %s\n", r.robot.c_str(), r.own_precision, r.own_recall,
+                  r.placed ? (std::to_string(r.placement_error_m).substr(0, 5) + " m, " + std::to_string(r.placement_error_deg).substr(0, 4) + " deg off").c_str() : "none");
     bool all = true;
     for (const auto& c : rep.checks) {
       std::printf("%s %s: %s (%s)\n", c.pass ? "pass" : "FAIL", c.name.c_str(), c.value.c_str(), c.bound.c_str());

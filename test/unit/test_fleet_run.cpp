@@ -44,7 +44,7 @@ fr::RunLog someLog() {
   log.coverage = {{1.0, 2.5, 0.25}, {2.0, 9.0, 0.9}};
   log.poses = {{1.0, "robot1", 1.0, 1.0, 1.57}, {2.0, "robot1", 1.5, 1.2, 1.0}};
   log.placements = {{0.5, "robot1", true, 0.0}, {1.5, "robot2", true, 0.83}, {1.8, "robot2", false, 0.83}};
-  log.robots["robot1"] = {"explored", 0, 1, 5000.0, 120.0};
+  log.robots["robot1"] = {"explored", 0, 1, 5000.0, 120.0, true, 0.0, 0.0, 0.0};  // the reference: at identity
   log.robots["robot2"] = {"alone: exploring, its map", 2, 0, 7000.0, 80.0};
   log.duration = 2.0, log.wall_minutes = 0.1, log.end_reason = "explored";
   return log;
@@ -75,6 +75,7 @@ fr::RunFigures score(const fs::World& w, const fr::RunLog& log, double shift_x) 
   in.world = &w, in.log = &log;
   in.merged = mergedInRobot1Frame(w, shift_x);
   in.world_T_merged = w.robots.front().pose;
+  in.robot_maps["robot1"] = in.merged;
   fleet_mapping::mapping::MapObject bin;
   bin.name = "bin";
   bin.position = {1.0 - 0.05, -2.0, 0.0};  // robot1's frame: 1 m ahead (+y world), 2 m to its right (+x world)
@@ -99,6 +100,8 @@ TEST(RunLog, ReadsBackWhatItWrote) {
   EXPECT_EQ(b.robots.at("robot2").state, "alone: exploring; its map");  // a comma would break the row
   EXPECT_EQ(b.robots.at("robot2").collisions, 2u);
   EXPECT_DOUBLE_EQ(b.robots.at("robot1").bytes_sent, 5000.0);
+  EXPECT_TRUE(b.robots.at("robot1").placed);
+  EXPECT_FALSE(b.robots.at("robot2").placed);
   EXPECT_EQ(b.end_reason, "explored");
   EXPECT_TRUE(fr::placedAtEnd(b, "robot1"));
   EXPECT_FALSE(fr::placedAtEnd(b, "robot2"));  // placed, then dropped
@@ -142,6 +145,10 @@ TEST(RunFigures, TheTrueMapInTheReferenceRobotsFramePasses) {
   EXPECT_EQ(f.robots_placed, 1u);
   EXPECT_EQ(f.collisions, 2u);
   EXPECT_DOUBLE_EQ(f.bytes_per_s_per_robot_max, 7080.0);
+  ASSERT_EQ(f.robot_figures.size(), 2u);
+  EXPECT_GT(f.robot_figures[0].own_precision, 0.97);  // robot1's own map laid at its spawn pose
+  EXPECT_NEAR(f.robot_figures[0].placement_error_m, 0.0, 1e-9);
+  EXPECT_FALSE(f.robot_figures[1].placed);
   fr::Bounds b;
   bool placed_failed = false;
   for (const fr::Check& c : fr::checkRun(f, b)) {

@@ -15,7 +15,6 @@ struct ReportInputs {
   const RunInputs* run = nullptr;
   const RunFigures* figures = nullptr;
   std::vector<Check> checks;
-  std::map<std::string, OccupancyGridData> robot_maps;  // each robot's own map
   std::vector<std::string> notes;  // lines said at the top (what ran, what was left out)
 };
 

@@ -2,6 +2,7 @@
 // A fleet run scored against the simulator's world: coverage, the merged map's walls against the true ones,
 // objects against the world's, collisions, time and traffic; and the pass/fail checks of the demo's summary.
 // ROS-free.
+#include <map>
 #include <string>
 #include <vector>
 
@@ -29,10 +30,18 @@ struct ObjectFound {
   double error = -1.0;      // m to the world's nearest object of its name; < 0: the world has none
 };
 
+struct RobotFigures {
+  std::string robot;
+  double own_precision = 0.0, own_recall = 0.0;  // its own map laid at its true spawn pose: the map's own error
+  bool placed = false;
+  double placement_error_m = -1.0, placement_error_deg = -1.0;  // the merger's placement against the spawn poses
+};
+
 struct RunFigures {
   double coverage = 0.0;  // of the free area the robots can reach, known in the merged map
   size_t robots_placed = 0, robots = 0;
   double merged_wall_precision = 0.0, merged_wall_recall = 0.0;
+  std::vector<RobotFigures> robot_figures;
   std::vector<ObjectFound> objects;
   double object_error_max_m = -1.0;  // < 0: no object found
   unsigned collisions = 0;
@@ -41,13 +50,14 @@ struct RunFigures {
   std::string end_reason;
 };
 
-// The merged map, whose frame is world_T_map in the world, scored against the world; objects are each robot's
-// (in its map frame, which starts at its spawn pose).
+// The merged map, whose frame is world_T_merged in the world, scored against the world; each robot's map and
+// objects are in its map frame, which starts at its spawn pose.
 struct RunInputs {
   const sim::World* world = nullptr;
   const RunLog* log = nullptr;
   OccupancyGridData merged;
   Pose2D world_T_merged;
+  std::map<std::string, OccupancyGridData> robot_maps;
   std::vector<std::pair<std::string, std::vector<mapping::MapObject>>> robot_objects;
 };
 RunFigures scoreRun(const RunInputs& in, const ScoringSettings& s);

@@ -34,6 +34,8 @@ struct RobotRecord {
   unsigned objects = 0;         // recognised objects on its map
   double bytes_sent = 0.0;      // B/s it published that crosses the network, averaged over the run
   double bytes_received = 0.0;  // B/s it subscribed to from the base station
+  bool placed = false;          // at the end: the merger's transform from the merged map to its map frame
+  double placed_x = 0.0, placed_y = 0.0, placed_yaw = 0.0;
 };
 
 struct RunLog {

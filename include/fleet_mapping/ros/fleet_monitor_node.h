@@ -42,6 +42,7 @@ class FleetMonitorNode {
   void onExploration(const ExplorationStatus::ConstPtr& msg);
   void sample();
   void samplePlacement(const std::string& robot, Watched& w, double t);
+  void recordPlacement(const std::string& robot, fleet_run::RobotRecord& r);
   void finish(const std::string& reason);
   void saveMaps();
   double elapsed() const;
