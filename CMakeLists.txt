@@ -260,7 +260,7 @@ add_dependencies(costmap_node fleet_mapping_costmap_plugins)
 add_executable(exploration_node src/nodes/exploration_main.cpp src/ros/exploration_node.cpp src/ros/exploration_markers.cpp)
 target_link_libraries(exploration_node fleet_mapping_ros fleet_mapping_exploration)
 # A fleet run for the demo: its log (ROS-free, read back by the report) and the monitor node that writes it.
-add_library(fleet_mapping_fleet_run src/fleet_run/run_log.cpp src/fleet_run/run_figures.cpp src/fleet_run/report_pictures.cpp
+add_library(fleet_mapping_fleet_run src/fleet_run/run_log.cpp src/fleet_run/node_load.cpp src/fleet_run/run_figures.cpp src/fleet_run/report_pictures.cpp
   src/fleet_run/report_html.cpp)
 target_link_libraries(fleet_mapping_fleet_run PUBLIC fleet_mapping_eval)
 add_executable(fleet_report src/tools/fleet_report.cpp)

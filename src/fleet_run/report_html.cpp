@@ -1,4 +1,5 @@
 // report.html: the summary first (pass/fail against the demo's bounds), then the pictures and the tables.
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -77,6 +78,17 @@ void robotTable(std::ostream& o, const RunLog& log, const RunFigures& f) {
   o << "</table>\n";
 }
 
+void loadTable(std::ostream& o, const RunLog& log) {
+  std::vector<std::pair<std::string, NodeLoad>> rows(log.node_loads.begin(), log.node_loads.end());
+  std::sort(rows.begin(), rows.end(), [](const auto& a, const auto& b) { return a.second.cpu_percent > b.second.cpu_percent; });
+  o << "<h2>Per-node CPU and memory</h2>\n<p>From /proc every 5 s of wall time, on the machine that ran the monitor; CPU in % "
+    << "of one core over the run.</p>\n<table><tr><th>node</th><th>CPU (%)</th><th>resident memory, max (MB)</th></tr>\n";
+  for (const auto& [node, l] : rows)
+    o << "<tr><td>" << escaped(node) << "</td><td>" << number(l.cpu_percent, 1) << "</td><td>" << number(l.rss_max_mb, 1) << "</td></tr>\n";
+  if (rows.empty()) o << "<tr><td colspan=3>no readings</td></tr>\n";
+  o << "</table>\n";
+}
+
 // The pictures, written beside the page; returns their HTML.
 std::string pictures(const ReportInputs& in, const std::string& dir) {
   std::ostringstream o;
@@ -116,6 +128,7 @@ void writeReport(const ReportInputs& in, const std::string& dir) {
   placementTable(o, log);
   robotTable(o, log, *in.figures);
   objectTable(o, *in.figures);
+  loadTable(o, log);
   o << "</body></html>\n";
   std::ofstream out(dir + "/report.html");
   if (!(out << o.str())) throw std::runtime_error(dir + "/report.html: cannot write it");

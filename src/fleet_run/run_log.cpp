@@ -66,6 +66,7 @@ const char* kCoverageHeader = "t,known_free_m2,coverage";
 const char* kPosesHeader = "t,robot,x,y,yaw";
 const char* kPlacementsHeader = "t,robot,placed,confidence";
 const char* kRobotsHeader = "robot,state,collisions,objects,bytes_sent,bytes_received,placed,placed_x,placed_y,placed_yaw";
+const char* kNodesHeader = "node,cpu_percent,rss_max_mb";
 const char* kRunHeader = "duration,wall_minutes,end_reason";
 
 }  // namespace
@@ -85,6 +86,9 @@ void writeRunLog(const RunLog& log, const std::string& dir) {
   for (const auto& [name, rr] : log.robots)
     r << field(name) << "," << field(rr.state) << "," << rr.collisions << "," << rr.objects << "," << rr.bytes_sent << "," << rr.bytes_received << ","
       << rr.placed << "," << rr.placed_x << "," << rr.placed_y << "," << rr.placed_yaw << "\n";
+  std::ofstream n = openForWriting(dir + "/nodes.csv");
+  n << kNodesHeader << "\n";
+  for (const auto& [node, l] : log.node_loads) n << field(node) << "," << l.cpu_percent << "," << l.rss_max_mb << "\n";
   std::ofstream run = openForWriting(dir + "/run.csv");
   run << kRunHeader << "\n" << log.duration << "," << log.wall_minutes << "," << field(log.end_reason) << "\n";
 }
@@ -102,6 +106,8 @@ RunLog readRunLog(const std::string& dir) {
   while (r.next(f, 10))
     log.robots[f[0]] = {f[1], static_cast<unsigned>(r.number(f[2])), static_cast<unsigned>(r.number(f[3])), r.number(f[4]),
                         r.number(f[5]), r.number(f[6]) != 0.0, r.number(f[7]), r.number(f[8]), r.number(f[9])};
+  CsvReader n(dir + "/nodes.csv", kNodesHeader);
+  while (n.next(f, 3)) log.node_loads[f[0]] = {n.number(f[1]), n.number(f[2])};
   CsvReader run(dir + "/run.csv", kRunHeader);
   if (!run.next(f, 3)) run.fail("no row");
   log.duration = run.number(f[0]), log.wall_minutes = run.number(f[1]), log.end_reason = f[2];

@@ -67,6 +67,9 @@ FleetMonitorNode::FleetMonitorNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh
   progress_timer_ = nh_.createWallTimer(ros::WallDuration(progress_period), [this](const ros::WallTimerEvent&) {
     if (!start_.isZero()) std::printf("%s\n", fleet_run::progressLine(log_, elapsed()).c_str()), std::fflush(stdout);
   });
+  load_timer_ = nh_.createWallTimer(ros::WallDuration(5.0), [this](const ros::WallTimerEvent&) {
+    loads_.add((ros::WallTime::now() - wall_start_).toSec(), fleet_run::readRosProcesses());
+  });
   wall_start_ = ros::WallTime::now();
   ROS_INFO("fleet_monitor: %zu robots, reachable free area %.1f m2, time limit %.0f s; results in %s", robots.size(),
            reachable_free_m2_, time_limit_, results_dir_.c_str());
@@ -169,6 +172,7 @@ void FleetMonitorNode::finish(const std::string& reason) {
   const double t = elapsed(), span = std::max(1.0, t - warm_up_);
   log_.duration = t, log_.end_reason = reason;
   log_.wall_minutes = (ros::WallTime::now() - wall_start_).toSec() / 60.0;
+  log_.node_loads = loads_.loads();
   for (auto& [robot, w] : watched_) {
     log_.robots[robot].bytes_sent = w.sent / span, log_.robots[robot].bytes_received = w.received / span;
     recordPlacement(robot, log_.robots[robot]);

@@ -6,6 +6,9 @@
 #include <filesystem>
 #include <fstream>
 
+#include <unistd.h>
+
+#include "fleet_mapping/fleet_run/node_load.h"
 #include "fleet_mapping/fleet_run/run_figures.h"
 #include "fleet_mapping/sim/world_loader.h"
 
@@ -173,4 +176,42 @@ TEST(RunFigures, TheSummaryUsesTheFigureNames) {
   for (const char* name : {"coverage: ", "robots_placed: ", "merged_wall_precision: ", "merged_wall_recall: ",
                            "object_error_max_m: ", "collisions: ", "run_minutes: ", "bytes_per_s_per_robot_max: "})
     EXPECT_NE(s.find(name), std::string::npos) << name;
+}
+
+TEST(NodeLoad, RosNodesAreReadFromProcByNameAndNamespace) {
+  const std::string proc = tempDir("proc");
+  auto write = [&](const std::string& pid, const std::string& file, const std::string& text) {
+    std::filesystem::create_directories(proc + "/" + pid);
+    std::ofstream(proc + "/" + pid + "/" + file, std::ios::binary) << text;
+  };
+  const long tick = sysconf(_SC_CLK_TCK), page = sysconf(_SC_PAGESIZE);
+  auto nul = [](std::initializer_list<std::string> parts) {  // as /proc keeps them: each string ends in a NUL
+    std::string s;
+    for (const auto& p : parts) s += p + '\0';
+    return s;
+  };
+  write("123", "cmdline", nul({"/opt/mapper_node", "__name:=mapper", "__log:=/tmp/x.log"}));
+  write("123", "environ", nul({"HOME=/root", "ROS_NAMESPACE=/robot1"}));
+  // the command in parentheses may hold spaces and ')': fields are counted after the last ')'
+  write("123", "stat", "123 (mapper (a) b) S 1 1 1 0 -1 0 0 0 0 0 " + std::to_string(3 * tick) + " " + std::to_string(tick) + " 0 0\n");
+  write("123", "statm", "1000 512 100 1 0 200 0\n");
+  write("456", "cmdline", nul({"/bin/bash", "-c"}));  // no ROS node
+  write("456", "stat", "456 (bash) S 1 1 1 0 -1 0 0 0 0 0 1 1 0 0\n");
+  write("456", "statm", "10 5 1 1 0 2 0\n");
+  const auto r = fr::readRosProcesses(proc);
+  ASSERT_EQ(r.size(), 1u);
+  ASSERT_TRUE(r.count("/robot1/mapper"));
+  EXPECT_NEAR(r.at("/robot1/mapper").cpu_seconds, 4.0, 1e-9);
+  EXPECT_NEAR(r.at("/robot1/mapper").rss_mb, 512.0 * page / (1024.0 * 1024.0), 1e-9);
+}
+
+TEST(NodeLoad, CpuIsTheShareOfOneCoreOverTheTimeWatched) {
+  fr::NodeLoadRecorder rec;
+  rec.add(0.0, {{"/a", {10.0, 50.0}}});
+  rec.add(10.0, {{"/a", {15.0, 80.0}}, {"/b", {1.0, 5.0}}});
+  rec.add(20.0, {{"/a", {20.0, 60.0}}, {"/b", {1.0, 5.0}}});
+  const auto l = rec.loads();
+  EXPECT_NEAR(l.at("/a").cpu_percent, 50.0, 1e-9);
+  EXPECT_NEAR(l.at("/a").rss_max_mb, 80.0, 1e-9);
+  EXPECT_NEAR(l.at("/b").cpu_percent, 0.0, 1e-9);
 }

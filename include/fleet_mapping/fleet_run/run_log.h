@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "fleet_mapping/fleet_run/node_load.h"
+
 namespace fleet_mapping {
 namespace fleet_run {
 
@@ -43,12 +45,13 @@ struct RunLog {
   std::vector<PoseSample> poses;
   std::vector<PlacementEvent> placements;
   std::map<std::string, RobotRecord> robots;
+  std::map<std::string, NodeLoad> node_loads;  // per ROS node on the machine that ran the monitor
   double duration = 0.0;       // s of sim time
   double wall_minutes = 0.0;
   std::string end_reason;      // "explored" or "time limit"
 };
 
-// Writes coverage.csv, trajectories.csv, placements.csv, robots.csv and run.csv in dir; throws std::runtime_error if it cannot.
+// Writes coverage.csv, trajectories.csv, placements.csv, robots.csv, nodes.csv and run.csv in dir; throws std::runtime_error if it cannot.
 void writeRunLog(const RunLog& log, const std::string& dir);
 // Reads them back; a missing or malformed file is a std::runtime_error naming it and the line.
 RunLog readRunLog(const std::string& dir);

@@ -52,7 +52,8 @@ class FleetMonitorNode {
   tf2_ros::TransformListener tf_listener_{tf_buffer_};
   std::vector<ros::Subscriber> subs_;
   ros::Timer sample_timer_;
-  ros::WallTimer progress_timer_;
+  ros::WallTimer progress_timer_, load_timer_;
+  fleet_run::NodeLoadRecorder loads_;
   std::map<std::string, Watched> watched_;
   fleet_run::RunLog log_;
   std::string results_dir_, map_frame_ = "map";
