@@ -3,7 +3,12 @@
 # Metres, seconds; the track width, camera pose and robot height come from the URDF.
 local_map_radius: 3.0     # m from where the local map began before a new one starts (from its newest scans)
 reseed_scans: 8           # scans a new local map starts from
-lost_after: 5             # frames in a row without a match before "lost" (then a new local map where it is)
+lost_after: 5             # frames in a row without a match before "lost" (then matched wide against the local map)
+recovery_linear_window: 0.5       # m each way: lost frames are matched this wide against the kept local map
+recovery_angular_window_deg: 25.0 # each way
+recovery_min_score: 0.5           # a wide match must score this (the normal min_score is 0.35)
+recovery_frames: 90               # lost frames matched wide before a new local map starts where it is (also once the
+                                  # commands carried it further than the linear window)
 max_frame_gap: 1.0        # s: a longer gap between frames is coasted on the commands
 command_timeout: 0.5      # s: an older track command counts as zero (the firmware stops the tracks)
 motor_topic: robot/motor  # <motor_topic>/{left,right}/speed (std_msgs/Float32, m/s): the commanded track speeds

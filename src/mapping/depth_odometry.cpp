@@ -74,6 +74,9 @@ void DepthOdometrySettings::validate() const {
   require(local_map_radius > 0.0, "local_map_radius", "must be > 0");
   require(reseed_scans >= 0, "reseed_scans", "must be >= 0");
   require(lost_after >= 1, "lost_after", "must be >= 1");
+  require(recovery_linear_window >= 0.0 && recovery_angular_window >= 0.0, "recovery_linear_window", "windows must be >= 0");
+  require(recovery_min_score > 0.0 && recovery_min_score <= 1.0, "recovery_min_score", "must be in (0, 1]");
+  require(recovery_frames >= 0, "recovery_frames", "must be >= 0");
   require(max_frame_gap > 0.0, "max_frame_gap", "must be > 0");
   require(matched_sigma_xy > 0.0 && matched_sigma_yaw > 0.0, "matched_sigma_xy", "sigmas must be > 0");
   require(coast_sigma_fraction >= 0.0, "coast_sigma_fraction", "must be >= 0");
@@ -151,15 +154,30 @@ OdometryState DepthOdometry::shapeChecked(OdometryState state, const InsertRepor
   return state == OdometryState::kTracking && r.match.ok && one_way ? OdometryState::kDegenerate : state;
 }
 
-// Lost: a new local map where it is (the old one no longer lines up); far from the local map's start: a new
-// one from the newest scans.
+// The local map's matcher searching wide, coarser in angle, and stricter.
+MatcherSettings DepthOdometry::recoveryMatcher() const {
+  MatcherSettings m = s_.matcher;
+  m.linear_window = s_.recovery_linear_window, m.angular_window = s_.recovery_angular_window;
+  m.angular_step = std::max(m.angular_step, 0.5 * M_PI / 180.0);
+  m.score_over_all_points = false;  // over every point, a partly new view scored too low to be found again
+  m.min_score = std::max(m.min_score, s_.recovery_min_score);
+  return m;
+}
+
+// Lost: the local map is kept and searched wide, until the commands carried it beyond that search or too many frames
+// went by: then a new local map where it is. Found again: back to normal. Far from the local map's start: a new one
+// from the newest scans.
 void DepthOdometry::manageLocalMap(OdometryState state) {
   if (state == OdometryState::kLost) {
     ++frames_lost_;
-    if (misses_ == s_.lost_after) startLocalMap(false);
-  } else if (std::hypot(pose_.x - local_start_.x, pose_.y - local_start_.y) > s_.local_map_radius) {
-    startLocalMap(true);
+    if (misses_ == s_.lost_after) local_->setRecovery(recoveryMatcher());
+    const bool beyond = coasted_ > s_.recovery_linear_window || misses_ >= s_.lost_after + s_.recovery_frames;
+    if (local_->recovering() && beyond) local_->setRecovery(std::nullopt), startLocalMap(false);
+    return;
   }
+  coasted_ = 0.0;
+  if (local_->recovering()) local_->setRecovery(std::nullopt);  // matched again
+  if (std::hypot(pose_.x - local_start_.x, pose_.y - local_start_.y) > s_.local_map_radius) startLocalMap(true);
 }
 
 OdometryEstimate DepthOdometry::update(const PointView& cloud, double stamp, const Pose2D& step) {
@@ -169,6 +187,7 @@ OdometryEstimate DepthOdometry::update(const PointView& cloud, double stamp, con
   const double dt = started_ ? stamp - last_stamp_ : 0.0;
   const Pose2D before = pose_;
   commanded_ = compose(commanded_, step);
+  if (misses_ >= s_.lost_after) coasted_ += std::hypot(step.x, step.y);
   const bool had_map = local_->grid().tileCount() > 0;
   const InsertReport r = dt > s_.max_frame_gap ? InsertReport{} : local_->insert(cloud, liftPose(commanded_) * base_T_camera_);
   pose_ = compose(local_->mapToOdom(), commanded_);

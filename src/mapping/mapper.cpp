@@ -23,11 +23,14 @@ InsertReport Mapper::insert(const PointView& cloud, const Eigen::Isometry3d& odo
   BandScan scan = in_odom.transformed(map_T_odom_.x, map_T_odom_.y, map_T_odom_.yaw);
   // Match against what is already mapped, before this scan touches the grid.
   if (m_.enabled && inserted_ > 0) {
-    r.match = matcher_.match(scan.hitPoints(m_.max_range), scan.origin, grid_, occupiedSteps(s_));
+    const ScanMatcher& matcher = recovery_ ? *recovery_ : matcher_;
+    r.match = matcher.match(scan.hitPoints(m_.max_range), scan.origin, grid_, occupiedSteps(s_));
     if (r.match.ok) {
       const Pose2D& c = r.match.correction;
       map_T_odom_ = compose(c, map_T_odom_);
       scan = scan.transformed(c.x, c.y, c.yaw);
+    } else if (recovery_) {
+      return r.why = "not matched while recovering: " + r.match.why, r;
     }
   }
   r.cells_updated = inserter_.insert(scan, grid_);
@@ -35,6 +38,10 @@ InsertReport Mapper::insert(const PointView& cloud, const Eigen::Isometry3d& odo
   last_scan_ = std::move(scan);
   ++inserted_;
   return r;
+}
+
+void Mapper::setRecovery(const std::optional<MatcherSettings>& wide) {
+  recovery_ = wide ? std::make_unique<ScanMatcher>(*wide) : nullptr;
 }
 
 void Mapper::insertScan(const BandScan& map_frame_scan) {

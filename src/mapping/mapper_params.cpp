@@ -54,6 +54,10 @@ DepthOdometrySettings readDepthOdometrySettings(const ParamSource& p, DepthOdome
   p.read("local_map_radius", s.local_map_radius);
   p.read("reseed_scans", s.reseed_scans);
   p.read("lost_after", s.lost_after);
+  p.read("recovery_linear_window", s.recovery_linear_window);
+  p.readDegrees("recovery_angular_window_deg", s.recovery_angular_window);
+  p.read("recovery_min_score", s.recovery_min_score);
+  p.read("recovery_frames", s.recovery_frames);
   p.read("max_frame_gap", s.max_frame_gap);
   p.read("matched_sigma_xy", s.matched_sigma_xy);
   p.read("matched_sigma_yaw", s.matched_sigma_yaw);

@@ -92,26 +92,54 @@ TEST(DepthOdometryInSim, BeatsDriftingWheelsOnAShortDrive) {
   EXPECT_LE(depth.odometry_states["coasting"], depth.frames / 20);  // degenerate (looking down the room) is fine
 }
 
-TEST(DepthOdometryInSim, CallsABlankViewLostAndRecovers) {
+// Frames of a blank view after five good ones at `start`: the states they get.
+std::vector<fmap::OdometryState> goBlank(fmap::DepthOdometry& odometry, StandingRobot& robot, int blank_frames, double& t) {
+  const std::vector<Eigen::Vector3f> seen = robot.frame(), blank;  // blank: nothing in view
+  for (int k = 0; k < 5; ++k) EXPECT_EQ(odometry.update(fleet_mapping::PointView::of(seen), t += 0.1, {}).state, fmap::OdometryState::kTracking);
+  std::vector<fmap::OdometryState> states;
+  for (int k = 0; k < blank_frames; ++k) states.push_back(odometry.update(fleet_mapping::PointView::of(blank), t += 0.1, {}).state);
+  return states;
+}
+
+TEST(DepthOdometryInSim, CallsABlankViewLostAndFindsItsPlaceAgainInItsLocalMap) {
   const fs::World world = fs::loadWorldFile(fm_test::sourcePath("config/worlds/office.yaml"));
-  StandingRobot robot(world, {2.0, 2.0, -2.356});  // facing room 1's corner
+  const Pose2D start{2.0, 2.0, -2.356}, carried{2.0, 2.0, -2.356 + 0.26};  // facing room 1's corner; then 15 deg left
+  StandingRobot robot(world, start);
   fmap::DepthOdometrySettings s;
   fmap::DepthOdometry odometry(s, robotModel().base_T_camera);
-  const std::vector<Eigen::Vector3f> seen = robot.frame(), blank;  // blank: nothing in view
   double t = 0.0;
-  for (int k = 0; k < 5; ++k) ASSERT_EQ(odometry.update(fleet_mapping::PointView::of(seen), t += 0.1, {}).state, fmap::OdometryState::kTracking);
-  std::vector<fmap::OdometryState> states;
-  for (int k = 0; k < s.lost_after + 3; ++k) states.push_back(odometry.update(fleet_mapping::PointView::of(blank), t += 0.1, {}).state);
+  const std::vector<fmap::OdometryState> states = goBlank(odometry, robot, s.lost_after + 3, t);
   EXPECT_EQ(states[0], fmap::OdometryState::kCoasting);
   EXPECT_EQ(states[s.lost_after - 1], fmap::OdometryState::kLost);
   EXPECT_EQ(states.back(), fmap::OdometryState::kLost);
-  // Meanwhile it was carried 0.4 m and turned (no command): its old local map no longer lines up, a new one must.
+  // Meanwhile it turned on the spot with no command (as a turn into open space that the commands misjudge): the
+  // kept local map, searched wide, puts it where it really is.
+  StandingRobot moved(world, carried);
+  const fmap::OdometryEstimate back = odometry.update(fleet_mapping::PointView::of(moved.frame()), t += 0.1, {});
+  EXPECT_TRUE(back.match.ok) << back.why << " score " << back.match.score;
+  EXPECT_NE(back.state, fmap::OdometryState::kLost);
+  const Pose2D truth = fleet_mapping::compose(fleet_mapping::inverse(start), carried);
+  EXPECT_LT(std::hypot(back.pose.x - truth.x, back.pose.y - truth.y), 0.10)  // the local map is one view: it slides
+      << "at (" << back.pose.x << ", " << back.pose.y << ", " << back.pose.yaw << "), truth (" << truth.x << ", " << truth.y << ", " << truth.yaw << ")";
+  EXPECT_LT(std::abs(fleet_mapping::wrapAngle(back.pose.yaw - truth.yaw)), 0.5 * M_PI / 180.0);
+  EXPECT_EQ(odometry.localMapsStarted(), 1u) << "found again in the map it had: no new one";
+}
+
+TEST(DepthOdometryInSim, LostTooLongItStartsANewLocalMapWhereItIs) {
+  const fs::World world = fs::loadWorldFile(fm_test::sourcePath("config/worlds/office.yaml"));
+  StandingRobot robot(world, {2.0, 2.0, -2.356});
+  fmap::DepthOdometrySettings s;
+  s.recovery_frames = 2;
+  fmap::DepthOdometry odometry(s, robotModel().base_T_camera);
+  double t = 0.0;
+  goBlank(odometry, robot, s.lost_after + s.recovery_frames + 1, t);
+  EXPECT_EQ(odometry.localMapsStarted(), 2u);
+  // Carried 0.4 m and turned 20 deg meanwhile: the new local map takes this view as its reference.
   StandingRobot carried(world, {2.3, 2.25, -2.0});
   const std::vector<Eigen::Vector3f> there = carried.frame();
-  EXPECT_EQ(odometry.update(fleet_mapping::PointView::of(there), t += 0.1, {}).state, fmap::OdometryState::kTracking);  // a new reference
+  EXPECT_EQ(odometry.update(fleet_mapping::PointView::of(there), t += 0.1, {}).state, fmap::OdometryState::kTracking);
   const fmap::OdometryEstimate back = odometry.update(fleet_mapping::PointView::of(there), t += 0.1, {});
   EXPECT_TRUE(back.match.ok) << back.why;
-  EXPECT_NE(back.state, fmap::OdometryState::kLost);
   EXPECT_LT(std::hypot(back.pose.x, back.pose.y), 0.01) << "standing still again, the pose must stay put";
 }
 

@@ -3,7 +3,10 @@
 // a local map of the last few metres (frame-to-model), the commanded track speeds as the motion prior. The local
 // map is started again, from its last scans, once the robot is `local_map_radius` from where it began, so memory
 // stays bounded and the estimate drifts like an odometry. After `lost_after` frames that cannot be matched (a
-// blank wall, an empty view) it reports lost, coasts on the commands, and starts a new local map where it is.
+// blank wall, an empty view, a view whose walls are beyond max_range) it reports lost and coasts on the commands,
+// keeping its local map and matching each frame against it with wide windows (recovery_*) until one matches: a
+// turn on the spot that looked into open space finds its heading again. After `recovery_frames` more, or once the
+// commands moved it further than the window, it starts a new local map where it is.
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <deque>
@@ -76,6 +79,10 @@ struct DepthOdometrySettings {
   double local_map_radius = 3.0;   // m from the local map's start before a new one begins
   int reseed_scans = 8;            // the newest scans a new local map starts from
   int lost_after = 5;              // frames in a row without a match before "lost"
+  double recovery_linear_window = 0.5;                // m each way: lost, frames are matched this wide
+  double recovery_angular_window = 25.0 * M_PI / 180.0;  // rad each way
+  double recovery_min_score = 0.5;   // a wide match must score this (the normal min_score is 0.35)
+  int recovery_frames = 90;        // lost frames matched wide before a new local map is started
   double max_frame_gap = 1.0;      // s: a longer gap between frames is coasted on the commands, then lost
   double matched_sigma_xy = 0.004;       // m per frame along a direction the match pins down
   double matched_sigma_yaw = 0.002;      // rad per frame when matched
@@ -125,6 +132,7 @@ class DepthOdometry {
   OdometryState shapeChecked(OdometryState state, const InsertReport& r, const Eigen::Matrix2d& constraint) const;
   void manageLocalMap(OdometryState state);
   void startLocalMap(bool reseed);
+  MatcherSettings recoveryMatcher() const;
   // The frame's own covariance along each direction of the scan's constraint, then propagated.
   void addCovariance(const Pose2D& before, const Pose2D& motion, const MatchResult& m, const Eigen::Matrix2d& constraint);
   OdometryState stateAfter(const InsertReport& r, bool had_map);
@@ -140,6 +148,7 @@ class DepthOdometry {
   double last_stamp_ = 0.0;
   bool started_ = false;
   int misses_ = 0;
+  double coasted_ = 0.0;           // m the commands moved it since it was lost
   size_t maps_started_ = 0, frames_lost_ = 0;
 };
 

@@ -3,6 +3,8 @@
 // the map -> odom correction out. Per cloud: build the band scan in odom, predict it into the map with the
 // current correction, match it against the map so far, correct, then insert (hits and cleared rays).
 #include <Eigen/Geometry>
+#include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -42,6 +44,11 @@ class Mapper {
   // cloud in the sensor frame; odom_T_sensor from TF (z up, floor at z = 0 in odom).
   InsertReport insert(const PointView& cloud, const Eigen::Isometry3d& odom_T_sensor);
 
+  // Recovering (a tracker that lost its place): scans are matched with these (wider) windows, and one that does not
+  // match is not inserted (a coasted pose would smear the map); nullopt: back to normal.
+  void setRecovery(const std::optional<MatcherSettings>& wide);
+  bool recovering() const { return recovery_ != nullptr; }
+
   // A band scan already in the map frame, inserted as it is (no matching): a local map started from old scans.
   void insertScan(const BandScan& map_frame_scan);
   // The grid drawn again from these scans alone (map frame): after a loop closure moved them.
@@ -67,6 +74,7 @@ class Mapper {
   GridInserter inserter_;
   ScanMatcher matcher_;
   MatcherSettings m_;
+  std::unique_ptr<ScanMatcher> recovery_;
   Pose2D map_T_odom_;
   BandScan last_scan_;
   std::vector<MapObject> objects_;
