@@ -68,7 +68,7 @@ void DepthOdometryNode::onCloud(const sensor_msgs::PointCloud2::ConstPtr& msg) {
     return;
   }
   if (e.state == mapping::OdometryState::kLost && last_.state != mapping::OdometryState::kLost)
-    ROS_WARN("depth_odometry: lost (%s): coasting on the track commands, a new local map where it is", e.why.c_str());
+    ROS_WARN("depth_odometry: lost (%s): coasting on the track commands, searching its local map wide", e.why.c_str());
   if (e.state != mapping::OdometryState::kLost && last_.state == mapping::OdometryState::kLost)
     ROS_INFO("depth_odometry: tracking again after %zu lost frames", odometry_->framesLost());
   ++counts_[mapping::toString(e.state)];
