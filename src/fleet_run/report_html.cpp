@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "fleet_mapping/fleet_run/report.h"
+#include "fixed_text.h"
 #include "report_pictures.h"
 
 namespace fleet_mapping {
@@ -25,12 +26,6 @@ std::string css(const cv::Scalar& bgr) {
   return b;
 }
 
-std::string number(double v, int digits) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.*f", digits, v);
-  return b;
-}
-
 void summaryTable(std::ostream& o, const std::vector<Check>& checks) {
   bool all = true;
   for (const Check& c : checks) all = all && c.pass;
@@ -45,8 +40,8 @@ void summaryTable(std::ostream& o, const std::vector<Check>& checks) {
 void placementTable(std::ostream& o, const RunLog& log) {
   o << "<h2>Merge timeline</h2>\n<table><tr><th>sim time (s)</th><th>robot</th><th>event</th><th>confidence</th></tr>\n";
   for (const PlacementEvent& e : log.placements)
-    o << "<tr><td>" << number(e.t, 0) << "</td><td>" << escaped(e.robot) << "</td><td>" << (e.placed ? "placed" : "dropped")
-      << "</td><td>" << (e.confidence > 0.0 ? number(e.confidence, 2) : "-") << "</td></tr>\n";
+    o << "<tr><td>" << fixedText(e.t, 0) << "</td><td>" << escaped(e.robot) << "</td><td>" << (e.placed ? "placed" : "dropped")
+      << "</td><td>" << (e.confidence > 0.0 ? fixedText(e.confidence, 2) : "-") << "</td></tr>\n";
   if (log.placements.empty()) o << "<tr><td colspan=4>no robot was ever placed in the merged map</td></tr>\n";
   o << "</table>\n";
 }
@@ -54,8 +49,8 @@ void placementTable(std::ostream& o, const RunLog& log) {
 void objectTable(std::ostream& o, const RunFigures& f) {
   o << "<h2>Objects found</h2>\n<table><tr><th>robot</th><th>object</th><th>x (m)</th><th>y (m)</th><th>error (m)</th></tr>\n";
   for (const ObjectFound& b : f.objects)
-    o << "<tr><td>" << escaped(b.robot) << "</td><td>" << escaped(b.name) << "</td><td>" << number(b.x, 2) << "</td><td>"
-      << number(b.y, 2) << "</td><td>" << (b.error < 0.0 ? "not in the world" : number(b.error, 3)) << "</td></tr>\n";
+    o << "<tr><td>" << escaped(b.robot) << "</td><td>" << escaped(b.name) << "</td><td>" << fixedText(b.x, 2) << "</td><td>"
+      << fixedText(b.y, 2) << "</td><td>" << (b.error < 0.0 ? "not in the world" : fixedText(b.error, 3)) << "</td></tr>\n";
   if (f.objects.empty()) o << "<tr><td colspan=5>none</td></tr>\n";
   o << "</table>\n";
 }
@@ -70,10 +65,10 @@ void robotTable(std::ostream& o, const RunLog& log, const RunFigures& f) {
     const auto r = log.robots.find(rf.robot);
     if (r == log.robots.end()) continue;
     o << "<tr><td style='color:" << css(robotColour(index++)) << "'><b>" << escaped(rf.robot) << "</b></td><td>"
-      << escaped(r->second.state) << "</td><td>" << number(rf.own_precision, 3) << "</td><td>" << number(rf.own_recall, 3)
-      << "</td><td>" << (rf.placed ? number(rf.placement_error_m, 3) + " m, " + number(rf.placement_error_deg, 2) + " deg" : "not placed")
-      << "</td><td>" << r->second.collisions << "</td><td>" << r->second.objects << "</td><td>" << number(r->second.bytes_sent, 0)
-      << "</td><td>" << number(r->second.bytes_received, 0) << "</td></tr>\n";
+      << escaped(r->second.state) << "</td><td>" << fixedText(rf.own_precision, 3) << "</td><td>" << fixedText(rf.own_recall, 3)
+      << "</td><td>" << (rf.placed ? fixedText(rf.placement_error_m, 3) + " m, " + fixedText(rf.placement_error_deg, 2) + " deg" : "not placed")
+      << "</td><td>" << r->second.collisions << "</td><td>" << r->second.objects << "</td><td>" << fixedText(r->second.bytes_sent, 0)
+      << "</td><td>" << fixedText(r->second.bytes_received, 0) << "</td></tr>\n";
   }
   o << "</table>\n";
 }
@@ -84,7 +79,7 @@ void loadTable(std::ostream& o, const RunLog& log) {
   o << "<h2>Per-node CPU and memory</h2>\n<p>From /proc every 5 s of wall time, on the machine that ran the monitor; CPU in % "
     << "of one core over the run.</p>\n<table><tr><th>node</th><th>CPU (%)</th><th>resident memory, max (MB)</th></tr>\n";
   for (const auto& [node, l] : rows)
-    o << "<tr><td>" << escaped(node) << "</td><td>" << number(l.cpu_percent, 1) << "</td><td>" << number(l.rss_max_mb, 1) << "</td></tr>\n";
+    o << "<tr><td>" << escaped(node) << "</td><td>" << fixedText(l.cpu_percent, 1) << "</td><td>" << fixedText(l.rss_max_mb, 1) << "</td></tr>\n";
   if (rows.empty()) o << "<tr><td colspan=3>no readings</td></tr>\n";
   o << "</table>\n";
 }
@@ -121,8 +116,8 @@ void writeReport(const ReportInputs& in, const std::string& dir) {
     << "<h1>fleet_mapping: the fleet's run</h1>\n";
   for (const std::string& n : in.notes) o << "<p>" << escaped(n) << "</p>\n";
   const RunLog& log = *in.run->log;
-  o << "<p>Ended: " << escaped(log.end_reason) << " after " << number(log.duration, 0) << " s of sim time ("
-    << number(log.wall_minutes, 1) << " min wall).</p>\n";
+  o << "<p>Ended: " << escaped(log.end_reason) << " after " << fixedText(log.duration, 0) << " s of sim time ("
+    << fixedText(log.wall_minutes, 1) << " min wall).</p>\n";
   summaryTable(o, in.checks);
   o << pictures(in, dir);
   placementTable(o, log);

@@ -4,12 +4,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 #include "fleet_mapping/common/pose_lift.h"
 #include "fleet_mapping/common/settings_error.h"
 #include "fleet_mapping/eval/exploration_run.h"
 #include "fleet_mapping/eval/mapping_run.h"
+#include "fixed_text.h"
 
 namespace fleet_mapping {
 namespace fleet_run {
@@ -25,13 +25,13 @@ namespace {
 
 // A map (its frame at world_T_map) resampled onto the truth's grid: per truth cell 1 free, 2 wall, 0 unknown, as
 // the map's cells that fall in it say (a wall anywhere in it wins, then free).
-cv::Mat mappedOnTruth(const OccupancyGridData& merged, const Pose2D& world_T_merged, const GridGeometry& truth) {
+cv::Mat mappedOnTruth(const OccupancyGridData& map, const Pose2D& world_T_map, const GridGeometry& truth) {
   cv::Mat out = cv::Mat::zeros(truth.height, truth.width, CV_8U);
-  for (int y = 0; y < merged.height; ++y)
-    for (int x = 0; x < merged.width; ++x) {
-      const int8_t v = merged.at(x, y);
+  for (int y = 0; y < map.height; ++y)
+    for (int x = 0; x < map.width; ++x) {
+      const int8_t v = map.at(x, y);
       if (v < 0) continue;
-      const Eigen::Vector2i c = truth.cellOf(transformPoint(world_T_merged, merged.centreOf({x, y})));
+      const Eigen::Vector2i c = truth.cellOf(transformPoint(world_T_map, map.centreOf({x, y})));
       if (!truth.inside(c.x(), c.y())) continue;
       uint8_t& o = out.at<uint8_t>(c.y(), c.x());
       o = std::max<uint8_t>(o, v >= 65 ? 2 : (v <= 19 ? 1 : o));
@@ -122,12 +122,6 @@ void scoreLog(const RunLog& log, RunFigures& f) {
   f.end_reason = log.end_reason;
 }
 
-std::string fixed(double v, int digits) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.*f", digits, v);
-  return b;
-}
-
 }  // namespace
 
 RunFigures scoreRun(const RunInputs& in, const ScoringSettings& s) {
@@ -148,30 +142,30 @@ RunFigures scoreRun(const RunInputs& in, const ScoringSettings& s) {
 
 std::vector<Check> checkRun(const RunFigures& f, const Bounds& b) {
   std::vector<Check> c;
-  c.push_back({"coverage", fixed(f.coverage, 3), ">= " + fixed(b.coverage, 2), f.coverage >= b.coverage});
+  c.push_back({"coverage", fixedText(f.coverage, 3), ">= " + fixedText(b.coverage, 2), f.coverage >= b.coverage});
   c.push_back({"robots placed", std::to_string(f.robots_placed) + " of " + std::to_string(f.robots), "all",
                f.robots > 0 && f.robots_placed == f.robots});
-  c.push_back({"merged wall precision", fixed(f.merged_wall_precision, 3), ">= " + fixed(b.precision, 2), f.merged_wall_precision >= b.precision});
-  c.push_back({"merged wall recall", fixed(f.merged_wall_recall, 3), ">= " + fixed(b.recall, 2), f.merged_wall_recall >= b.recall});
+  c.push_back({"merged wall precision", fixedText(f.merged_wall_precision, 3), ">= " + fixedText(b.precision, 2), f.merged_wall_precision >= b.precision});
+  c.push_back({"merged wall recall", fixedText(f.merged_wall_recall, 3), ">= " + fixedText(b.recall, 2), f.merged_wall_recall >= b.recall});
   if (b.objects_expected)
-    c.push_back({"object error max", f.object_error_max_m < 0.0 ? "none found" : fixed(f.object_error_max_m, 3) + " m",
-                 "<= " + fixed(b.object_error_m, 2) + " m", f.object_error_max_m >= 0.0 && f.object_error_max_m <= b.object_error_m});
+    c.push_back({"object error max", f.object_error_max_m < 0.0 ? "none found" : fixedText(f.object_error_max_m, 3) + " m",
+                 "<= " + fixedText(b.object_error_m, 2) + " m", f.object_error_max_m >= 0.0 && f.object_error_max_m <= b.object_error_m});
   c.push_back({"collisions", std::to_string(f.collisions), "<= " + std::to_string(b.collisions), f.collisions <= b.collisions});
-  c.push_back({"run time", fixed(f.run_minutes, 1) + " min", "<= " + fixed(b.minutes, 0) + " min", f.run_minutes <= b.minutes});
+  c.push_back({"run time", fixedText(f.run_minutes, 1) + " min", "<= " + fixedText(b.minutes, 0) + " min", f.run_minutes <= b.minutes});
   c.push_back({"ended by itself", f.end_reason, "explored", f.end_reason == "explored"});
   return c;
 }
 
 std::string summaryText(const RunFigures& f) {
   std::string s;
-  s += "coverage: " + fixed(f.coverage, 3) + " fraction\n";
+  s += "coverage: " + fixedText(f.coverage, 3) + " fraction\n";
   s += "robots_placed: " + std::to_string(f.robots_placed) + " count (of " + std::to_string(f.robots) + ")\n";
-  s += "merged_wall_precision: " + fixed(f.merged_wall_precision, 3) + " fraction\n";
-  s += "merged_wall_recall: " + fixed(f.merged_wall_recall, 3) + " fraction\n";
-  s += "object_error_max_m: " + (f.object_error_max_m < 0.0 ? std::string("none") : fixed(f.object_error_max_m, 3)) + " m\n";
+  s += "merged_wall_precision: " + fixedText(f.merged_wall_precision, 3) + " fraction\n";
+  s += "merged_wall_recall: " + fixedText(f.merged_wall_recall, 3) + " fraction\n";
+  s += "object_error_max_m: " + (f.object_error_max_m < 0.0 ? std::string("none") : fixedText(f.object_error_max_m, 3)) + " m\n";
   s += "collisions: " + std::to_string(f.collisions) + " count\n";
-  s += "run_minutes: " + fixed(f.run_minutes, 1) + " min\n";
-  s += "bytes_per_s_per_robot_max: " + fixed(f.bytes_per_s_per_robot_max, 0) + " B/s\n";
+  s += "run_minutes: " + fixedText(f.run_minutes, 1) + " min\n";
+  s += "bytes_per_s_per_robot_max: " + fixedText(f.bytes_per_s_per_robot_max, 0) + " B/s\n";
   return s;
 }
 

@@ -172,7 +172,7 @@ void DepthOdometry::manageLocalMap(OdometryState state) {
     ++frames_lost_;
     if (misses_ == s_.lost_after) local_->setRecovery(recoveryMatcher());
     const bool beyond = coasted_ > s_.recovery_linear_window || misses_ >= s_.lost_after + s_.recovery_frames;
-    if (local_->recovering() && beyond) local_->setRecovery(std::nullopt), startLocalMap(false);
+    if (local_->recovering() && beyond) startLocalMap(false);  // the new map searches normally
     return;
   }
   coasted_ = 0.0;

@@ -10,7 +10,9 @@
 #include "fleet_mapping/SaveMap.h"
 #include "fleet_mapping/common/settings_error.h"
 #include "fleet_mapping/eval/exploration_run.h"
+#include "fleet_mapping/fleet_run/run_figures.h"
 #include "fleet_mapping/eval/mapping_run.h"
+#include "fleet_mapping/ros/conversions.h"
 #include "fleet_mapping/ros/params.h"
 #include "fleet_mapping/sim/world_loader.h"
 
@@ -18,21 +20,18 @@ namespace fleet_mapping {
 
 namespace {
 
-// The free area of the world the first robot can drive over from its spawn point, at 5 cm (coverage's
-// denominator; radius 0: every free cell joined to it).
+// The free area of the world the first robot can drive over from its spawn point, on the report's grid and band
+// (coverage's denominator; radius 0: every free cell joined to it).
 double reachableFreeArea(const std::string& world_path, double radius) {
   const sim::World world = sim::loadWorldFile(world_path);
   if (world.robots.empty()) throw SettingsError("~world: " + world_path + " has no robots");
-  const double res = 0.05;
+  const fleet_run::ScoringSettings s;
   const Pose2D start = world.robots.front().pose;
-  const OccupancyGridData truth = eval::drivableArea(eval::groundTruthGrid(world, res, 0.05, 0.34, start), radius, {start.x, start.y});
+  const OccupancyGridData truth = eval::drivableArea(eval::groundTruthGrid(world, s.resolution, s.band_low, s.band_high, start),
+                                                     radius, {start.x, start.y});
   size_t free = 0;
   for (int8_t v : truth.data) free += v == 0;
-  return free * res * res;
-}
-
-double yawOf(const geometry_msgs::Quaternion& q) {
-  return std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
+  return free * s.resolution * s.resolution;
 }
 
 std::string substitute(const std::string& pattern, const std::string& robot) {
@@ -142,7 +141,8 @@ void FleetMonitorNode::sample() {
   for (auto& [robot, w] : watched_) {
     samplePlacement(robot, w, t);
     if (!w.have_truth) continue;
-    log_.poses.push_back({t, robot, w.truth.pose.position.x, w.truth.pose.position.y, yawOf(w.truth.pose.orientation)});
+    const Pose2D p = ros_conv::toPose2D(w.truth.pose);
+    log_.poses.push_back({t, robot, p.x, p.y, p.yaw});
   }
   if (t >= time_limit_ && !finished_) finish("time limit");
 }
@@ -160,8 +160,8 @@ void FleetMonitorNode::samplePlacement(const std::string& robot, Watched& w, dou
 // Where the merger put the robot's map frame in the merged map at the end (the report scores it against the truth).
 void FleetMonitorNode::recordPlacement(const std::string& robot, fleet_run::RobotRecord& r) {
   try {
-    const auto t = tf_buffer_.lookupTransform(map_frame_, robot + "/map", ros::Time(0)).transform;
-    r.placed = true, r.placed_x = t.translation.x, r.placed_y = t.translation.y, r.placed_yaw = yawOf(t.rotation);
+    const Pose2D p = ros_conv::toPose2D(tf_buffer_.lookupTransform(map_frame_, robot + "/map", ros::Time(0)).transform);
+    r.placed = true, r.placed_x = p.x, r.placed_y = p.y, r.placed_yaw = p.yaw;
   } catch (const tf2::TransformException&) {
     r.placed = false;
   }
