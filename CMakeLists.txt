@@ -139,6 +139,7 @@ add_library(fleet_mapping_merging
   src/merging/correlative_search.cpp
   src/merging/wall_agreement.cpp
   src/merging/search_estimate.cpp
+  src/merging/placement_memory.cpp
   src/merging/transform_graph.cpp
   src/merging/grid_composer.cpp
   src/merging/merging_pipeline.cpp

@@ -37,5 +37,8 @@ min_overlap_share: 0.25           # refused when another place agrees over half 
 changed_min_hit_share: 0.7        # or, maps of a changed building (another run or sensor): this share both ways, at most
 min_distinctness: 1.5             # max_conflict, and net agreement this many times any other place's with half its overlap
 min_wall_across: 1.5              # m of agreeing wall across the weakest direction, both ways
+keep_placements: true             # a placement stays unless the walls contradict it: a pair that would move two
+kept_tolerance: 1.0               # kept maps more than this (m) or kept_tolerance_angle (rad, 5 deg) from each
+kept_tolerance_angle: 0.0873      # other is refused
 occupied_threshold: 50
 crop_padding: 32                  # cells of unknown kept round each map's known area

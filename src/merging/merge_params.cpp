@@ -43,6 +43,9 @@ MergeSettings readMergeSettings(const ParamSource& p) {
   p.read("min_overlap_share", s.min_overlap_share);
   p.read("min_wall_across", s.min_wall_across);
   p.read("min_overlap_walls", s.min_overlap_walls);
+  p.read("keep_placements", s.keep_placements);
+  p.read("kept_tolerance", s.kept_tolerance);
+  p.read("kept_tolerance_angle", s.kept_tolerance_angle);
   p.read("occupied_threshold", s.occupied_threshold);
   p.read("composition", s.composition);
   s.validate();

@@ -162,9 +162,12 @@ bool MergingPipeline::estimateTransforms(size_t reference) {
     for (size_t j = i + 1; j < prepared_.size(); ++j) {
       if (prepared_[i].data.empty() || prepared_[j].data.empty()) continue;
       pairs_.push_back(cachedEstimate(i, j));
-      if (pairs_.back().estimate.ok) edges.push_back({i, j, pairs_.back().estimate.confidence}), edge_pair.push_back(pairs_.size() - 1);
     }
+  refuseAgainstKept();
+  for (size_t k = 0; k < pairs_.size(); ++k)
+    if (pairs_[k].estimate.ok) edges.push_back({pairs_[k].i, pairs_[k].j, pairs_[k].estimate.confidence}), edge_pair.push_back(k);
   placeAlongTree(maximumSpanningTree(prepared_.size(), edges, reference), edge_pair);
+  rememberPlacements();
   return mergedCount() >= 2;
 }
 
@@ -208,20 +211,26 @@ void MergingPipeline::placeAlongTree(const SpanningTree& tree, const std::vector
     }
 }
 
+MutualAgreement MergingPipeline::agreementBetween(size_t k, const GridResult& at_k, size_t g, const GridResult& at_g) const {
+  // g's points in k's unscaled frame: k_T_g's translation over k's scale, g's points scaled by scale_g / scale_k.
+  Pose2D k_T_g = compose(inverse(at_k.global_T_grid), at_g.global_T_grid);
+  k_T_g.x /= at_k.scale, k_T_g.y /= at_k.scale;
+  const cv::Matx23d T = pixels(k_T_g, coarse_[k], coarse_[g], at_g.scale / at_k.scale);
+  return mutualAgreement(features_[k].cells, features_[g].cells, T, {s_.occupied_threshold, margin_, evidence_, 0});
+}
+
+bool MergingPipeline::contradicted(const MutualAgreement& a) const {
+  return a.overlap() >= s_.min_overlap_walls && a.conflictShare() > s_.max_conflict;
+}
+
 std::string MergingPipeline::contradiction(size_t g, size_t parent) const {
   // The cycle check: placed from its parent, g must agree with every other grid placed so far that it overlaps.
-  const AgreementRule rule{s_.occupied_threshold, margin_, evidence_, 0};
   for (size_t k = 0; k < results_.size(); ++k) {
     if (k == g || k == parent || !results_[k].merged) continue;
-    // g's points in k's unscaled frame: k_T_g's translation over k's scale, g's points scaled by scale_g / scale_k.
-    Pose2D k_T_g = compose(inverse(results_[k].global_T_grid), results_[g].global_T_grid);
-    k_T_g.x /= results_[k].scale, k_T_g.y /= results_[k].scale;
-    const cv::Matx23d T = pixels(k_T_g, coarse_[k], coarse_[g], results_[g].scale / results_[k].scale);
-    const MutualAgreement a = mutualAgreement(features_[k].cells, features_[g].cells, T, rule);
-    const double conflict = a.conflictShare();
-    if (a.overlap() >= s_.min_overlap_walls && conflict > s_.max_conflict)
+    const MutualAgreement a = agreementBetween(k, results_[k], g, results_[g]);
+    if (contradicted(a))
       return "placed from grid " + std::to_string(parent) + " it contradicts grid " + std::to_string(k) + ": " +
-             std::to_string(static_cast<int>(std::lround(100.0 * conflict))) + " % of the walls land in the other's open space";
+             std::to_string(static_cast<int>(std::lround(100.0 * a.conflictShare()))) + " % of the walls land in the other's open space";
   }
   return "";
 }

@@ -266,6 +266,50 @@ TEST(Merging, APlacementThatContradictsAnotherPlacedGridIsLeftOut) {
   EXPECT_NE(p.results()[2].reason.find("contradicts grid 0"), std::string::npos) << p.results()[2].reason;
 }
 
+// Accepted once, a placement stays unless new evidence contradicts it (run 4 of the fleet demo: robot3, placed
+// nearly right from robot2, was moved 17.6 m by a later, more confident but wrong match with robot1). The third
+// strip, placed from the second, grows beyond its right edge by a copy of the first strip's left part: a confident
+// match with the first strip that puts it elsewhere, which nothing at its kept place contradicts. It stays; once its
+// own walls cross the second strip's rooms at the kept place, that placement no longer holds and it is placed again.
+TEST(Merging, APlacementAcceptedOnceStaysUntilTheWallsContradictIt) {
+  REQUIRE_DATA(data("willow/navigation_stage_willow-full-0.05.pgm"));
+  const auto known = mg::cropToKnown(willow(), 0);
+  const int W = known.width, H = known.height;
+  auto strip = [&](int x0, int w) { return fm::cropGrid(known, x0, 0, w, H); };
+  const std::vector<std::string> ids = {"robot1", "robot2", "robot3"};
+  const fm::OccupancyGridData first = strip(0, W * 4 / 10), second = strip(W * 3 / 10, W * 4 / 10);
+  const fm::OccupancyGridData third = strip(W * 6 / 10, W * 4 / 10);
+  mg::MergingPipeline p{mg::MergeSettings{}};
+  p.feed({first, second, third}, ids);
+  ASSERT_TRUE(p.estimateTransforms(0));
+  ASSERT_TRUE(p.results()[2].merged) << p.results()[2].reason;
+  ASSERT_NEAR(p.results()[2].global_T_grid.x, 0.0, 0.1) << p.results()[2].reason;
+  const int copy = W * 28 / 100;  // the first strip's columns [0, copy) again, right of the third strip
+  fm::OccupancyGridData grown = third;
+  grown.width = third.width + copy;
+  grown.data.assign(static_cast<size_t>(grown.width) * H, -1);
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < grown.width; ++x)
+      grown.data[static_cast<size_t>(y) * grown.width + x] = x < third.width ? third.at(x, y) : first.at(x - third.width, y);
+  p.feed({first, second, grown}, ids);
+  ASSERT_TRUE(p.estimateTransforms(0));
+  bool tempting = false;  // the first strip's pair with the grown one: confident and elsewhere
+  for (const auto& pr : p.pairs())
+    if (pr.i == 0 && pr.j == 2) tempting = pr.estimate.reason.find("kept") != std::string::npos;
+  EXPECT_TRUE(tempting) << "the copied part should give a confident match that the kept placement refuses";
+  EXPECT_TRUE(p.results()[2].merged) << p.results()[2].reason;
+  EXPECT_NEAR(p.results()[2].global_T_grid.x, 0.0, 0.1) << p.results()[2].reason;
+  EXPECT_NEAR(p.results()[2].global_T_grid.yaw, 0.0, 0.5 * kDeg) << p.results()[2].reason;
+  fm::OccupancyGridData crossed = grown;
+  for (int y = 6; y < H; y += 10)  // walls across the rooms it shares with the second strip
+    for (int x = 0; x < W / 10; ++x)
+      if (crossed.at(x, y) == 0) crossed.data[static_cast<size_t>(y) * crossed.width + x] = 100;
+  p.feed({first, second, crossed}, ids);
+  p.estimateTransforms(0);
+  EXPECT_TRUE(p.results()[2].merged) << p.results()[2].reason;
+  EXPECT_GT(std::abs(p.results()[2].global_T_grid.x), 1.0) << "contradicted, the kept placement should give way";
+}
+
 // Two maps of one place that disagree (the second has walls across the first's rooms, as after a refit or a
 // wrong map): the features still match, but the walls landing in the other's open space refuse the pair.
 TEST(Merging, MapsWhoseWallsCrossTheOthersRoomsAreRefused) {
@@ -510,5 +554,8 @@ TEST(MergeSettings, BadValuesAreRefusedWithTheirName) {
   EXPECT_THROW(s.validate(), std::exception);
   s = {};
   s.weak_confidence = 2.0;
+  EXPECT_THROW(s.validate(), std::exception);
+  s = {};
+  s.kept_tolerance_angle = 0.0;
   EXPECT_THROW(s.validate(), std::exception);
 }

@@ -40,6 +40,9 @@ struct MergeSettings {
   double min_overlap_share = 0.25;    // and of one grid's walls at least this share in the overlap
   double min_wall_across = 1.5;       // m of agreeing wall across the weakest direction, both ways (a straight
                                       // corridor or one room corner pins nothing down: small early maps fit anywhere)
+  bool keep_placements = true;        // online (grids with ids): a placement stays unless the walls contradict it; a
+  double kept_tolerance = 1.0;        // pair that would move two kept grids more than this (m) or
+  double kept_tolerance_angle = 0.0873;  // this (rad, 5 deg) from each other is refused
   int occupied_threshold = 50;        // cells at or above are walls (0..100)
   std::string composition = "mean";   // mean | median | max: how cells of several grids combine
 

@@ -13,6 +13,7 @@
 #include "fleet_mapping/merging/merge_settings.h"
 #include "fleet_mapping/merging/pair_estimator.h"
 #include "fleet_mapping/merging/transform_graph.h"
+#include "fleet_mapping/merging/wall_agreement.h"
 
 namespace fleet_mapping {
 namespace merging {
@@ -42,7 +43,9 @@ class MergingPipeline {
   // transform while the grids still agree under it (new evidence against it: estimated again).
   void feed(const std::vector<OccupancyGridData>& grids, const std::vector<std::string>& ids = {});
   // Unknown initial poses: pairwise ORB estimates (the correlative search where ORB fails), the largest connected
-  // component, its maximum spanning tree walked from `reference` (or the component's first grid); a grid whose
+  // component, its maximum spanning tree walked from `reference` (or the component's first grid). With ids, a pair
+  // that would move two grids placed before, whose placements every overlapping grid still agrees with, is refused
+  // (keep_placements: accepted once, a placement stays unless new evidence contradicts it). A grid whose
   // placement contradicts another placed grid it overlaps (more than max_conflict of the walls in the other's open
   // space) is left out, and so are the grids placed through it. True when two or more grids are merged.
   bool estimateTransforms(size_t reference = 0);
@@ -68,7 +71,15 @@ class MergingPipeline {
   PairRecord estimate(size_t i, size_t j) const;     // ORB, then the correlative search
   PairRecord cachedEstimate(size_t i, size_t j);     // from the cache when it can (see feed)
   void placeAlongTree(const SpanningTree& tree, const std::vector<size_t>& edge_pair);
+  // Grid g's walls against grid k's, each where the result puts it (the cycle check and the kept placements).
+  MutualAgreement agreementBetween(size_t k, const GridResult& at_k, size_t g, const GridResult& at_g) const;
+  bool contradicted(const MutualAgreement& a) const;  // enough overlap and too many walls in the other's open space
   std::string contradiction(size_t grid, size_t parent) const;  // "" when it agrees with every placed grid
+  // Accepted once, a placement stays unless contradicted: a pair that would move two grids whose kept placements
+  // the walls still agree with (placement_memory.cpp).
+  std::vector<bool> keptPlacementsHold() const;
+  void refuseAgainstKept();
+  void rememberPlacements();
   std::string bestRefusal(size_t grid) const;                             // why its best pair failed
 
   MergeSettings s_;
@@ -91,6 +102,7 @@ class MergingPipeline {
   std::vector<std::string> ids_;                    // of the grids fed last ("" without ids)
   std::map<std::string, CachedGrid> cache_;
   std::map<std::pair<std::string, std::string>, CachedPair> pair_cache_;
+  std::map<std::string, Pose2D> kept_placements_;  // by id: where the last estimate placed each grid (scale 1)
   size_t reused_pairs_ = 0, kept_pairs_ = 0;       // last estimate: pairs taken from the cache, placed pairs kept
   std::vector<OccupancyGridData> scaled_;  // a placed grid at its estimated scale (empty at scale 1)
   std::vector<OccupancyGridData> coarse_;  // what pairs are estimated on (max-pooled to estimation_resolution)
