@@ -36,6 +36,8 @@ surface_cells: 2                  # open space, 4x min_overlap_walls and min_ove
 min_overlap_share: 0.25           # refused when another place agrees over half as much (ambiguous)
 changed_min_hit_share: 0.7        # or, maps of a changed building (another run or sensor): this share both ways, at most
 min_distinctness: 1.5             # max_conflict, and net agreement this many times any other place's with half its overlap
+changed_building: true            # false: the changed-building rule places nothing
+strict_first_placement: true      # a pair not both placed before: the strict rule only (a first placement is kept)
 min_wall_across: 1.5              # m of agreeing wall across the weakest direction, both ways
 keep_placements: true             # a placement stays unless the walls contradict it: a pair that would move two
 kept_tolerance: 1.0               # kept maps more than this (m) or kept_tolerance_angle (rad, 5 deg) from each

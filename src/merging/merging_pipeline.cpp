@@ -125,18 +125,23 @@ PairRecord MergingPipeline::cachedEstimate(size_t i, size_t j) {
       return kept;
     }
   }
-  const PairRecord fresh = estimate(i, j);
+  // Not both placed before: a first placement, and a kept one is hard to undo: the strict rule only.
+  const bool first = !kept_placements_.count(ids_[i]) || !kept_placements_.count(ids_[j]);
+  const PairRecord fresh = estimate(i, j, s_.strict_first_placement && first);
   pair_cache_[{ids_[i], ids_[j]}] = {vi, vj, fresh};
   return fresh;
 }
 
-PairRecord MergingPipeline::estimate(size_t i, size_t j) const {
+PairRecord MergingPipeline::estimate(size_t i, size_t j, bool strict) const {
   PairRecord p{i, j, estimatePair(features_[i], features_[j], s_, margin_, evidence_), {}};
   if (!p.estimate.ok && s_.search) {  // keypoints failed: placements that do not need them
-    const PairEstimate searched = searchPair(features_[i].cells, features_[j].cells, coarse_resolution_, s_, margin_, evidence_);
+    MergeSettings rules = s_;
+    rules.changed_building = s_.changed_building && !strict;
+    const PairEstimate searched = searchPair(features_[i].cells, features_[j].cells, coarse_resolution_, rules, margin_, evidence_);
     if (searched.ok) p.estimate = searched;
     else p.estimate.reason += "; " + searched.reason;
   }
+  if (strict && !p.estimate.ok) p.estimate.reason += " (a first placement online: the strict rule only)";
   p.i_T_j = metric(p.estimate.j_to_i, coarse_[i], coarse_[j]);
   p.j_scale = p.estimate.scaled ? p.estimate.scale : 1.0;
   return p;

@@ -113,7 +113,7 @@ PairEstimate searchPair(const cv::Mat& cells_i, const cv::Mat& cells_j, double m
     if (best && &h != best && agrees(h, s, metres_per_cell) && 2 * h.a.overlap() > best->a.overlap() &&
         elsewhere(best->j_to_i, h.j_to_i, centre, margin_cells))
       return e.j_to_i = best->j_to_i, e.reason = summary("search: two places agree, ambiguous", best->a, metres_per_cell), e;
-  const Judged* changed = best ? nullptr : distinctPlacement(judged, s, metres_per_cell, centre, margin_cells);
+  const Judged* changed = best || !s.changed_building ? nullptr : distinctPlacement(judged, s, metres_per_cell, centre, margin_cells);
   const Judged& top = best ? *best : changed ? *changed : judged.front();
   e.j_to_i = top.j_to_i;
   e.overlap_walls = top.a.overlap();

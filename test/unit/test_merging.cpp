@@ -458,6 +458,24 @@ TEST(Merging, TwoRunsOfAChangedRoomArePlacedByTheSearchWhereTheirWallsAgree) {
   EXPECT_LT(std::hypot(t.x + 0.04, t.y - 0.16), 0.2);
 }
 
+// Online (ids) a first placement is hard to undo (it is kept), so it needs the strict rule: the quick fleet demo's
+// robot2, placed 7 m / 92 deg off by the changed-building rule (conflict 0.14) from a small early map, stayed there.
+// The two runs of a changed room, placed by that rule offline, are refused online until both are placed otherwise.
+TEST(Merging, OnlineAFirstPlacementNeedsTheStrictRule) {
+  REQUIRE_DATA(data("olin_ac109/ac109_2.yaml"));
+  const std::vector<fm::OccupancyGridData> maps = {fm::loadMapFile(data("olin_ac109/ac109_1.yaml")),
+                                                   fm::loadMapFile(data("olin_ac109/ac109_2.yaml"))};
+  mg::MergingPipeline online{mg::MergeSettings{}};
+  online.feed(maps, {"robot1", "robot2"});
+  EXPECT_FALSE(online.estimateTransforms(0));
+  EXPECT_NE(online.results()[1].reason.find("first placement"), std::string::npos) << online.results()[1].reason;
+  mg::MergeSettings tolerant;
+  tolerant.strict_first_placement = false;
+  mg::MergingPipeline p{tolerant};
+  p.feed(maps, {"robot1", "robot2"});
+  EXPECT_TRUE(p.estimateTransforms(0)) << p.results()[1].reason;
+}
+
 TEST(Merging, DifferentBuildingsAreNotMerged) {
   REQUIRE_DATA(data("upenn_levine/levinelobby.yaml"));
   mg::MergingPipeline p{mg::MergeSettings{}};
