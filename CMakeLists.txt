@@ -51,7 +51,8 @@ add_library(fleet_mapping_common
   src/common/map_changes.cpp
   src/common/param_source.cpp
   src/common/pinhole.cpp
-  src/common/map_file.cpp)
+  src/common/map_file.cpp
+  src/common/stage_stats.cpp)
 target_include_directories(fleet_mapping_common PUBLIC include ${EIGEN3_INCLUDE_DIR} ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(fleet_mapping_common PUBLIC ${OpenCV_LIBS} yaml-cpp)
 
@@ -192,7 +193,8 @@ add_library(fleet_mapping_ros
   src/ros/depth_odometry_node.cpp
   src/ros/planner_node.cpp
   src/ros/merge_node.cpp
-  src/ros/recogniser_node.cpp)
+  src/ros/recogniser_node.cpp
+  src/ros/stage_timings.cpp)
 target_include_directories(fleet_mapping_ros PUBLIC ${catkin_INCLUDE_DIRS} ${CATKIN_DEVEL_PREFIX}/include)
 target_link_libraries(fleet_mapping_ros PUBLIC fleet_mapping_sim fleet_mapping_mapping fleet_mapping_pose_graph fleet_mapping_planning
   fleet_mapping_planning_ompl fleet_mapping_merging fleet_mapping_recognition fleet_mapping_infrastructure
@@ -262,7 +264,7 @@ add_executable(exploration_node src/nodes/exploration_main.cpp src/ros/explorati
 target_link_libraries(exploration_node fleet_mapping_ros fleet_mapping_exploration)
 # A fleet run for the demo: its log (ROS-free, read back by the report) and the monitor node that writes it.
 add_library(fleet_mapping_fleet_run src/fleet_run/run_log.cpp src/fleet_run/node_load.cpp src/fleet_run/run_figures.cpp src/fleet_run/report_pictures.cpp
-  src/fleet_run/report_html.cpp)
+  src/fleet_run/report_html.cpp src/fleet_run/stage_log.cpp)
 target_link_libraries(fleet_mapping_fleet_run PUBLIC fleet_mapping_eval)
 add_executable(fleet_report src/tools/fleet_report.cpp)
 target_link_libraries(fleet_report fleet_mapping_fleet_run)

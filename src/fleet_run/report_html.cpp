@@ -84,6 +84,17 @@ void loadTable(std::ostream& o, const RunLog& log) {
   o << "</table>\n";
 }
 
+void stageTable(std::ostream& o, const RunLog& log) {
+  o << "<h2>Per-stage timings</h2>\n<p>What each node publishes on its <code>~stage_timings</code> (median and largest "
+    << "over the run, in ms of wall time).</p>\n<table><tr><th>node</th><th>stage</th><th>samples</th><th>median (ms)</th>"
+    << "<th>max (ms)</th></tr>\n";
+  for (const auto& [key, t] : log.stages)
+    o << "<tr><td>" << escaped(key.first) << "</td><td>" << escaped(key.second) << "</td><td>" << t.count << "</td><td>"
+      << fixedText(t.median_ms, 2) << "</td><td>" << fixedText(t.max_ms, 1) << "</td></tr>\n";
+  if (log.stages.empty()) o << "<tr><td colspan=5>no stage timings were recorded</td></tr>\n";
+  o << "</table>\n";
+}
+
 // The pictures, written beside the page; returns their HTML.
 std::string pictures(const ReportInputs& in, const std::string& dir) {
   std::ostringstream o;
@@ -124,6 +135,7 @@ void writeReport(const ReportInputs& in, const std::string& dir) {
   robotTable(o, log, *in.figures);
   objectTable(o, *in.figures);
   loadTable(o, log);
+  stageTable(o, log);
   o << "</body></html>\n";
   std::ofstream out(dir + "/report.html");
   if (!(out << o.str())) throw std::runtime_error(dir + "/report.html: cannot write it");

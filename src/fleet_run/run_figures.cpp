@@ -39,11 +39,11 @@ cv::Mat mappedOnTruth(const OccupancyGridData& map, const Pose2D& world_T_map, c
   return out;
 }
 
-// Distance (m) from each cell to the nearest cell where mask is set.
-cv::Mat distanceTo(const cv::Mat& mask, double resolution) {
+// Distance (cells) from each cell to the nearest cell where mask is set.
+cv::Mat distanceTo(const cv::Mat& mask) {
   cv::Mat d;
   cv::distanceTransform(mask == 0, d, cv::DIST_L2, cv::DIST_MASK_PRECISE);
-  return d * resolution;
+  return d;
 }
 
 struct WallScore {
@@ -58,13 +58,15 @@ WallScore scoreWalls(const OccupancyGridData& truth, const cv::Mat& mapped, cons
     for (int x = 0; x < truth.width; ++x) true_wall.at<uint8_t>(y, x) = truth.at(x, y) == 100, reach.at<uint8_t>(y, x) = truth.at(x, y) == 0;
   cv::Mat near_reach;
   cv::dilate(reach, near_reach, cv::Mat::ones(3, 3, CV_8U));
-  const cv::Mat to_true = distanceTo(true_wall, truth.resolution), to_mapped = distanceTo(mapped == 2, truth.resolution);
+  const cv::Mat to_true = distanceTo(true_wall), to_mapped = distanceTo(mapped == 2);
+  // In cells, so a cell exactly wall_tolerance away counts (in metres 2 x 0.05f is above 0.1).
+  const double tolerance = s.wall_tolerance / truth.resolution + 1e-6;
   size_t walls = 0, right = 0, faces = 0, found = 0, free = 0, known = 0;
   for (int y = 0; y < truth.height; ++y)
     for (int x = 0; x < truth.width; ++x) {
       const uint8_t m = mapped.at<uint8_t>(y, x);
-      if (m == 2) ++walls, right += to_true.at<float>(y, x) <= s.wall_tolerance;
-      if (true_wall.at<uint8_t>(y, x) && near_reach.at<uint8_t>(y, x)) ++faces, found += to_mapped.at<float>(y, x) <= s.wall_tolerance;
+      if (m == 2) ++walls, right += to_true.at<float>(y, x) <= tolerance;
+      if (true_wall.at<uint8_t>(y, x) && near_reach.at<uint8_t>(y, x)) ++faces, found += to_mapped.at<float>(y, x) <= tolerance;
       if (reach.at<uint8_t>(y, x)) ++free, known += m != 0;
     }
   auto share = [](size_t a, size_t b) { return b ? static_cast<double>(a) / b : 0.0; };

@@ -67,6 +67,7 @@ const char* kPosesHeader = "t,robot,x,y,yaw";
 const char* kPlacementsHeader = "t,robot,placed,confidence";
 const char* kRobotsHeader = "robot,state,collisions,objects,bytes_sent,bytes_received,placed,placed_x,placed_y,placed_yaw";
 const char* kNodesHeader = "node,cpu_percent,rss_max_mb";
+const char* kStagesHeader = "node,stage,count,median_ms,max_ms";
 const char* kRunHeader = "duration,wall_minutes,end_reason";
 
 }  // namespace
@@ -89,6 +90,10 @@ void writeRunLog(const RunLog& log, const std::string& dir) {
   std::ofstream n = openForWriting(dir + "/nodes.csv");
   n << kNodesHeader << "\n";
   for (const auto& [node, l] : log.node_loads) n << field(node) << "," << l.cpu_percent << "," << l.rss_max_mb << "\n";
+  std::ofstream st = openForWriting(dir + "/stages.csv");
+  st << kStagesHeader << "\n";
+  for (const auto& [key, t] : log.stages)
+    st << field(key.first) << "," << field(key.second) << "," << t.count << "," << t.median_ms << "," << t.max_ms << "\n";
   std::ofstream run = openForWriting(dir + "/run.csv");
   run << kRunHeader << "\n" << log.duration << "," << log.wall_minutes << "," << field(log.end_reason) << "\n";
 }
@@ -108,6 +113,11 @@ RunLog readRunLog(const std::string& dir) {
                         r.number(f[5]), r.number(f[6]) != 0.0, r.number(f[7]), r.number(f[8]), r.number(f[9])};
   CsvReader n(dir + "/nodes.csv", kNodesHeader);
   while (n.next(f, 3)) log.node_loads[f[0]] = {n.number(f[1]), n.number(f[2])};
+  if (std::ifstream(dir + "/stages.csv")) {
+    CsvReader st(dir + "/stages.csv", kStagesHeader);
+    while (st.next(f, 5))
+      log.stages[{f[0], f[1]}] = {static_cast<size_t>(st.number(f[2])), st.number(f[3]), st.number(f[4])};
+  }
   CsvReader run(dir + "/run.csv", kRunHeader);
   if (!run.next(f, 3)) run.fail("no row");
   log.duration = run.number(f[0]), log.wall_minutes = run.number(f[1]), log.end_reason = f[2];

@@ -129,7 +129,9 @@ void CostmapNode::update() {
   const Pose2D robot = pose ? flattenPose(*pose) : Pose2D{};
   costmap::CellBox box;
   try {
+    const auto t0 = SteadyClock::now();
     box = layered_->updateMap(robot.x, robot.y, robot.yaw);
+    timings_.since("update", t0);
   } catch (const std::exception& e) {  // a layer refused its input: what was published stays
     ROS_ERROR_THROTTLE(10.0, "costmap: update failed (%s); the last costmap stays", e.what());
     return;

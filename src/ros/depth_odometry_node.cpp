@@ -62,6 +62,7 @@ void DepthOdometryNode::onCloud(const sensor_msgs::PointCloud2::ConstPtr& msg) {
   const auto t0 = SteadyClock::now();
   const mapping::OdometryEstimate e = odometry_->update(view, t, commands_->takeUntil(t));
   ms_last_ = msSince(t0);
+  timings_.add("update", ms_last_);
   if (!e.ok) {
     ++counts_["skipped: " + e.why];
     ROS_WARN_THROTTLE(5.0, "depth_odometry: frame refused: %s", e.why.c_str());

@@ -120,8 +120,10 @@ void ExplorationNode::onMission(size_t robot, const std::string& status) {
 
 void ExplorationNode::cycle() {
   if (!have_map_) ROS_WARN_THROTTLE(10.0, "exploration: no map on %s yet", map_sub_.getTopic().c_str());
+  const auto t0 = SteadyClock::now();
   const std::vector<exploration::RobotGoal>& goals =
       explorer_->update(have_map_ ? &map_ : nullptr, robotInputs(), ros::Time::now().toSec());
+  timings_.since("cycle", t0);
   for (size_t i = 0; i < goals.size(); ++i)
     if (goals[i].changed) sendGoal(i, goals[i]);
   if (explorer_->explored() && !explored_reported_) ROS_INFO("exploration: explored (no frontier left)");

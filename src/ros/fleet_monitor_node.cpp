@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <regex>
 #include <sstream>
 
@@ -68,10 +69,38 @@ FleetMonitorNode::FleetMonitorNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh
   });
   load_timer_ = nh_.createWallTimer(ros::WallDuration(5.0), [this](const ros::WallTimerEvent&) {
     loads_.add((ros::WallTime::now() - wall_start_).toSec(), fleet_run::readRosProcesses());
+    watchStageTimings();
   });
   wall_start_ = ros::WallTime::now();
   ROS_INFO("fleet_monitor: %zu robots, reachable free area %.1f m2, time limit %.0f s; results in %s", robots.size(),
            reachable_free_m2_, time_limit_, results_dir_.c_str());
+}
+
+void FleetMonitorNode::watchStageTimings() {
+  ros::master::V_TopicInfo topics;
+  if (!ros::master::getTopics(topics)) return;
+  const std::string suffix = "/stage_timings";
+  for (const auto& t : topics) {
+    const bool timings = t.datatype == "diagnostic_msgs/DiagnosticArray" && t.name.size() > suffix.size() &&
+                         t.name.compare(t.name.size() - suffix.size(), suffix.size(), suffix) == 0;
+    if (timings && timing_topics_.insert(t.name).second)
+      subs_.push_back(nh_.subscribe(t.name, 10, &FleetMonitorNode::onStageTimings, this));
+  }
+}
+
+void FleetMonitorNode::onStageTimings(const diagnostic_msgs::DiagnosticArray::ConstPtr& msg) {
+  for (const auto& s : msg->status) {
+    StageSummary period;
+    for (const auto& kv : s.values) {
+      char* end = nullptr;
+      const double v = std::strtod(kv.value.c_str(), &end);
+      if (end == kv.value.c_str()) continue;  // not a number: not a timing
+      if (kv.key == "median_ms") period.median_ms = v;
+      else if (kv.key == "max_ms") period.max_ms = v;
+      else if (kv.key == "count" && v >= 0.0) period.count = static_cast<size_t>(v);
+    }
+    stages_.add(s.hardware_id, s.name, period);
+  }
 }
 
 void FleetMonitorNode::subscribeRobot(const std::string& robot) {
@@ -173,6 +202,7 @@ void FleetMonitorNode::finish(const std::string& reason) {
   log_.duration = t, log_.end_reason = reason;
   log_.wall_minutes = (ros::WallTime::now() - wall_start_).toSec() / 60.0;
   log_.node_loads = loads_.loads();
+  log_.stages = stages_.timings();
   for (auto& [robot, w] : watched_) {
     log_.robots[robot].bytes_sent = w.sent / span, log_.robots[robot].bytes_received = w.received / span;
     recordPlacement(robot, log_.robots[robot]);

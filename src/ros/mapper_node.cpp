@@ -203,7 +203,9 @@ void MapperNode::onCloud(const sensor_msgs::PointCloud2::ConstPtr& msg) {
   }
   if (!lookupSensor(*msg, odom_T_sensor)) return;
   std::lock_guard<std::mutex> lock(mutex_);
+  const auto t0 = SteadyClock::now();
   const mapping::InsertReport rep = loops_ ? loops_->insert(view, odom_T_sensor) : mapper_->insert(view, odom_T_sensor);
+  timings_.since("insert", t0);
   if (loops_ && loops_->lastLoopReport().loop_closed) {
     const mapping::LoopClosureReport& lr = loops_->lastLoopReport();
     ROS_INFO("mapper: loop closed (submap %zu, score %.2f, %zu loops): the newest pose moved %.3f m, %.2f deg; "

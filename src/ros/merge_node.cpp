@@ -166,8 +166,10 @@ void MergeNode::estimate() {
     for (const auto& name : names) grids.push_back(robots_[name].grid);
   }
   merging::MergingPipeline& p = *estimator_;
+  const auto t0 = SteadyClock::now();
   p.feed(grids, names);
   p.estimateTransforms(ref);
+  timings_.since("estimate", t0);
   std::lock_guard<std::mutex> lock(mutex_);
   // Placements count only in the reference robot's frame (the pipeline roots the largest component).
   const bool in_reference_frame = p.results()[ref].merged && p.results()[ref].reason == "global frame";
@@ -199,10 +201,12 @@ void MergeNode::compose() {
     for (const auto& name : usableRobots()) grids.push_back(robots_[name].grid), poses.push_back(robots_[name].world_T_map);
   }
   if (grids.empty()) return;
+  const auto t0 = SteadyClock::now();
   merging::MergingPipeline p(settings_);
   p.feed(grids);
   p.setTransforms(poses);
   OccupancyGridData merged = p.composeGrids();
+  timings_.since("compose", t0);
   if (merged.data.empty()) {
     ROS_WARN_THROTTLE(10.0, "map_merge: nothing placed yet");
     return;

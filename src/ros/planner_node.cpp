@@ -119,12 +119,13 @@ void PlannerNode::replan(const std::string& why) {
   if (!wavefront_->hasMap()) return publish({}, "no map yet");
   Eigen::Vector2d start;
   if (!robotPosition(start)) return;
-  const ros::WallTime t0 = ros::WallTime::now();
+  const auto t0 = SteadyClock::now();
   const planning::Plan plan =
       ompl_ ? ompl_->plan(wavefront_->searchGrid(), start, *goal_) : wavefront_->plan(start, *goal_);
+  const double ms = msSince(t0);
+  timings_.add("plan", ms);
   char status[256];
-  std::snprintf(status, sizeof status, "%s (%s): %.2f m, %.1f ms", plan.message.c_str(), why.c_str(), plan.length,
-                (ros::WallTime::now() - t0).toSec() * 1e3);
+  std::snprintf(status, sizeof status, "%s (%s): %.2f m, %.1f ms", plan.message.c_str(), why.c_str(), plan.length, ms);
   publish(plan, status);
 }
 

@@ -162,6 +162,10 @@ void RecogniserNode::publishTimings(const recognition::FrameResult& f, const std
   kv("clusters", static_cast<double>(f.detections.size()));
   a.status.push_back(s);
   timings_pub_.publish(a);
+  if (f.total_ms <= 0.0) return;  // no frame was processed
+  for (const auto& [stage, ms] : {std::pair<const char*, double>{"filter", f.times.filter_ms}, {"planes", f.times.planes_ms},
+                                  {"clusters", f.times.clusters_ms}, {"describe", f.describe_ms}, {"match", f.match_ms}, {"frame", f.total_ms}})
+    stage_timings_.add(stage, ms);
 }
 
 bool RecogniserNode::onList(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {

@@ -2,13 +2,16 @@
 // merged map is scored against the world in the right frame (a true map passes, a shifted one does not).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 
 #include <unistd.h>
 
+#include "fleet_mapping/common/stage_stats.h"
 #include "fleet_mapping/fleet_run/node_load.h"
+#include "fleet_mapping/fleet_run/stage_log.h"
 #include "fleet_mapping/fleet_run/run_figures.h"
 #include "fleet_mapping/sim/world_loader.h"
 
@@ -49,6 +52,8 @@ fr::RunLog someLog() {
   log.placements = {{0.5, "robot1", true, 0.0}, {1.5, "robot2", true, 0.83}, {1.8, "robot2", false, 0.83}};
   log.robots["robot1"] = {"explored", 0, 1, 5000.0, 120.0, true, 0.0, 0.0, 0.0};  // the reference: at identity
   log.robots["robot2"] = {"alone: exploring, its map", 2, 0, 7000.0, 80.0};
+  log.stages[{"/robot1/mapper", "insert"}] = {40, 2.5, 9.0};
+  log.stages[{"/map_merge", "estimate"}] = {3, 120.0, 300.0};
   log.duration = 2.0, log.wall_minutes = 0.1, log.end_reason = "explored";
   return log;
 }
@@ -109,6 +114,13 @@ TEST(RunLog, ReadsBackWhatItWrote) {
   EXPECT_TRUE(fr::placedAtEnd(b, "robot1"));
   EXPECT_FALSE(fr::placedAtEnd(b, "robot2"));  // placed, then dropped
   EXPECT_FALSE(fr::placedAtEnd(b, "robot3"));
+  ASSERT_EQ(b.stages.size(), 2u);
+  const fr::StageTiming& insert = b.stages.at({"/robot1/mapper", "insert"});
+  EXPECT_EQ(insert.count, 40u);
+  EXPECT_DOUBLE_EQ(insert.median_ms, 2.5);
+  EXPECT_DOUBLE_EQ(insert.max_ms, 9.0);
+  std::filesystem::remove(dir + "/stages.csv");  // a run logged before stage timings still reads
+  EXPECT_TRUE(fr::readRunLog(dir).stages.empty());
 }
 
 TEST(RunLog, ABadFileIsRefusedByNameAndLine) {
@@ -170,6 +182,15 @@ TEST(RunFigures, AMapHalfAMetreOffFailsPrecisionAndRecall) {
   EXPECT_LT(f.merged_wall_recall, 0.7);
 }
 
+// The tolerance is inclusive: walls exactly 10 cm (two 5 cm cells) off are right (in float metres 2 x 0.05 was
+// above 0.10 and they all counted as wrong: a true map scored 0.75-0.95 in the demo).
+TEST(RunFigures, WallsExactlyTheToleranceOffCountAsRight) {
+  const fs::World w = fs::parseWorld(kWorld, "room", ".");
+  const fr::RunFigures f = score(w, someLog(), 0.10);
+  EXPECT_GE(f.merged_wall_precision, 0.95);
+  EXPECT_GE(f.merged_wall_recall, 0.95);
+}
+
 TEST(RunFigures, TheSummaryUsesTheFigureNames) {
   const fs::World w = fs::parseWorld(kWorld, "room", ".");
   const std::string s = fr::summaryText(score(w, someLog(), 0.0));
@@ -203,6 +224,36 @@ TEST(NodeLoad, RosNodesAreReadFromProcByNameAndNamespace) {
   ASSERT_TRUE(r.count("/robot1/mapper"));
   EXPECT_NEAR(r.at("/robot1/mapper").cpu_seconds, 4.0, 1e-9);
   EXPECT_NEAR(r.at("/robot1/mapper").rss_mb, 512.0 * page / (1024.0 * 1024.0), 1e-9);
+}
+
+// A node's period summary: median, largest and count per stage; NaN and negative times are not times.
+TEST(StageStats, EachPeriodSummarisesItsOwnSamplesOnly) {
+  fleet_mapping::StageStats s;
+  for (double ms : {3.0, 1.0, 2.0, 10.0, 2.5}) s.add("insert", ms);
+  s.add("insert", std::nan("")), s.add("insert", -1.0);
+  auto period = s.take();
+  ASSERT_EQ(period.size(), 1u);
+  EXPECT_EQ(period.at("insert").count, 5u);
+  EXPECT_DOUBLE_EQ(period.at("insert").median_ms, 2.5);
+  EXPECT_DOUBLE_EQ(period.at("insert").max_ms, 10.0);
+  s.add("plan", 4.0);
+  period = s.take();
+  EXPECT_EQ(period.count("insert"), 0u);
+  EXPECT_EQ(period.at("plan").count, 1u);
+}
+
+// Over a run the periods' medians are weighted by their samples: one slow period of few samples moves the max, not the median.
+TEST(StageRecorder, TheRunsMedianWeighsEachPeriodByItsSamples) {
+  fr::StageRecorder r;
+  r.add("/robot1/mapper", "insert", {2.0, 4.0, 100});
+  r.add("/robot1/mapper", "insert", {50.0, 80.0, 5});  // two slow periods of few samples: the median of the
+  r.add("/robot1/mapper", "insert", {60.0, 70.0, 5});  // periods' medians would be 50 ms
+  r.add("/robot1/mapper", "insert", {1.0, 1.0, 0});    // an empty period is no evidence
+  const auto t = r.timings();
+  const fr::StageTiming& insert = t.at({"/robot1/mapper", "insert"});
+  EXPECT_EQ(insert.count, 110u);
+  EXPECT_DOUBLE_EQ(insert.median_ms, 2.0);
+  EXPECT_DOUBLE_EQ(insert.max_ms, 80.0);
 }
 
 TEST(NodeLoad, CpuIsTheShareOfOneCoreOverTheTimeWatched) {

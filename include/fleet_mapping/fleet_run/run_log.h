@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "fleet_mapping/fleet_run/node_load.h"
+#include "fleet_mapping/fleet_run/stage_log.h"
 
 namespace fleet_mapping {
 namespace fleet_run {
@@ -46,14 +47,17 @@ struct RunLog {
   std::vector<PlacementEvent> placements;
   std::map<std::string, RobotRecord> robots;
   std::map<std::string, NodeLoad> node_loads;  // per ROS node on the machine that ran the monitor
+  std::map<StageKey, StageTiming> stages;      // per node and stage, from the nodes' ~stage_timings
   double duration = 0.0;       // s of sim time
   double wall_minutes = 0.0;
   std::string end_reason;      // "explored" or "time limit"
 };
 
-// Writes coverage.csv, trajectories.csv, placements.csv, robots.csv, nodes.csv and run.csv in dir; throws std::runtime_error if it cannot.
+// Writes coverage.csv, trajectories.csv, placements.csv, robots.csv, nodes.csv, stages.csv and run.csv in dir;
+// throws std::runtime_error if it cannot.
 void writeRunLog(const RunLog& log, const std::string& dir);
-// Reads them back; a missing or malformed file is a std::runtime_error naming it and the line.
+// Reads them back; a missing or malformed file is a std::runtime_error naming it and the line (stages.csv may be
+// missing: runs logged before it).
 RunLog readRunLog(const std::string& dir);
 
 // Is the robot placed at the end of the log (its last placement event placed it)?

@@ -12,6 +12,7 @@
 #include "fleet_mapping/costmap/footprint.h"
 #include "fleet_mapping/costmap/layered_costmap.h"
 #include "fleet_mapping/ros/tf_policy.h"
+#include "fleet_mapping/ros/stage_timings.h"
 
 namespace fleet_mapping {
 
@@ -26,6 +27,7 @@ class CostmapNode {
   void publishFull();
 
   ros::NodeHandle nh_, pnh_;
+  StageTimings timings_{pnh_};  // ~stage_timings
   pluginlib::ClassLoader<costmap::Layer> loader_;  // outlives the layers it made
   std::unique_ptr<costmap::LayeredCostmap> layered_;
   std::string global_frame_, base_frame_;

@@ -15,6 +15,7 @@
 #include <string>
 
 #include "fleet_mapping/mapping/depth_odometry.h"
+#include "fleet_mapping/ros/stage_timings.h"
 
 namespace fleet_mapping {
 
@@ -29,6 +30,7 @@ class DepthOdometryNode {
   void report(diagnostic_updater::DiagnosticStatusWrapper& s);
 
   ros::NodeHandle nh_, pnh_;
+  StageTimings timings_{pnh_};  // ~stage_timings
   std::unique_ptr<mapping::DepthOdometry> odometry_;
   std::unique_ptr<mapping::CommandedMotion> commands_;
   double left_ = 0.0, right_ = 0.0;

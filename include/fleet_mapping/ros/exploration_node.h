@@ -19,6 +19,7 @@
 #include "fleet_mapping/ros/tf_policy.h"
 #include "fleet_mapping/common/occupancy_grid.h"
 #include "fleet_mapping/exploration/fleet_explorer.h"
+#include "fleet_mapping/ros/stage_timings.h"
 
 namespace fleet_mapping {
 
@@ -50,6 +51,7 @@ class ExplorationNode {
   double robotRadius(double fallback, const std::string& robot) const;
 
   ros::NodeHandle nh_, pnh_;
+  StageTimings timings_{pnh_};  // ~stage_timings
   std::unique_ptr<exploration::FleetExplorer> explorer_;
   std::vector<Robot> robots_;
   OccupancyGridData map_;

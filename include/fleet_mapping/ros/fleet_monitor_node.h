@@ -8,6 +8,7 @@
 #include <ros/ros.h>
 #include <std_msgs/String.h>
 #include <std_msgs/UInt32.h>
+#include <diagnostic_msgs/DiagnosticArray.h>
 #include <tf2_msgs/TFMessage.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
@@ -15,6 +16,7 @@
 #include <visualization_msgs/MarkerArray.h>
 
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -40,6 +42,8 @@ class FleetMonitorNode {
   void onTf(const tf2_msgs::TFMessage::ConstPtr& msg);
   void onMergeStatus(const std_msgs::String::ConstPtr& msg);
   void onExploration(const ExplorationStatus::ConstPtr& msg);
+  void watchStageTimings();  // subscribes every */stage_timings topic not watched yet
+  void onStageTimings(const diagnostic_msgs::DiagnosticArray::ConstPtr& msg);
   void sample();
   void samplePlacement(const std::string& robot, Watched& w, double t);
   void recordPlacement(const std::string& robot, fleet_run::RobotRecord& r);
@@ -54,6 +58,8 @@ class FleetMonitorNode {
   ros::Timer sample_timer_;
   ros::WallTimer progress_timer_, load_timer_;
   fleet_run::NodeLoadRecorder loads_;
+  fleet_run::StageRecorder stages_;
+  std::set<std::string> timing_topics_;
   std::map<std::string, Watched> watched_;
   fleet_run::RunLog log_;
   std::string results_dir_, map_frame_ = "map";

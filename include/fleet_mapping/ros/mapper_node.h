@@ -21,6 +21,7 @@
 #include "fleet_mapping/mapping/mapper.h"
 #include "fleet_mapping/mapping/voxel_point_map.h"
 #include "fleet_mapping/ros/tf_policy.h"
+#include "fleet_mapping/ros/stage_timings.h"
 
 namespace fleet_mapping {
 
@@ -48,6 +49,7 @@ class MapperNode {
   void autosave();
 
   ros::NodeHandle nh_, pnh_;
+  StageTimings timings_{pnh_};  // ~stage_timings
   std::unique_ptr<mapping::Mapper> own_mapper_;        // without loop closure
   std::unique_ptr<mapping::LoopClosingMapper> loops_;  // with it (its live mapper is the map)
   mapping::Mapper* mapper_ = nullptr;

@@ -22,6 +22,7 @@
 #include "fleet_mapping/SaveMap.h"
 #include "fleet_mapping/merging/merge_params.h"
 #include "fleet_mapping/merging/merging_pipeline.h"
+#include "fleet_mapping/ros/stage_timings.h"
 
 namespace fleet_mapping {
 
@@ -54,6 +55,7 @@ class MergeNode {
   std::vector<std::string> usableRobots() const;  // with a grid, in name order
 
   ros::NodeHandle nh_, pnh_;
+  StageTimings timings_{pnh_};  // ~stage_timings
   merging::MergeSettings settings_;
   merging::MergeNodeSettings node_;
   std::regex pattern_;

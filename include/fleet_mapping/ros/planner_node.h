@@ -17,6 +17,7 @@
 #include "fleet_mapping/planning/ompl_planner.h"
 #include "fleet_mapping/planning/wavefront_planner.h"
 #include "fleet_mapping/ros/tf_policy.h"
+#include "fleet_mapping/ros/stage_timings.h"
 
 namespace fleet_mapping {
 
@@ -35,6 +36,7 @@ class PlannerNode {
   double radiusFromUrdf(double fallback, const std::string& which) const;
 
   ros::NodeHandle nh_, pnh_;
+  StageTimings timings_{pnh_};  // ~stage_timings
   planning::PlannerSettings settings_;
   std::unique_ptr<planning::WavefrontPlanner> wavefront_;  // keeps the map state for either backend
   std::unique_ptr<planning::OmplPlanner> ompl_;

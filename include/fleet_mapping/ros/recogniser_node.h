@@ -18,6 +18,7 @@
 #include "fleet_mapping/ObjectName.h"
 #include "fleet_mapping/recognition/belief_filter.h"
 #include "fleet_mapping/recognition/recogniser.h"
+#include "fleet_mapping/ros/stage_timings.h"
 #include "fleet_mapping/ros/tf_policy.h"
 
 namespace fleet_mapping {
@@ -42,6 +43,7 @@ class RecogniserNode {
   bool onReload(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res);  // another robot recorded
 
   ros::NodeHandle nh_, pnh_;
+  StageTimings stage_timings_{pnh_};  // ~stage_timings (~timings: every frame's)
   recognition::SegmentationSettings seg_;
   recognition::DescriptorSettings desc_;
   std::unique_ptr<recognition::SignatureLibrary> library_;
