@@ -8,7 +8,9 @@
 #include <cstdio>
 #include <cmath>
 #include <cstring>
+#include <fstream>
 #include <opencv2/imgcodecs.hpp>
+#include <yaml-cpp/yaml.h>
 
 #include "fleet_mapping/common/param_source.h"
 #include "fleet_mapping/common/text_file.h"
@@ -70,7 +72,8 @@ void report(const std::string& name, const CaseFigures& f) {
 struct Case {
   const char* name;
   const char* robot;
-  const char* route;  // config/<route>.yaml; "ring": round the loop world's corridor by a path follower
+  const char* route;  // config/<route>.yaml; "ring": round the loop world's corridor by a path follower; "willow":
+                      // the robot's path of fleet demo run 5 in willow_offices (config/eval/willow_paths.yaml)
   bool drift, correction;
   bool depth = false;  // odometry from the depth camera and the track commands, not the wheels
   bool loops = false;  // loop closure
@@ -79,6 +82,13 @@ struct Case {
 // Round the loop world's corridor on its centre line from robot1's spawn point, then 5 m on past the start (43 m).
 std::vector<Eigen::Vector2d> ringPath() {
   return {{2.0, 0.75}, {13.25, 0.75}, {13.25, 7.25}, {0.75, 7.25}, {0.75, 0.75}, {7.0, 0.75}};
+}
+
+// The robot's waypoints in config/eval/willow_paths.yaml.
+std::vector<Eigen::Vector2d> willowPath(const std::string& root, const std::string& robot) {
+  std::vector<Eigen::Vector2d> out;
+  for (const auto& p : YAML::LoadFile(root + "/config/eval/willow_paths.yaml")[robot]) out.emplace_back(p[0].as<double>(), p[1].as<double>());
+  return out;
 }
 
 }  // namespace
@@ -95,6 +105,9 @@ int main(int argc, char** argv) {
   try {
     const fm::sim::World world = fm::sim::loadWorldFile(root + "/config/worlds/office.yaml");
     const fm::sim::World loop_world = fm::sim::loadWorldFile(root + "/config/worlds/loop.yaml");
+    const std::string willow_file = root + "/config/worlds/willow_offices.yaml";
+    const bool have_willow = std::ifstream(root + "/../shared/data/maps/willow/navigation_stage_willow-full-0.05.pgm").good();
+    const fm::sim::World willow_world = have_willow ? fm::sim::loadWorldFile(willow_file) : fm::sim::World{};
     fm::eval::MappingRunOptions o;
     o.urdf_xml = fm::readTextFile(root + "/urdf/tracked_robot.urdf");
     o.sim = fm::sim::readSimSettings(fm::YamlParamSource::fromFile(root + "/config/sim.yaml"));
@@ -113,12 +126,22 @@ int main(int argc, char** argv) {
                          Case{"loop_corrected", "robot1", "ring", true, true},
                          Case{"loop_closed", "robot1", "ring", true, true, false, true},
                          Case{"loop_depth_odometry_only", "robot1", "ring", true, false, true},
-                         Case{"loop_depth_odometry_closed", "robot1", "ring", true, false, true, true}}) {
+                         Case{"loop_depth_odometry_closed", "robot1", "ring", true, false, true, true},
+                         Case{"willow_robot1_depth_odometry_only", "robot1", "willow", true, false, true},
+                         Case{"willow_robot1_depth_odometry_closed", "robot1", "willow", true, false, true, true},
+                         Case{"willow_robot3_depth_odometry_only", "robot3", "willow", true, false, true},
+                         Case{"willow_robot3_depth_odometry_closed", "robot3", "willow", true, false, true, true}}) {
       if (std::strncmp(c.name, only.c_str(), only.size()) != 0) continue;
+      const bool willow = std::string(c.route) == "willow";
+      if (willow && !have_willow) {
+        std::printf("# SKIPPED %s: the willow_offices world needs ../shared/data/maps/willow beside the clone\n", c.name);
+        continue;
+      }
       fm::eval::MappingRunOptions run = o;
       run.robot = c.robot;
       const bool ring = std::string(c.route) == "ring";
       if (ring) run.waypoints = ringPath();
+      else if (willow) run.waypoints = willowPath(root, c.robot), run.waypoint_time_limit = 1500.0;
       else run.route = fm::sim::readRoute(fm::YamlParamSource::fromFile(root + "/config/" + c.route + ".yaml"));
       run.loop_closure = c.loops;
       if (!c.drift) run.sim.drift = fm::sim::OdometryDriftSettings{};
@@ -127,8 +150,8 @@ int main(int argc, char** argv) {
       CaseFigures& f = figures[c.name];
       for (int seed = 1; seed <= seeds; ++seed) {
         run.sim.seed = seed;
-        const fm::eval::MappingRunResult r = fm::eval::runMappingInSim(ring ? loop_world : world, run);
-        if (ring && !r.reached_last_waypoint) std::fprintf(stderr, "%s seed %d: the drive did not reach its end\n", c.name, seed);
+        const fm::eval::MappingRunResult r = fm::eval::runMappingInSim(ring ? loop_world : willow ? willow_world : world, run);
+        if ((ring || willow) && !r.reached_last_waypoint) std::fprintf(stderr, "%s seed %d: the drive did not reach its end\n", c.name, seed);
         f.loops.add(static_cast<double>(r.loops_closed));
         f.search_ms.add(r.loop_search_ms_max), f.optimise_ms.add(r.loop_optimise_ms_max), f.render_ms.add(r.loop_render_ms_max);
         const fm::OccupancyGridData map = r.mapper.occupancy();
