@@ -322,6 +322,13 @@ fm_data_program(eval_triangulation src/eval/eval_triangulation.cpp fleet_mapping
 
 add_executable(world_map src/tools/world_map.cpp)
 target_link_libraries(world_map fleet_mapping_sim)
+# A screenshot of an X display (rviz under Xvfb for docs/: scripts/rviz_screenshot); built where Xlib is.
+find_package(X11 QUIET)
+if(X11_FOUND)
+  add_executable(x_screenshot src/tools/x_screenshot.cpp)
+  target_include_directories(x_screenshot PRIVATE ${X11_INCLUDE_DIR} ${OpenCV_INCLUDE_DIRS})
+  target_link_libraries(x_screenshot ${X11_LIBRARIES} ${OpenCV_LIBS})
+endif()
 add_executable(merge_maps src/tools/merge_maps.cpp)
 target_link_libraries(merge_maps fleet_mapping_merge_eval)
 

@@ -17,6 +17,8 @@
   <arg name="detector" default="rrt"/>
   <arg name="firmware" default="true"/>  <!-- robot1's tracks driven by its firmware in simavr through the serial bridge -->
   <arg name="rviz" default="false"/>
+  <arg name="loop_closure" default="false"/>  <!-- each robot's mapper with submaps and a pose graph -->
+  <arg name="monitor_required" default="true"/>  <!-- false: the rest keeps running when the monitor ends (fleet_quick.test) -->
   <arg name="robot_names" value="$(eval '[robot1, robot2, robot3]' if int(robots) == 3 else '[robot1, robot2]')"/>
   <arg name="depth" value="$(eval odometry == 'depth')"/>
   <include file="$(find fleet_mapping)/launch/sim.launch">
@@ -32,6 +34,7 @@
     <arg name="align_at_goal" value="true"/>
     <arg name="odometry" value="$(arg odometry)"/>
     <arg name="drift_correction" value="$(eval not depth)"/>
+    <arg name="loop_closure" value="$(arg loop_closure)"/>
   </include>
   <include file="$(find fleet_mapping)/launch/robot.launch">
     <arg name="ns" value="robot2"/>
@@ -39,6 +42,7 @@
     <arg name="align_at_goal" value="true"/>
     <arg name="odometry" value="$(arg odometry)"/>
     <arg name="drift_correction" value="$(eval not depth)"/>
+    <arg name="loop_closure" value="$(arg loop_closure)"/>
   </include>
   <include if="$(eval int(robots) == 3)" file="$(find fleet_mapping)/launch/robot.launch">
     <arg name="ns" value="robot3"/>
@@ -46,6 +50,7 @@
     <arg name="align_at_goal" value="true"/>
     <arg name="odometry" value="$(arg odometry)"/>
     <arg name="drift_correction" value="$(eval not depth)"/>
+    <arg name="loop_closure" value="$(arg loop_closure)"/>
   </include>
   <include if="$(arg firmware)" file="$(find fleet_mapping)/launch/firmware_sim.launch">
     <arg name="ns" value="robot1"/>
@@ -61,7 +66,7 @@
     <arg name="robots" value="$(arg robot_names)"/>
     <arg name="detector" value="$(arg detector)"/>
   </include>
-  <node pkg="fleet_mapping" type="fleet_monitor_node" name="fleet_monitor" output="screen" required="true">
+  <node pkg="fleet_mapping" type="fleet_monitor_node" name="fleet_monitor" output="screen" required="$(arg monitor_required)">
     <rosparam param="robots" subst_value="true">$(arg robot_names)</rosparam>
     <param name="world" value="$(arg world)"/>
     <param name="results_dir" value="$(arg results_dir)"/>

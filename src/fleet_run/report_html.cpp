@@ -1,5 +1,6 @@
 // report.html: the summary first (pass/fail against the demo's bounds), then the pictures and the tables.
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -26,7 +27,7 @@ std::string css(const cv::Scalar& bgr) {
   return b;
 }
 
-void summaryTable(std::ostream& o, const std::vector<Check>& checks) {
+void summaryTable(std::ostream& o, const std::vector<Check>& checks, const RunFigures& f) {
   bool all = true;
   for (const Check& c : checks) all = all && c.pass;
   o << "<h2>Summary: " << (all ? "<span class=pass>PASS</span>" : "<span class=fail>FAIL</span>") << "</h2>\n<table>"
@@ -34,7 +35,10 @@ void summaryTable(std::ostream& o, const std::vector<Check>& checks) {
   for (const Check& c : checks)
     o << "<tr><td>" << escaped(c.name) << "</td><td>" << escaped(c.value) << "</td><td>" << escaped(c.bound) << "</td><td class="
       << (c.pass ? "pass>pass" : "fail>FAIL") << "</td></tr>\n";
-  o << "</table>\n";
+  const Alignment& a = f.merged_alignment;
+  o << "</table>\n<p>Walls are scored where the merged map fits the world best within 0.3 m and 3 deg of robot1's spawn "
+    << "frame (a map's frame is arbitrary: its first odometry error moves all of it): moved " << fixedText(std::hypot(a.offset.x, a.offset.y), 3)
+    << " m, " << fixedText(a.offset.yaw * 180.0 / M_PI, 2) << " deg; precision where it was given " << fixedText(a.precision_as_given, 3) << ".</p>\n";
 }
 
 void placementTable(std::ostream& o, const RunLog& log) {
@@ -57,7 +61,8 @@ void objectTable(std::ostream& o, const RunFigures& f) {
 
 void robotTable(std::ostream& o, const RunLog& log, const RunFigures& f) {
   o << "<h2>Robots</h2>\n<p>Own map: the robot's map laid at its true spawn pose, its walls against the world's (what its "
-    << "odometry and mapper got wrong); placement: where the merger put its map against the spawn poses.</p>\n<table><tr>"
+    << "odometry and mapper got wrong), where it fits best within 0.3 m and 3 deg; placement: where the merger put its map "
+    << "against the spawn poses.</p>\n<table><tr>"
     << "<th>robot</th><th>last state</th><th>own map precision</th><th>own map recall</th><th>placement error</th>"
     << "<th>collisions</th><th>objects</th><th>sent (B/s)</th><th>received (B/s)</th></tr>\n";
   size_t index = 0;
@@ -129,7 +134,7 @@ void writeReport(const ReportInputs& in, const std::string& dir) {
   const RunLog& log = *in.run->log;
   o << "<p>Ended: " << escaped(log.end_reason) << " after " << fixedText(log.duration, 0) << " s of sim time ("
     << fixedText(log.wall_minutes, 1) << " min wall).</p>\n";
-  summaryTable(o, in.checks);
+  summaryTable(o, in.checks, *in.figures);
   o << pictures(in, dir);
   placementTable(o, log);
   robotTable(o, log, *in.figures);

@@ -19,6 +19,8 @@ void ScoringSettings::validate() const {
   require(wall_tolerance >= 0.0, "wall_tolerance", "must be >= 0 m");
   require(band_high > band_low, "band_high", "must be above band_low");
   require(robot_radius >= 0.0, "robot_radius", "must be >= 0 m");
+  require(align_window >= 0.0 && align_window <= 5.0, "align_window", "must be in [0, 5] m");
+  require(align_window_deg >= 0.0 && align_window_deg <= 45.0, "align_window_deg", "must be in [0, 45] deg");
 }
 
 namespace {
@@ -73,6 +75,70 @@ WallScore scoreWalls(const OccupancyGridData& truth, const cv::Mat& mapped, cons
   return {share(right, walls), share(found, faces), share(known, free)};
 }
 
+// The map's wall cells' centres, in its frame, at most one per `spacing` cells each way (a 1 cm map searched on 5 cm).
+std::vector<Eigen::Vector2d> wallPoints(const OccupancyGridData& map, double spacing) {
+  const int step = std::max(1, static_cast<int>(std::floor(spacing / map.resolution + 1e-9)));
+  auto firstWall = [&](int x0, int y0, Eigen::Vector2d& p) {  // the block's first wall cell stands for it
+    for (int y = y0; y < std::min(map.height, y0 + step); ++y)
+      for (int x = x0; x < std::min(map.width, x0 + step); ++x)
+        if (map.at(x, y) >= 65) return p = map.centreOf({x, y}), true;
+    return false;
+  };
+  std::vector<Eigen::Vector2d> out;
+  Eigen::Vector2d p;
+  for (int y0 = 0; y0 < map.height; y0 += step)
+    for (int x0 = 0; x0 < map.width; x0 += step)
+      if (firstWall(x0, y0, p)) out.push_back(p);
+  return out;
+}
+
+// How well the points (map frame, its frame at world_T_map) lie on true walls: the share within the tolerance
+// (cells), ties (it is flat while every point stays within) broken by how near: per point 1 on a wall, falling
+// linearly to 0 at the tolerance.
+double fitToWalls(const std::vector<Eigen::Vector2d>& points, const Pose2D& world_T_map, const cv::Mat& to_true,
+                  const GridGeometry& truth, double tolerance) {
+  size_t n = 0, within = 0;
+  double near = 0.0;
+  for (const Eigen::Vector2d& p : points) {
+    const Eigen::Vector2i c = truth.cellOf(transformPoint(world_T_map, p));
+    if (!truth.inside(c.x(), c.y())) continue;
+    const double d = to_true.at<float>(c.y(), c.x());
+    ++n, within += d <= tolerance, near += std::max(0.0, 1.0 - d / tolerance);
+  }
+  return n ? (within + 1e-3 * near) / n : 0.0;
+}
+
+// Where within the window the map's walls fit the true ones best (fitToWalls); the offset is
+// in the map's frame: the map scored at world_T_map * offset.
+Alignment bestAlignment(const OccupancyGridData& map, const Pose2D& world_T_map, const OccupancyGridData& truth,
+                        const ScoringSettings& s) {
+  cv::Mat true_wall(truth.height, truth.width, CV_8U);
+  for (int y = 0; y < truth.height; ++y)
+    for (int x = 0; x < truth.width; ++x) true_wall.at<uint8_t>(y, x) = truth.at(x, y) == 100;
+  const cv::Mat to_true = distanceTo(true_wall);
+  const double tolerance = s.wall_tolerance / truth.resolution + 1e-6, step = 0.5 * truth.resolution;
+  const std::vector<Eigen::Vector2d> points = wallPoints(map, truth.resolution);
+  Alignment a;
+  double best = fitToWalls(points, world_T_map, to_true, truth, tolerance);
+  const int nt = static_cast<int>(std::floor(s.align_window / step + 1e-9)), nr = static_cast<int>(std::floor(s.align_window_deg / 0.25 + 1e-9));
+  for (int r = -nr; r <= nr; ++r)
+    for (int ix = -nt; ix <= nt; ++ix)
+      for (int iy = -nt; iy <= nt; ++iy) {
+        const Pose2D offset{ix * step, iy * step, r * 0.25 * M_PI / 180.0};
+        const double fit = fitToWalls(points, compose(world_T_map, offset), to_true, truth, tolerance);
+        if (fit > best + 1e-12) best = fit, a.offset = offset;
+      }
+  return a;
+}
+
+// The map scored where its walls fit best within the window.
+WallScore alignedScore(const OccupancyGridData& map, const Pose2D& world_T_map, const OccupancyGridData& truth,
+                       const ScoringSettings& s, Alignment& a) {
+  a = bestAlignment(map, world_T_map, truth, s);
+  a.precision_as_given = scoreWalls(truth, mappedOnTruth(map, world_T_map, truth), s).precision;
+  return scoreWalls(truth, mappedOnTruth(map, compose(world_T_map, a.offset), truth), s);
+}
+
 // Each robot's own map at its true spawn pose (its mapping error alone), and how far the merger's placement of it
 // is from the truth (the reference frame's spawn to the robot's).
 void scoreRobots(const RunInputs& in, const OccupancyGridData& truth, const ScoringSettings& s, RunFigures& f) {
@@ -82,7 +148,7 @@ void scoreRobots(const RunInputs& in, const OccupancyGridData& truth, const Scor
     const sim::RobotSpawn* spawn = in.world->findRobot(name);
     const auto map = in.robot_maps.find(name);
     if (spawn && map != in.robot_maps.end()) {
-      const WallScore w = scoreWalls(truth, mappedOnTruth(map->second, spawn->pose, truth), s);
+      const WallScore w = alignedScore(map->second, spawn->pose, truth, s, rf.own_alignment);
       rf.own_precision = w.precision, rf.own_recall = w.recall;
     }
     if (spawn && r.placed) {
@@ -134,7 +200,7 @@ RunFigures scoreRun(const RunInputs& in, const ScoringSettings& s) {
   const Pose2D start = in.world->robots.front().pose;
   OccupancyGridData truth = eval::groundTruthGrid(*in.world, s.resolution, s.band_low, s.band_high, start);
   if (s.robot_radius > 0.0) truth = eval::drivableArea(std::move(truth), s.robot_radius, {start.x, start.y});
-  const WallScore w = scoreWalls(truth, mappedOnTruth(in.merged, in.world_T_merged, truth), s);
+  const WallScore w = alignedScore(in.merged, in.world_T_merged, truth, s, f.merged_alignment);
   f.merged_wall_precision = w.precision, f.merged_wall_recall = w.recall, f.coverage = w.coverage;
   scoreRobots(in, truth, s, f);
   scoreObjects(in, f);
@@ -168,6 +234,10 @@ std::string summaryText(const RunFigures& f) {
   s += "collisions: " + std::to_string(f.collisions) + " count\n";
   s += "run_minutes: " + fixedText(f.run_minutes, 1) + " min\n";
   s += "bytes_per_s_per_robot_max: " + fixedText(f.bytes_per_s_per_robot_max, 0) + " B/s\n";
+  const Alignment& a = f.merged_alignment;  // the walls' best fit moved the merged map's frame by this
+  s += "merged_wall_precision_as_given: " + fixedText(a.precision_as_given, 3) + " fraction\n";
+  s += "merged_alignment_m: " + fixedText(std::hypot(a.offset.x, a.offset.y), 3) + " m\n";
+  s += "merged_alignment_deg: " + fixedText(a.offset.yaw * 180.0 / M_PI, 2) + " deg\n";
   return s;
 }
 

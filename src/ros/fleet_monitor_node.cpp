@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <regex>
 #include <sstream>
 
@@ -54,6 +55,9 @@ FleetMonitorNode::FleetMonitorNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh
   params.read("progress_period", progress_period);
   require(!robots.empty(), "~robots", "must name at least one robot");
   require(!results_dir_.empty(), "~results_dir", "required");
+  std::error_code made;  // the results go where asked, a new directory too
+  std::filesystem::create_directories(results_dir_, made);
+  require(!made, "~results_dir", "cannot be made: " + made.message());
   require(time_limit_ > 0.0 && warm_up_ >= 0.0 && progress_period > 0.0, "~time_limit", "time limit, warm-up and progress period must be > 0");
   if (!params.get("world", world)) throw SettingsError("~world: required (the world file, for the reachable free area)");
   const auto model = ros_conv::robotModelOf(ros::NodeHandle(nh_, robots.front()));

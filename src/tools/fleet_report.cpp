@@ -5,6 +5,7 @@
 // map frame (its spawn pose in the world; the merger's reference_robot), or the world's (known poses). With --urdf
 // only the free area a robot of that footprint can drive over counts for coverage and recall.
 // Exit 0 when every check passes, 1 when one fails, 2 when the run cannot be read.
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -91,7 +92,9 @@ int main(int argc, char** argv) {
     std::ofstream(o.dir + "/summary.txt") << summary;
     std::fputs(summary.c_str(), stdout);
     for (const auto& r : f.robot_figures)
-      std::printf("# %s: own map precision %.3f recall %.3f; placement %s\n", r.robot.c_str(), r.own_precision, r.own_recall,
+      std::printf("# %s: own map precision %.3f recall %.3f (aligned by %.3f m, %.2f deg; as given %.3f); placement %s\n",
+                  r.robot.c_str(), r.own_precision, r.own_recall, std::hypot(r.own_alignment.offset.x, r.own_alignment.offset.y),
+                  r.own_alignment.offset.yaw * 180.0 / M_PI, r.own_alignment.precision_as_given,
                   r.placed ? (std::to_string(r.placement_error_m).substr(0, 5) + " m, " + std::to_string(r.placement_error_deg).substr(0, 4) + " deg off").c_str() : "none");
     bool all = true;
     for (const auto& c : rep.checks) {

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
@@ -76,6 +77,11 @@ OccupancyGridData mergedInRobot1Frame(const fs::World& w, double shift_x) {
       g.data[static_cast<size_t>(y) * g.width + x] = wall ? 100 : 0;
     }
   return g;
+}
+
+const fr::RunLog& someLog_ref() {
+  static const fr::RunLog log = someLog();
+  return log;
 }
 
 fr::RunFigures score(const fs::World& w, const fr::RunLog& log, double shift_x) {
@@ -177,9 +183,9 @@ TEST(RunFigures, TheTrueMapInTheReferenceRobotsFramePasses) {
 
 TEST(RunFigures, AMapHalfAMetreOffFailsPrecisionAndRecall) {
   const fs::World w = fs::parseWorld(kWorld, "room", ".");
-  const fr::RunFigures f = score(w, someLog(), 0.5);
-  EXPECT_LT(f.merged_wall_precision, 0.7);
-  EXPECT_LT(f.merged_wall_recall, 0.7);
+  const fr::RunFigures f = score(w, someLog(), 0.5);  // beyond the 0.3 m alignment window: 0.2 m stays off
+  EXPECT_LT(f.merged_wall_precision, 0.85);
+  EXPECT_LT(f.merged_wall_recall, 0.85);
 }
 
 // The tolerance is inclusive: walls exactly 10 cm (two 5 cm cells) off are right (in float metres 2 x 0.05 was
@@ -189,6 +195,28 @@ TEST(RunFigures, WallsExactlyTheToleranceOffCountAsRight) {
   const fr::RunFigures f = score(w, someLog(), 0.10);
   EXPECT_GE(f.merged_wall_precision, 0.95);
   EXPECT_GE(f.merged_wall_recall, 0.95);
+}
+
+// A map's frame is arbitrary: walls 0.2 m off where the map was given (beyond the 10 cm tolerance) are scored where
+// they fit, within the 0.3 m window, and the summary says how far that moved them; 0.5 m off stays wrong (above).
+TEST(RunFigures, AMapIsScoredWhereItsWallsFitWithinTheWindow) {
+  const fs::World w = fs::parseWorld(kWorld, "room", ".");
+  const fr::RunFigures f = score(w, someLog(), 0.2);
+  EXPECT_GE(f.merged_wall_precision, 0.95);
+  EXPECT_GE(f.merged_wall_recall, 0.95);
+  EXPECT_LT(f.merged_alignment.precision_as_given, 0.8);
+  EXPECT_NEAR(std::hypot(f.merged_alignment.offset.x, f.merged_alignment.offset.y), 0.2, 0.03);
+  const std::string summary = fr::summaryText(f);
+  const size_t at = summary.find("merged_alignment_m: ");
+  ASSERT_NE(at, std::string::npos) << summary;
+  EXPECT_NEAR(std::atof(summary.c_str() + at + 20), 0.2, 0.03) << summary;
+  fr::ScoringSettings as_given;
+  as_given.align_window = 0.0, as_given.align_window_deg = 0.0;
+  fr::RunInputs in;
+  in.world = &w, in.log = &someLog_ref();
+  in.merged = mergedInRobot1Frame(w, 0.2);
+  in.world_T_merged = w.robots.front().pose;
+  EXPECT_LT(fr::scoreRun(in, as_given).merged_wall_precision, 0.8);
 }
 
 TEST(RunFigures, TheSummaryUsesTheFigureNames) {

@@ -21,6 +21,10 @@ struct ScoringSettings {
   double band_low = 0.05, band_high = 0.34;  // m: what the robots' mappers see (floor clearance, robot height)
   double robot_radius = 0.0;     // m, > 0: only the free area a robot this size can drive over counts (and the
                                  // walls beside it); 0: every free cell joined to the first robot's spawn point
+  // A map's frame is arbitrary (its first odometry error moves all of it): each map is scored where its walls fit
+  // the world best within this of its given frame (steps of half a cell and 0.25 deg); 0: scored where it is.
+  double align_window = 0.3;       // m each way
+  double align_window_deg = 3.0;   // each way
   void validate() const;
 };
 
@@ -30,9 +34,15 @@ struct ObjectFound {
   double error = -1.0;      // m to the world's nearest object of its name; < 0: the world has none
 };
 
+struct Alignment {
+  Pose2D offset;                    // in the map's frame: where its walls fit best against where they were given
+  double precision_as_given = 0.0;  // the precision before it
+};
+
 struct RobotFigures {
   std::string robot;
-  double own_precision = 0.0, own_recall = 0.0;  // its own map laid at its true spawn pose: the map's own error
+  double own_precision = 0.0, own_recall = 0.0;  // its own map laid at its true spawn pose (aligned): the map's own error
+  Alignment own_alignment;
   bool placed = false;
   double placement_error_m = -1.0, placement_error_deg = -1.0;  // the merger's placement against the spawn poses
 };
@@ -41,6 +51,7 @@ struct RunFigures {
   double coverage = 0.0;  // of the free area the robots can reach, known in the merged map
   size_t robots_placed = 0, robots = 0;
   double merged_wall_precision = 0.0, merged_wall_recall = 0.0;
+  Alignment merged_alignment;
   std::vector<RobotFigures> robot_figures;
   std::vector<ObjectFound> objects;
   double object_error_max_m = -1.0;  // < 0: no object found
