@@ -37,7 +37,9 @@ min_overlap_share: 0.25           # refused when another place agrees over half 
 changed_min_hit_share: 0.7        # or, maps of a changed building (another run or sensor): this share both ways, at most
 min_distinctness: 1.5             # max_conflict, and net agreement this many times any other place's with half its overlap
 changed_building: true            # false: the changed-building rule places nothing
-strict_first_placement: true      # a pair not both placed before: the strict rule only (a first placement is kept)
+changed_overlap_factor: 1.0       # the changed-building rule needs this many times the strict rule's overlap
+strict_first_placement: true      # a pair not both placed before (a first placement is kept): the changed-building
+first_placement_overlap: 2.0      # rule places it only with this many times its overlap (0: not at all)
 min_wall_across: 1.5              # m of agreeing wall across the weakest direction, both ways
 keep_placements: true             # a placement stays unless the walls contradict it: a pair that would move two
 kept_tolerance: 1.0               # kept maps more than this (m) or kept_tolerance_angle (rad, 5 deg) from each

@@ -40,7 +40,9 @@ MergeSettings readMergeSettings(const ParamSource& p) {
   p.read("changed_min_hit_share", s.changed_min_hit_share);
   p.read("min_distinctness", s.min_distinctness);
   p.read("changed_building", s.changed_building);
+  p.read("changed_overlap_factor", s.changed_overlap_factor);
   p.read("strict_first_placement", s.strict_first_placement);
+  p.read("first_placement_overlap", s.first_placement_overlap);
   p.read("surface_cells", s.surface_cells);
   p.read("min_overlap_share", s.min_overlap_share);
   p.read("min_wall_across", s.min_wall_across);

@@ -458,22 +458,36 @@ TEST(Merging, TwoRunsOfAChangedRoomArePlacedByTheSearchWhereTheirWallsAgree) {
   EXPECT_LT(std::hypot(t.x + 0.04, t.y - 0.16), 0.2);
 }
 
-// Online (ids) a first placement is hard to undo (it is kept), so it needs the strict rule: the quick fleet demo's
-// robot2, placed 7 m / 92 deg off by the changed-building rule (conflict 0.14) from a small early map, stayed there.
-// The two runs of a changed room, placed by that rule offline, are refused online until both are placed otherwise.
-TEST(Merging, OnlineAFirstPlacementNeedsTheStrictRule) {
+// Online (ids) a first placement is hard to undo (it is kept), so the changed-building rule needs more overlap for
+// it: the quick fleet demo's robot2, placed 7 m / 92 deg off by that rule from small early maps (201 walls of
+// overlap, 200 the least), stayed there. The two runs of a changed room (1102 walls) are placed online at twice the
+// usual overlap (800), refused at six times (1200), and not at all with the rule off for first placements.
+TEST(Merging, OnlineAFirstPlacementByTheChangedBuildingRuleNeedsMoreOverlap) {
   REQUIRE_DATA(data("olin_ac109/ac109_2.yaml"));
   const std::vector<fm::OccupancyGridData> maps = {fm::loadMapFile(data("olin_ac109/ac109_1.yaml")),
                                                    fm::loadMapFile(data("olin_ac109/ac109_2.yaml"))};
-  mg::MergingPipeline online{mg::MergeSettings{}};
-  online.feed(maps, {"robot1", "robot2"});
-  EXPECT_FALSE(online.estimateTransforms(0));
-  EXPECT_NE(online.results()[1].reason.find("first placement"), std::string::npos) << online.results()[1].reason;
-  mg::MergeSettings tolerant;
-  tolerant.strict_first_placement = false;
-  mg::MergingPipeline p{tolerant};
-  p.feed(maps, {"robot1", "robot2"});
-  EXPECT_TRUE(p.estimateTransforms(0)) << p.results()[1].reason;
+  auto placedOnline = [&](double factor, std::string& reason) {
+    mg::MergeSettings s;
+    s.first_placement_overlap = factor;
+    mg::MergingPipeline p{s};
+    p.feed(maps, {"robot1", "robot2"});
+    const bool merged = p.estimateTransforms(0);
+    reason = p.results()[1].reason;
+    return merged;
+  };
+  std::string reason;
+  EXPECT_TRUE(placedOnline(2.0, reason)) << reason;
+  EXPECT_FALSE(placedOnline(6.0, reason));
+  EXPECT_NE(reason.find("first placement"), std::string::npos) << reason;
+  EXPECT_FALSE(placedOnline(0.0, reason));
+  mg::MergingPipeline offline{mg::MergeSettings{}};  // without ids: no first placement to hold back
+  offline.feed(maps);
+  mg::MergeSettings strict_everywhere;
+  strict_everywhere.changed_overlap_factor = 6.0;
+  mg::MergingPipeline p6{strict_everywhere};
+  p6.feed(maps);
+  EXPECT_TRUE(offline.estimateTransforms(0));
+  EXPECT_FALSE(p6.estimateTransforms(0)) << "changed_overlap_factor applies offline too";
 }
 
 TEST(Merging, DifferentBuildingsAreNotMerged) {

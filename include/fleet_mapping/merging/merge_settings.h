@@ -37,13 +37,15 @@ struct MergeSettings {
   double min_distinctness = 1.5;       // standing out: its net agreement (walls on walls less walls in open space,
                                        // the weaker way) this many times that of every other place
   bool changed_building = true;        // false: the changed-building rule places nothing
+  double changed_overlap_factor = 1.0; // it needs this many times the strict rule's overlap
   int surface_cells = 2;              // there walls are cells this near a free cell (a filled-in solid is no wall)
   double min_overlap_share = 0.25;    // and of one grid's walls at least this share in the overlap
   double min_wall_across = 1.5;       // m of agreeing wall across the weakest direction, both ways (a straight
                                       // corridor or one room corner pins nothing down: small early maps fit anywhere)
-  bool strict_first_placement = true;  // online (grids with ids): a pair not both placed before is placed by the
-                                       // strict rule only (the changed-building rule is for maps of other runs:
-                                       // robots mapping one building at one time agree unless their maps drifted)
+  bool strict_first_placement = true;  // online (grids with ids): a pair not both placed before (a placement is kept,
+  double first_placement_overlap = 2.0;  // hard to undo) is placed by the changed-building rule only with this many
+                                         // times its overlap (0: not at all): the quick demo's robot2 was placed 7 m
+                                         // off by it from small early maps (201 walls, the least it takes is 200)
   bool keep_placements = true;        // online (grids with ids): a placement stays unless the walls contradict it; a
   double kept_tolerance = 1.0;        // pair that would move two kept grids more than this (m) or
   double kept_tolerance_angle = 0.0873;  // this (rad, 5 deg) from each other is refused

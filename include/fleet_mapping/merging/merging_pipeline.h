@@ -69,7 +69,7 @@ class MergingPipeline {
   cv::Matx23d pixels(const Pose2D& i_T_j, const OccupancyGridData& gi, const OccupancyGridData& gj, double j_scale = 1.0) const;
   void prepareEstimation();                          // coarse_, features_ and the check's cell counts
   PairRecord estimate(size_t i, size_t j, bool strict = false) const;  // ORB, then the correlative search (strict:
-                                                                      // without the changed-building rule)
+                                                                      // the changed-building rule asks for more overlap)
   PairRecord cachedEstimate(size_t i, size_t j);     // from the cache when it can (see feed)
   void placeAlongTree(const SpanningTree& tree, const std::vector<size_t>& edge_pair);
   // Grid g's walls against grid k's, each where the result puts it (the cycle check and the kept placements).
