@@ -1,5 +1,6 @@
-// x_screenshot OUT.png [--window NAME_PART]: the X display's root window (or the first top-level window whose name
-// contains NAME_PART) as a PNG, e.g. rviz under Xvfb for docs/ (scripts/rviz_screenshot). Exit 1 without a display.
+// x_screenshot OUT.png [--window NAME_PART]: the X display's root window (or the largest window whose name contains
+// NAME_PART: rviz has small ones named so too) as a PNG, e.g. rviz under Xvfb for docs/ (scripts/rviz_screenshot).
+// Exit 1 without a display or such a window.
 #include <X11/Xlib.h>
 #include <X11/Xutil.h>
 
@@ -10,21 +11,24 @@
 
 namespace {
 
-// The first window under root whose name contains part (depth first); 0 when none.
-Window findWindow(Display* d, Window w, const std::string& part) {
+long area(Display* d, Window w) {
+  XWindowAttributes a;
+  return XGetWindowAttributes(d, w, &a) && a.map_state == IsViewable ? static_cast<long>(a.width) * a.height : 0;
+}
+
+// The largest viewable window under w whose name contains part, in *best (kept when none is larger).
+void findWindow(Display* d, Window w, const std::string& part, Window* best) {
   char* name = nullptr;
   if (XFetchName(d, w, &name) && name) {
     const bool hit = std::string(name).find(part) != std::string::npos;
     XFree(name);
-    if (hit) return w;
+    if (hit && area(d, w) > (*best ? area(d, *best) : 0)) *best = w;
   }
   Window root, parent, *children = nullptr;
   unsigned n = 0;
-  if (!XQueryTree(d, w, &root, &parent, &children, &n)) return 0;
-  Window found = 0;
-  for (unsigned k = 0; k < n && !found; ++k) found = findWindow(d, children[k], part);
+  if (!XQueryTree(d, w, &root, &parent, &children, &n)) return;
+  for (unsigned k = 0; k < n; ++k) findWindow(d, children[k], part, best);
   if (children) XFree(children);
-  return found;
 }
 
 cv::Mat grab(Display* d, Window w) {
@@ -53,8 +57,11 @@ int main(int argc, char** argv) {
   Display* d = XOpenDisplay(nullptr);
   if (!d) return std::fprintf(stderr, "x_screenshot: cannot open the display (DISPLAY unset?)\n"), 1;
   Window w = DefaultRootWindow(d);
-  if (argc == 4 && !(w = findWindow(d, DefaultRootWindow(d), argv[3])))
-    return std::fprintf(stderr, "x_screenshot: no window named like '%s'\n", argv[3]), XCloseDisplay(d), 1;
+  if (argc == 4) {
+    w = 0;
+    findWindow(d, DefaultRootWindow(d), argv[3], &w);
+    if (!w) return std::fprintf(stderr, "x_screenshot: no window named like '%s'\n", argv[3]), XCloseDisplay(d), 1;
+  }
   const cv::Mat img = grab(d, w);
   XCloseDisplay(d);
   if (img.empty() || !cv::imwrite(argv[1], img)) return std::fprintf(stderr, "x_screenshot: could not grab or write %s\n", argv[1]), 1;

@@ -8,6 +8,7 @@
 #include "fleet_mapping/costmap/costmap_params.h"
 
 #include <filesystem>
+#include <yaml-cpp/yaml.h>
 
 #include "fleet_mapping/common/map_file.h"
 #include "fleet_mapping/common/param_source.h"
@@ -145,6 +146,20 @@ TEST(ConfigFiles, EveryMapLoadsAndHasWalls) {
     ++checked;
   }
   EXPECT_GE(checked, 1u);
+}
+
+// rviz reads its config as YAML and falls back to an empty view, silently, when it does not parse (a display name
+// with ": " in it did that to config/fleet.rviz); every rviz config must parse and have displays.
+TEST(ConfigFiles, EveryRvizConfigParsesWithDisplays) {
+  size_t checked = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(fm_test::sourcePath("config"))) {
+    if (entry.path().extension() != ".rviz") continue;
+    YAML::Node root;
+    ASSERT_NO_THROW(root = YAML::LoadFile(entry.path().string())) << entry.path();
+    EXPECT_GE(root["Visualization Manager"]["Displays"].size(), 2u) << entry.path();
+    ++checked;
+  }
+  EXPECT_GE(checked, 5u);
 }
 
 TEST(ConfigFiles, BadValuesAreRefusedWithTheirName) {
