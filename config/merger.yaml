@@ -39,7 +39,8 @@ min_distinctness: 1.5             # max_conflict, and net agreement this many ti
 changed_building: true            # false: the changed-building rule places nothing
 changed_overlap_factor: 1.0       # the changed-building rule needs this many times the strict rule's overlap
 strict_first_placement: true      # a pair not both placed before (a first placement is kept): the changed-building
-first_placement_overlap: 2.0      # rule places it only with this many times its overlap (0: not at all)
+first_placement_overlap: 0.0      # rule places it only with this many times its overlap (0: not at all; at 2, 1 of 4
+                                  # quick demo runs placed robot2 2.3 m / 17.5 deg off)
 min_wall_across: 1.5              # m of agreeing wall across the weakest direction, both ways
 keep_placements: true             # a placement stays unless the walls contradict it: a pair that would move two
 kept_tolerance: 1.0               # kept maps more than this (m) or kept_tolerance_angle (rad, 5 deg) from each

@@ -461,7 +461,8 @@ TEST(Merging, TwoRunsOfAChangedRoomArePlacedByTheSearchWhereTheirWallsAgree) {
 // Online (ids) a first placement is hard to undo (it is kept), so the changed-building rule needs more overlap for
 // it: the quick fleet demo's robot2, placed 7 m / 92 deg off by that rule from small early maps (201 walls of
 // overlap, 200 the least), stayed there. The two runs of a changed room (1102 walls) are placed online at twice the
-// usual overlap (800), refused at six times (1200), and not at all with the rule off for first placements.
+// usual overlap (800), refused at six times (1200), and not at all with the rule off for first placements (the
+// default: at 2x a quick demo run placed robot2 2.3 m / 17.5 deg off from 522 walls of overlap).
 TEST(Merging, OnlineAFirstPlacementByTheChangedBuildingRuleNeedsMoreOverlap) {
   REQUIRE_DATA(data("olin_ac109/ac109_2.yaml"));
   const std::vector<fm::OccupancyGridData> maps = {fm::loadMapFile(data("olin_ac109/ac109_1.yaml")),
@@ -480,6 +481,7 @@ TEST(Merging, OnlineAFirstPlacementByTheChangedBuildingRuleNeedsMoreOverlap) {
   EXPECT_FALSE(placedOnline(6.0, reason));
   EXPECT_NE(reason.find("first placement"), std::string::npos) << reason;
   EXPECT_FALSE(placedOnline(0.0, reason));
+  EXPECT_EQ(mg::MergeSettings{}.first_placement_overlap, 0.0) << "a wrong merge is worse than none";
   mg::MergingPipeline offline{mg::MergeSettings{}};  // without ids: no first placement to hold back
   offline.feed(maps);
   mg::MergeSettings strict_everywhere;

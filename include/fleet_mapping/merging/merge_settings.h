@@ -43,9 +43,10 @@ struct MergeSettings {
   double min_wall_across = 1.5;       // m of agreeing wall across the weakest direction, both ways (a straight
                                       // corridor or one room corner pins nothing down: small early maps fit anywhere)
   bool strict_first_placement = true;  // online (grids with ids): a pair not both placed before (a placement is kept,
-  double first_placement_overlap = 2.0;  // hard to undo) is placed by the changed-building rule only with this many
+  double first_placement_overlap = 0.0;  // hard to undo) is placed by the changed-building rule only with this many
                                          // times its overlap (0: not at all): the quick demo's robot2 was placed 7 m
-                                         // off by it from small early maps (201 walls, the least it takes is 200)
+                                         // off by it from small early maps (201 walls, the least it takes is 200),
+                                         // and at 2x 2.3 m / 17.5 deg off (522 walls) in 1 of 4 quick runs
   bool keep_placements = true;        // online (grids with ids): a placement stays unless the walls contradict it; a
   double kept_tolerance = 1.0;        // pair that would move two kept grids more than this (m) or
   double kept_tolerance_angle = 0.0873;  // this (rad, 5 deg) from each other is refused
