@@ -36,9 +36,9 @@ void summaryTable(std::ostream& o, const std::vector<Check>& checks, const RunFi
     o << "<tr><td>" << escaped(c.name) << "</td><td>" << escaped(c.value) << "</td><td>" << escaped(c.bound) << "</td><td class="
       << (c.pass ? "pass>pass" : "fail>FAIL") << "</td></tr>\n";
   const Alignment& a = f.merged_alignment;
-  o << "</table>\n<p>Walls are scored where the merged map fits the world best within 0.3 m and 3 deg of robot1's spawn "
-    << "frame (a map's frame is arbitrary: its first odometry error moves all of it): moved " << fixedText(std::hypot(a.offset.x, a.offset.y), 3)
-    << " m, " << fixedText(a.offset.yaw * 180.0 / M_PI, 2) << " deg; precision where it was given " << fixedText(a.precision_as_given, 3) << ".</p>\n";
+  o << "</table>\n<p>Walls are scored where the merged map fits the world best within " << fixedText(a.window_m, 2) << " m and "
+    << fixedText(a.window_deg, 1) << " deg of robot1's spawn frame (a map's frame is arbitrary: its first odometry error "
+    << "moves all of it): moved " << fixedText(std::hypot(a.offset.x, a.offset.y), 3) << " m, " << fixedText(a.offset.yaw * 180.0 / M_PI, 2) << " deg; precision where it was given " << fixedText(a.precision_as_given, 3) << ".</p>\n";
 }
 
 void placementTable(std::ostream& o, const RunLog& log) {
@@ -61,7 +61,7 @@ void objectTable(std::ostream& o, const RunFigures& f) {
 
 void robotTable(std::ostream& o, const RunLog& log, const RunFigures& f) {
   o << "<h2>Robots</h2>\n<p>Own map: the robot's map laid at its true spawn pose, its walls against the world's (what its "
-    << "odometry and mapper got wrong), where it fits best within 0.3 m and 3 deg; placement: where the merger put its map "
+    << "odometry and mapper got wrong), where it fits best within the same window as the merged map; placement: where the merger put its map "
     << "against the spawn poses.</p>\n<table><tr>"
     << "<th>robot</th><th>last state</th><th>own map precision</th><th>own map recall</th><th>placement error</th>"
     << "<th>collisions</th><th>objects</th><th>sent (B/s)</th><th>received (B/s)</th></tr>\n";

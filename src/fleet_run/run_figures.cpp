@@ -52,24 +52,38 @@ struct WallScore {
   double precision = 0.0, recall = 0.0, coverage = 0.0;
 };
 
+// What every map of a run is scored against, made once: the true walls, the reachable free cells and the cells
+// beside them, each cell's distance to the nearest true wall, and the tolerance.
+struct TruthWalls {
+  const OccupancyGridData* truth = nullptr;
+  cv::Mat wall, reach, near_reach, to_wall;  // distances in cells
+  double tolerance = 0.0;                    // cells
+};
+
+TruthWalls truthWalls(const OccupancyGridData& truth, const ScoringSettings& s) {
+  TruthWalls t;
+  t.truth = &truth;
+  t.wall.create(truth.height, truth.width, CV_8U), t.reach.create(truth.height, truth.width, CV_8U);
+  for (int y = 0; y < truth.height; ++y)
+    for (int x = 0; x < truth.width; ++x) t.wall.at<uint8_t>(y, x) = truth.at(x, y) == 100, t.reach.at<uint8_t>(y, x) = truth.at(x, y) == 0;
+  cv::dilate(t.reach, t.near_reach, cv::Mat::ones(3, 3, CV_8U));
+  t.to_wall = distanceTo(t.wall);
+  // In cells, so a cell exactly wall_tolerance away counts (in metres 2 x 0.05f is above 0.1).
+  t.tolerance = s.wall_tolerance / truth.resolution + 1e-6;
+  return t;
+}
+
 // Precision: mapped walls near a true wall; recall: true wall faces (walls beside reachable free space) near a
 // mapped wall; coverage: reachable free cells the map knows.
-WallScore scoreWalls(const OccupancyGridData& truth, const cv::Mat& mapped, const ScoringSettings& s) {
-  cv::Mat true_wall(truth.height, truth.width, CV_8U), reach(truth.height, truth.width, CV_8U);
-  for (int y = 0; y < truth.height; ++y)
-    for (int x = 0; x < truth.width; ++x) true_wall.at<uint8_t>(y, x) = truth.at(x, y) == 100, reach.at<uint8_t>(y, x) = truth.at(x, y) == 0;
-  cv::Mat near_reach;
-  cv::dilate(reach, near_reach, cv::Mat::ones(3, 3, CV_8U));
-  const cv::Mat to_true = distanceTo(true_wall), to_mapped = distanceTo(mapped == 2);
-  // In cells, so a cell exactly wall_tolerance away counts (in metres 2 x 0.05f is above 0.1).
-  const double tolerance = s.wall_tolerance / truth.resolution + 1e-6;
+WallScore scoreWalls(const TruthWalls& t, const cv::Mat& mapped) {
+  const cv::Mat to_mapped = distanceTo(mapped == 2);
   size_t walls = 0, right = 0, faces = 0, found = 0, free = 0, known = 0;
-  for (int y = 0; y < truth.height; ++y)
-    for (int x = 0; x < truth.width; ++x) {
+  for (int y = 0; y < mapped.rows; ++y)
+    for (int x = 0; x < mapped.cols; ++x) {
       const uint8_t m = mapped.at<uint8_t>(y, x);
-      if (m == 2) ++walls, right += to_true.at<float>(y, x) <= tolerance;
-      if (true_wall.at<uint8_t>(y, x) && near_reach.at<uint8_t>(y, x)) ++faces, found += to_mapped.at<float>(y, x) <= tolerance;
-      if (reach.at<uint8_t>(y, x)) ++free, known += m != 0;
+      if (m == 2) ++walls, right += t.to_wall.at<float>(y, x) <= t.tolerance;
+      if (t.wall.at<uint8_t>(y, x) && t.near_reach.at<uint8_t>(y, x)) ++faces, found += to_mapped.at<float>(y, x) <= t.tolerance;
+      if (t.reach.at<uint8_t>(y, x)) ++free, known += m != 0;
     }
   auto share = [](size_t a, size_t b) { return b ? static_cast<double>(a) / b : 0.0; };
   return {share(right, walls), share(found, faces), share(known, free)};
@@ -95,53 +109,49 @@ std::vector<Eigen::Vector2d> wallPoints(const OccupancyGridData& map, double spa
 // How well the points (map frame, its frame at world_T_map) lie on true walls: the share within the tolerance
 // (cells), ties (it is flat while every point stays within) broken by how near: per point 1 on a wall, falling
 // linearly to 0 at the tolerance.
-double fitToWalls(const std::vector<Eigen::Vector2d>& points, const Pose2D& world_T_map, const cv::Mat& to_true,
-                  const GridGeometry& truth, double tolerance) {
+double fitToWalls(const std::vector<Eigen::Vector2d>& points, const Pose2D& world_T_map, const TruthWalls& t) {
   size_t n = 0, within = 0;
   double near = 0.0;
   for (const Eigen::Vector2d& p : points) {
-    const Eigen::Vector2i c = truth.cellOf(transformPoint(world_T_map, p));
-    if (!truth.inside(c.x(), c.y())) continue;
-    const double d = to_true.at<float>(c.y(), c.x());
-    ++n, within += d <= tolerance, near += std::max(0.0, 1.0 - d / tolerance);
+    const Eigen::Vector2i c = t.truth->cellOf(transformPoint(world_T_map, p));
+    if (!t.truth->inside(c.x(), c.y())) continue;
+    const double d = t.to_wall.at<float>(c.y(), c.x());
+    ++n, within += d <= t.tolerance, near += std::max(0.0, 1.0 - d / t.tolerance);
   }
   return n ? (within + 1e-3 * near) / n : 0.0;
 }
 
 // Where within the window the map's walls fit the true ones best (fitToWalls); the offset is
 // in the map's frame: the map scored at world_T_map * offset.
-Alignment bestAlignment(const OccupancyGridData& map, const Pose2D& world_T_map, const OccupancyGridData& truth,
+Alignment bestAlignment(const OccupancyGridData& map, const Pose2D& world_T_map, const TruthWalls& t,
                         const ScoringSettings& s) {
-  cv::Mat true_wall(truth.height, truth.width, CV_8U);
-  for (int y = 0; y < truth.height; ++y)
-    for (int x = 0; x < truth.width; ++x) true_wall.at<uint8_t>(y, x) = truth.at(x, y) == 100;
-  const cv::Mat to_true = distanceTo(true_wall);
-  const double tolerance = s.wall_tolerance / truth.resolution + 1e-6, step = 0.5 * truth.resolution;
-  const std::vector<Eigen::Vector2d> points = wallPoints(map, truth.resolution);
+  const double step = 0.5 * t.truth->resolution;
+  const std::vector<Eigen::Vector2d> points = wallPoints(map, t.truth->resolution);
   Alignment a;
-  double best = fitToWalls(points, world_T_map, to_true, truth, tolerance);
+  a.window_m = s.align_window, a.window_deg = s.align_window_deg;
+  double best = fitToWalls(points, world_T_map, t);
   const int nt = static_cast<int>(std::floor(s.align_window / step + 1e-9)), nr = static_cast<int>(std::floor(s.align_window_deg / 0.25 + 1e-9));
   for (int r = -nr; r <= nr; ++r)
     for (int ix = -nt; ix <= nt; ++ix)
       for (int iy = -nt; iy <= nt; ++iy) {
         const Pose2D offset{ix * step, iy * step, r * 0.25 * M_PI / 180.0};
-        const double fit = fitToWalls(points, compose(world_T_map, offset), to_true, truth, tolerance);
+        const double fit = fitToWalls(points, compose(world_T_map, offset), t);
         if (fit > best + 1e-12) best = fit, a.offset = offset;
       }
   return a;
 }
 
 // The map scored where its walls fit best within the window.
-WallScore alignedScore(const OccupancyGridData& map, const Pose2D& world_T_map, const OccupancyGridData& truth,
+WallScore alignedScore(const OccupancyGridData& map, const Pose2D& world_T_map, const TruthWalls& t,
                        const ScoringSettings& s, Alignment& a) {
-  a = bestAlignment(map, world_T_map, truth, s);
-  a.precision_as_given = scoreWalls(truth, mappedOnTruth(map, world_T_map, truth), s).precision;
-  return scoreWalls(truth, mappedOnTruth(map, compose(world_T_map, a.offset), truth), s);
+  a = bestAlignment(map, world_T_map, t, s);
+  a.precision_as_given = scoreWalls(t, mappedOnTruth(map, world_T_map, *t.truth)).precision;
+  return scoreWalls(t, mappedOnTruth(map, compose(world_T_map, a.offset), *t.truth));
 }
 
 // Each robot's own map at its true spawn pose (its mapping error alone), and how far the merger's placement of it
 // is from the truth (the reference frame's spawn to the robot's).
-void scoreRobots(const RunInputs& in, const OccupancyGridData& truth, const ScoringSettings& s, RunFigures& f) {
+void scoreRobots(const RunInputs& in, const TruthWalls& truth, const ScoringSettings& s, RunFigures& f) {
   for (const auto& [name, r] : in.log->robots) {
     RobotFigures rf;
     rf.robot = name, rf.placed = r.placed;
@@ -200,9 +210,10 @@ RunFigures scoreRun(const RunInputs& in, const ScoringSettings& s) {
   const Pose2D start = in.world->robots.front().pose;
   OccupancyGridData truth = eval::groundTruthGrid(*in.world, s.resolution, s.band_low, s.band_high, start);
   if (s.robot_radius > 0.0) truth = eval::drivableArea(std::move(truth), s.robot_radius, {start.x, start.y});
-  const WallScore w = alignedScore(in.merged, in.world_T_merged, truth, s, f.merged_alignment);
+  const TruthWalls walls = truthWalls(truth, s);
+  const WallScore w = alignedScore(in.merged, in.world_T_merged, walls, s, f.merged_alignment);
   f.merged_wall_precision = w.precision, f.merged_wall_recall = w.recall, f.coverage = w.coverage;
-  scoreRobots(in, truth, s, f);
+  scoreRobots(in, walls, s, f);
   scoreObjects(in, f);
   scoreLog(*in.log, f);
   return f;

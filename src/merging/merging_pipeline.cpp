@@ -125,7 +125,7 @@ PairRecord MergingPipeline::cachedEstimate(size_t i, size_t j) {
       return kept;
     }
   }
-  // Not both placed before: a first placement, and a kept one is hard to undo: the strict rule only.
+  // Not both placed before: a first placement, and a kept one is hard to undo (strict_first_placement).
   const bool first = !kept_placements_.count(ids_[i]) || !kept_placements_.count(ids_[j]);
   const PairRecord fresh = estimate(i, j, s_.strict_first_placement && first);
   pair_cache_[{ids_[i], ids_[j]}] = {vi, vj, fresh};

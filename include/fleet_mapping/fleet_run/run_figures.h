@@ -37,6 +37,7 @@ struct ObjectFound {
 struct Alignment {
   Pose2D offset;                    // in the map's frame: where its walls fit best against where they were given
   double precision_as_given = 0.0;  // the precision before it
+  double window_m = 0.0, window_deg = 0.0;  // searched within (ScoringSettings' align_window, align_window_deg)
 };
 
 struct RobotFigures {
