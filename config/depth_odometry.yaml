@@ -17,7 +17,7 @@ matched_sigma_yaw: 0.002  # rad per frame when matched
 coast_sigma_fraction: 0.1 # of the commanded motion per frame along what is not pinned
 degenerate_below: 0.05    # scan-shape eigenvalue (0..0.5) under which a direction counts as not pinned
 motion:                   # how the tracks move the base: calibrate on the robot (the simulator's values here)
-  turn_slip: 1.25         # yaw rate = (vr - vl) / (track_width * turn_slip)
+  turn_slip: 1.25         # yaw rate = (vr - vl) (1 - longitudinal_slip) / (track_width * turn_slip), as the simulator
   longitudinal_slip: 0.03 # fraction of track speed lost to the ground
   max_track_accel: 2.0    # m/s^2: the tracks reach a new command this fast
 # The local map: as the mapper's, with hits mapped as far as they are matched, and each bearing's obstacle recentred.

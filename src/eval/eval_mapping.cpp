@@ -84,6 +84,17 @@ std::vector<Eigen::Vector2d> ringPath() {
   return {{2.0, 0.75}, {13.25, 0.75}, {13.25, 7.25}, {0.75, 7.25}, {0.75, 0.75}, {7.0, 0.75}};
 }
 
+// A route file as scripted_drive_node runs it: the robot stands for its start_delay, then drives the route (a
+// first frame taken while turning would draw the local map at the motion model's guess of the heading).
+fm::sim::Route routeFile(const std::string& path) {
+  const fm::YamlParamSource p = fm::YamlParamSource::fromFile(path);
+  double delay = 0.0;
+  p.get("start_delay", delay);
+  std::vector<fm::sim::RouteSegment> segments = fm::sim::readRoute(p).segments();
+  if (delay > 0.0) segments.insert(segments.begin(), fm::sim::RouteSegment{0.0, 0.0, delay});
+  return fm::sim::Route(segments);
+}
+
 // The robot's waypoints in config/eval/willow_paths.yaml.
 std::vector<Eigen::Vector2d> willowPath(const std::string& root, const std::string& robot) {
   std::vector<Eigen::Vector2d> out;
@@ -142,7 +153,7 @@ int main(int argc, char** argv) {
       const bool ring = std::string(c.route) == "ring";
       if (ring) run.waypoints = ringPath();
       else if (willow) run.waypoints = willowPath(root, c.robot), run.waypoint_time_limit = 1500.0;
-      else run.route = fm::sim::readRoute(fm::YamlParamSource::fromFile(root + "/config/" + c.route + ".yaml"));
+      else run.route = routeFile(root + "/config/" + c.route + ".yaml");
       run.loop_closure = c.loops;
       if (!c.drift) run.sim.drift = fm::sim::OdometryDriftSettings{};
       run.matcher.enabled = c.correction;

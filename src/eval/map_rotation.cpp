@@ -17,7 +17,7 @@ double mapRotationAgainst(const OccupancyGridData& map, const OccupancyGridData&
   // Pixels of the map -> pixels of the truth where the frames agree: a shift by the origins' difference.
   const Eigen::Vector2d shift = (m.origin - t.origin) / resolution;
   const cv::Matx23d identity(1, 0, shift.x(), 0, 1, shift.y());
-  const cv::Matx23d refined = merging::refineAlignment(merging::cellImage(t), merging::cellImage(m), identity, 50);
+  const cv::Matx23d refined = merging::refineAlignment(merging::cellImage(t), merging::cellImage(m), identity, 50, 1.0 / 64);  // 1/64 deg
   return -std::atan2(refined(1, 0), refined(0, 0));  // the refinement turns the map back onto the truth
 }
 

@@ -19,7 +19,7 @@ void TrackMotionSettings::validate() const {
 
 Pose2D trackMotion(double left, double right, double dt, const TrackMotionSettings& s) {
   const double v = 0.5 * (left + right) * (1.0 - s.longitudinal_slip);
-  const double w = (right - left) / (s.track_width * s.turn_slip);
+  const double w = (right - left) * (1.0 - s.longitudinal_slip) / (s.track_width * s.turn_slip);  // tracks slip turning too
   const double a = w * dt;
   if (std::abs(a) < 1e-9) return {v * dt, 0.0, 0.0};
   return {v / w * std::sin(a), v / w * (1.0 - std::cos(a)), wrapAngle(a)};  // along the arc

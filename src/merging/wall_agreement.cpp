@@ -136,7 +136,7 @@ AlignmentRefiner::AlignmentRefiner(const cv::Mat& fixed, const cv::Mat& moved, i
   for (size_t k = 0; k < px.size(); k += stride) moved_walls_.emplace_back(px[k].x, px[k].y);
 }
 
-cv::Matx23d AlignmentRefiner::refine(const cv::Matx23d& moved_to_fixed) const {
+cv::Matx23d AlignmentRefiner::refine(const cv::Matx23d& moved_to_fixed, double finest_step) const {
   Chamfer f;
   f.dist = dist_, f.known = known_, f.all = moved_walls_;
   cv::Point2d c(0, 0);
@@ -147,7 +147,7 @@ cv::Matx23d AlignmentRefiner::refine(const cv::Matx23d& moved_to_fixed) const {
   cv::Matx23d best = moved_to_fixed;
   double score = 0.0;
   // The best of the 27 neighbours (rotation x shift x shift by -step, 0, +step) until none is better, then half the step.
-  for (double step = 1.0; step >= 0.125; step *= 0.5) {
+  for (double step = 1.0; step >= finest_step * 0.999; step *= 0.5) {
     f.choose(best);
     score = f(best);
     for (int rounds = 0; rounds < 20; ++rounds) {

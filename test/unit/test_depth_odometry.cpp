@@ -9,6 +9,7 @@
 
 #include "fleet_mapping/common/param_source.h"
 #include "fleet_mapping/common/settings_error.h"
+#include "fleet_mapping/eval/map_rotation.h"
 #include "fleet_mapping/eval/mapping_run.h"
 #include "fleet_mapping/mapping/depth_odometry.h"
 #include "fleet_mapping/robot/robot_model.h"
@@ -50,6 +51,10 @@ TEST(TrackMotion, StraightTurnAndArc) {
   const Pose2D spin = fmap::trackMotion(-0.2, 0.2, 1.0, motion());
   EXPECT_NEAR(spin.yaw, 0.8, 1e-12);
   EXPECT_NEAR(std::hypot(spin.x, spin.y), 0.0, 1e-12);
+  // Each track slips on the ground in a turn as it does going straight (as the simulator's base).
+  fmap::TrackMotionSettings slipping = motion();
+  slipping.longitudinal_slip = 0.03;
+  EXPECT_NEAR(fmap::trackMotion(-0.2, 0.2, 1.0, slipping).yaw, 0.8 * 0.97, 1e-12);
   // A quarter of a circle of radius v / w ends at (R, R).
   const double w = 0.1 / 0.5, R = 0.25 / w;
   const Pose2D arc = fmap::trackMotion(0.2, 0.3, M_PI / 2 / w, motion());
@@ -182,4 +187,25 @@ TEST(DepthOdometry, RefusesBadStampsAndMotionAndKeepsItsPose) {
   fmap::DepthOdometrySettings bad;
   bad.motion.turn_slip = 0.5;
   EXPECT_THROW(fmap::DepthOdometry(bad, Eigen::Isometry3d::Identity()), fleet_mapping::SettingsError);
+}
+
+TEST(DepthOdometryInSim, ATurnOnTheSpotLeavesTheWallsWithinHalfADegree) {
+  // Robot2's demo drive (config/demo_route_robot2.yaml: a little more than one turn on the spot in room 2), odom
+  // from the depth camera and the track commands alone: the map it draws is turned by at most 0.5 deg against the
+  // world. Before the motion model slowed turns by the tracks' longitudinal slip as the base does, it was 1.0 deg.
+  fe::MappingRunOptions o;
+  o.robot = "robot2";
+  o.urdf_xml = fm_test::readFile(fm_test::sourcePath("urdf/tracked_robot.urdf"));
+  o.sim = fs::readSimSettings(fleet_mapping::YamlParamSource::fromFile(fm_test::sourcePath("config/sim.yaml")));
+  o.route = fs::Route({{0.0, 0.0, 1.0}, {-0.15, 0.15, 12.0}});  // that file's route after its 1 s start_delay
+  o.matcher.enabled = false;
+  o.depth_odometry = true;
+  const fs::World world = fs::loadWorldFile(fm_test::sourcePath("config/worlds/office.yaml"));
+  for (uint64_t seed : {1u, 2u, 3u}) {
+    o.sim.seed = seed;
+    const fe::MappingRunResult r = fe::runMappingInSim(world, o);
+    const double deg = fe::mapRotationAgainst(r.mapper.occupancy(), r.truth) * 180.0 / M_PI;
+    std::printf("seed %d: map turned %.3f deg, IoU %.3f\n", static_cast<int>(seed), deg, r.accuracy.iou);
+    EXPECT_LE(std::abs(deg), 0.5) << "seed " << seed;
+  }
 }

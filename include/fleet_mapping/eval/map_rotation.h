@@ -1,6 +1,6 @@
 #pragma once
 // How far a map is turned against the ground truth: its walls laid onto the truth's by the merger's chamfer
-// refinement (wall_agreement.h) from where they stand, on 2 cm copies. A map drawn while its pose estimate
+// refinement (wall_agreement.h) from where they stand, on 2 cm copies, down to 1/64 deg. A map drawn while its pose estimate
 // drifted in heading comes out turned by about that drift.
 #include "fleet_mapping/common/occupancy_grid.h"
 

@@ -24,7 +24,7 @@ namespace mapping {
 // How commanded track speeds move the base (the tracked base's slip model; calibrate on the robot).
 struct TrackMotionSettings {
   double track_width = 0.4;        // m (the node reads the URDF)
-  double turn_slip = 1.25;         // yaw rate = (vr - vl) / (track_width * turn_slip)
+  double turn_slip = 1.25;         // yaw rate = (vr - vl) (1 - longitudinal_slip) / (track_width * turn_slip)
   double longitudinal_slip = 0.03; // fraction of track speed lost to the ground
   double max_track_accel = 2.0;    // m/s^2 per track: tracks reach a new command this fast (0 = at once)
   void validate() const;

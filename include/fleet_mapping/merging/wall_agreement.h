@@ -65,20 +65,21 @@ inline cv::Point2d applied(const cv::Matx23d& T, const cv::Point2d& p) {
 }
 
 // Moves T (rotation about the moved walls' centre, translation) by descending the mean distance, capped at
-// 5 cells, from the moved walls on fixed known cells to the fixed walls: steps of 1 cell / 1 deg halved to 1/8.
+// 5 cells, from the moved walls on fixed known cells to the fixed walls: steps of 1 cell / 1 deg halved down to
+// finest_step (1/8; a measure of a map's rotation goes finer).
 // Made once per pair of grids (the fixed walls' distance field, the moved walls), then refine() per transform.
 class AlignmentRefiner {
  public:
   AlignmentRefiner(const cv::Mat& fixed, const cv::Mat& moved, int occupied_threshold);
-  cv::Matx23d refine(const cv::Matx23d& moved_to_fixed) const;
+  cv::Matx23d refine(const cv::Matx23d& moved_to_fixed, double finest_step = 0.125) const;
 
  private:
   cv::Mat dist_, known_;
   std::vector<cv::Point2d> moved_walls_;  // pixels of moved, thinned to a few thousand
 };
 inline cv::Matx23d refineAlignment(const cv::Mat& fixed, const cv::Mat& moved, const cv::Matx23d& moved_to_fixed,
-                                   int occupied_threshold) {
-  return AlignmentRefiner(fixed, moved, occupied_threshold).refine(moved_to_fixed);
+                                   int occupied_threshold, double finest_step = 0.125) {
+  return AlignmentRefiner(fixed, moved, occupied_threshold).refine(moved_to_fixed, finest_step);
 }
 
 }  // namespace merging
