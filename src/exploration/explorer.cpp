@@ -46,6 +46,7 @@ const std::vector<RobotGoal>& Explorer::update(const OccupancyGridData& map, con
   frontiers_ = filterFrontiers(g, points_, s_.filter);
   addCurrentGoals(g);
   keepApproachable(g, robots);
+  if (frontiers_.empty() && s_.rrt && s_.wavefront_sweep) sweep(g, robots);
   const std::vector<uint8_t> standable = standableCells(g, s_.filter.robot_radius);
   std::vector<std::unique_ptr<TravelDistance>> travel(robots.size());
   std::vector<RobotPlan> plans(robots.size());
@@ -111,6 +112,19 @@ void Explorer::detect(const OccupancyGridData& g, const std::vector<RobotInput>&
     const std::vector<Eigen::Vector2d> found = local_[i]->grow(g, s_.local_iterations);
     points_.insert(points_.end(), found.begin(), found.end());
   }
+}
+
+// Every frontier the wavefront finds from the robots, filtered and kept as the trees' are (sweeps_ counts cycles it
+// found some).
+void Explorer::sweep(const OccupancyGridData& g, const std::vector<RobotInput>& robots) {
+  std::vector<Eigen::Vector2d> at;
+  for (const RobotInput& r : robots)
+    if (r.available) at.push_back(r.position);
+  points_.clear();
+  for (const Frontier& f : detectWavefrontFrontiers(g, at)) points_.push_back(f.point);
+  frontiers_ = filterFrontiers(g, points_, s_.filter);
+  keepApproachable(g, robots);
+  sweeps_ += !frontiers_.empty();
 }
 
 // Only frontiers a robot can be sent to see: a known free cell clear of obstacles and unknown by its radius, in

@@ -163,3 +163,20 @@ TEST(Explorer, BadSettingsAndInputsAreRefused) {
   fe::Explorer e(wavefront(), 2);
   EXPECT_THROW(e.update(room(0.0, 10.0), {{{1.0, 1.0}, true}}, 0.0), fm::SettingsError);  // one input, two robots
 }
+
+TEST(Explorer, ASmallFrontierTheTreesMissIsFoundByTheWavefrontSweep) {
+  // A closed room but for a 1 m door at y 4.5..5.5 m; trees given no steps find nothing: without the sweep the
+  // room is "explored" after finish_cycles, with it the robot is sent to the door.
+  const fm::OccupancyGridData g = room(4.5, 1.0);
+  fe::ExplorerSettings s;
+  s.start_time = 0.0, s.global_iterations = 0, s.local_iterations = 0;
+  for (bool sweep : {false, true}) {
+    s.wavefront_sweep = sweep;
+    fe::Explorer e(s, 1);
+    for (int i = 0; i < 4; ++i) e.update(g, {{{1.0, 1.0}, true}}, i);
+    EXPECT_EQ(e.explored(), !sweep) << "sweep " << sweep;
+    EXPECT_EQ(e.goals()[0].has_goal, sweep);
+    if (sweep) EXPECT_NEAR(e.goals()[0].frontier.y(), 5.0, 0.6);
+    EXPECT_EQ(e.sweepsThatFoundFrontiers() > 0, sweep);
+  }
+}

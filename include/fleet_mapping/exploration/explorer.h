@@ -22,6 +22,9 @@ namespace exploration {
 
 struct ExplorerSettings {
   bool rrt = true;                        // false: the wavefront baseline
+  // With rrt: a cycle whose trees leave no approachable frontier sweeps the map with the wavefront detector too,
+  // so a small frontier the trees have not reached yet (a shadow behind a crate) is not taken for "explored".
+  bool wavefront_sweep = true;
   double map_resolution = 0.05;           // m: the map is coarsened to about this (0: as given)
   double footprint_radius = 0.0;          // m: where robots stood is marked free within this (0: not marked)
   int global_iterations = 300;            // global RRT steps per cycle
@@ -73,6 +76,7 @@ class Explorer {
   const RrtFrontierDetector& localTree(size_t robot) const { return *local_[robot]; }
   size_t goalsGiven() const { return given_; }
   size_t goalsFailed() const { return failed_; }
+  size_t sweepsThatFoundFrontiers() const { return sweeps_; }  // cycles the wavefront sweep kept it exploring
   double lastGlobalStepMs() const { return global_step_ms_; }  // per global RRT step, last cycle
 
  private:
@@ -80,6 +84,7 @@ class Explorer {
     double best = 1e9, since = 0.0;
   };
   void detect(const OccupancyGridData& g, const std::vector<RobotInput>& robots);
+  void sweep(const OccupancyGridData& g, const std::vector<RobotInput>& robots);
   void addCurrentGoals(const OccupancyGridData& g);
   void keepApproachable(const OccupancyGridData& g, const std::vector<RobotInput>& robots);
   std::vector<uint8_t> reachableThroughSeenSpace(const OccupancyGridData& g, const std::vector<RobotInput>& robots) const;
@@ -99,7 +104,7 @@ class Explorer {
   std::vector<Frontier> frontiers_;
   int empty_cycles_ = 0, retries_ = 0;
   double first_cycle_ = -1.0, global_step_ms_ = 0.0;
-  size_t given_ = 0, failed_ = 0;
+  size_t given_ = 0, failed_ = 0, sweeps_ = 0;
 };
 
 }  // namespace exploration
