@@ -15,6 +15,7 @@ safety_margin: 0.05                   # m, as the planner's
 map_resolution: 0.05                  # m: the map is coarsened to this for exploring (the mappers' is 1 cm)
 footprint_radius: 0.0                 # m: where robots stood is marked free within this (0: the robot radius above)
 detector: rrt                         # rrt (global + one local tree per robot) | wavefront (the baseline)
+explored_map: ""                      # when set: the map the cycle worked on is saved there (<base>.pgm/.yaml) when explored
 wavefront_sweep: true                 # rrt: a cycle the trees leave without a frontier sweeps the map by wavefront too
 global_iterations: 300                # global RRT steps per cycle
 local_iterations: 100                 # per robot

@@ -66,6 +66,8 @@
     <arg name="robots" value="$(arg robot_names)"/>
     <arg name="detector" value="$(arg detector)"/>
   </include>
+  <!-- the map exploration worked on when it said "explored", beside the run's other files -->
+  <param name="/exploration/explored_map" value="$(arg results_dir)/exploration_map_explored"/>
   <node pkg="fleet_mapping" type="fleet_monitor_node" name="fleet_monitor" output="screen" required="$(arg monitor_required)">
     <rosparam param="robots" subst_value="true">$(arg robot_names)</rosparam>
     <param name="world" value="$(arg world)"/>

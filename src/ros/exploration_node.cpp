@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "fleet_mapping/ExplorationStatus.h"
+#include "fleet_mapping/common/map_file.h"
 #include "fleet_mapping/common/settings_error.h"
 #include "fleet_mapping/exploration/explorer_params.h"
 #include "fleet_mapping/ros/conversions.h"
@@ -34,6 +35,7 @@ ExplorationNode::ExplorationNode(ros::NodeHandle nh, ros::NodeHandle pnh)
       tf_("exploration", nh, pnh, {0.1, 3.0, 0.05, false}) {
   const ros_conv::RosParamSource params(pnh_);
   exploration::ExplorerSettings s = exploration::readExplorerSettings(params);
+  params.read("explored_map", explored_map_);
   std::vector<std::string> names;
   params.read("robots", names);
   require(!names.empty(), "~robots", "list the robots to explore with, e.g. [robot1, robot2]");
@@ -118,6 +120,21 @@ void ExplorationNode::onMission(size_t robot, const std::string& status) {
   else if (startsWith(status, "stuck")) explorer_->goalDone(robot, true, ros::Time::now().toSec());
 }
 
+// What the last cycle saw when it called the map explored; with ~explored_map set, the map it worked on is saved
+// there (map_server files), to tell a frontier the cycle missed from one it refused.
+void ExplorationNode::reportExplored() {
+  const exploration::Explorer& e = explorer_->fleet();
+  ROS_INFO("exploration: explored (no frontier left: %zu raw frontier points, %zu frontiers a robot could be sent to, "
+           "%zu goals given, %zu failed, %zu wavefront sweeps found more)", e.frontierPoints().size(), e.frontiers().size(),
+           explorer_->goalsGiven(), explorer_->goalsFailed(), e.sweepsThatFoundFrontiers());
+  if (explored_map_.empty() || e.map().data.empty()) return;
+  try {
+    ROS_INFO("exploration: the map it was explored on: %s", saveMapFile(e.map(), explored_map_).c_str());
+  } catch (const std::exception& ex) {
+    ROS_WARN("exploration: could not save the explored map to %s: %s", explored_map_.c_str(), ex.what());
+  }
+}
+
 void ExplorationNode::cycle() {
   if (!have_map_) ROS_WARN_THROTTLE(10.0, "exploration: no map on %s yet", map_sub_.getTopic().c_str());
   const auto t0 = SteadyClock::now();
@@ -126,7 +143,7 @@ void ExplorationNode::cycle() {
   timings_.since("cycle", t0);
   for (size_t i = 0; i < goals.size(); ++i)
     if (goals[i].changed) sendGoal(i, goals[i]);
-  if (explorer_->explored() && !explored_reported_) ROS_INFO("exploration: explored (no frontier left)");
+  if (explorer_->explored() && !explored_reported_) reportExplored();
   explored_reported_ = explorer_->explored();
   publishStatus();
   if (have_map_ && marker_pub_.getNumSubscribers() > 0)

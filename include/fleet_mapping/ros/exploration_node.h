@@ -46,6 +46,7 @@ class ExplorationNode {
   exploration::RobotInput poseIn(const std::string& frame, const Robot& r, std::string& why);
   void followOwnMap(size_t robot, bool needed);
   void report(Robot& r, const std::string& where, const std::string& why);
+  void reportExplored();
   void sendGoal(size_t robot, const exploration::RobotGoal& goal);
   void publishStatus();
   double robotRadius(double fallback, const std::string& robot) const;
@@ -62,6 +63,7 @@ class ExplorationNode {
   ros::Publisher status_pub_, marker_pub_;
   ros::Timer timer_;
   bool explored_reported_ = false;
+  std::string explored_map_;  // ~explored_map: where the map is saved when explored ("": not saved)
 };
 
 }  // namespace fleet_mapping
