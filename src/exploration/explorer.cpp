@@ -46,7 +46,6 @@ const std::vector<RobotGoal>& Explorer::update(const OccupancyGridData& map, con
   frontiers_ = filterFrontiers(g, points_, s_.filter);
   addCurrentGoals(g);
   keepApproachable(g, robots);
-  if (frontiers_.empty() && s_.rrt && s_.wavefront_sweep) sweep(g, robots);
   const std::vector<uint8_t> standable = standableCells(g, s_.filter.robot_radius);
   std::vector<std::unique_ptr<TravelDistance>> travel(robots.size());
   std::vector<RobotPlan> plans(robots.size());
@@ -63,6 +62,10 @@ const std::vector<RobotGoal>& Explorer::update(const OccupancyGridData& map, con
   std::vector<Assignment> a = assigner_.assign(frontiers_, plans, now);
   auto given = [&] { return std::any_of(a.begin(), a.end(), [](const Assignment& x) { return x.has_goal; }); };
   const bool busy = std::any_of(goals_.begin(), goals_.end(), [](const RobotGoal& x) { return x.has_goal; });
+  if (!given() && !busy && s_.rrt && s_.wavefront_sweep) {  // the trees left nobody a goal: sweep the whole map
+    sweep(g, robots);
+    a = assigner_.assign(frontiers_, plans, now);
+  }
   if (!given() && !busy && !frontiers_.empty() && retries_ < s_.retry_rounds) {  // only failed ones left
     assigner_.clearBlacklist(), ++retries_;
     a = assigner_.assign(frontiers_, plans, now);

@@ -22,8 +22,9 @@ namespace exploration {
 
 struct ExplorerSettings {
   bool rrt = true;                        // false: the wavefront baseline
-  // With rrt: a cycle whose trees leave no approachable frontier sweeps the map with the wavefront detector too,
-  // so a small frontier the trees have not reached yet (a shadow behind a crate) is not taken for "explored".
+  // With rrt: a cycle whose trees leave every robot without a goal (none found, or only blacklisted ones) sweeps the
+  // map with the wavefront detector too, so a frontier the trees have not reached yet (a shadow behind a crate, a
+  // room that just joined the merged map) is not taken for "explored".
   bool wavefront_sweep = true;
   double map_resolution = 0.05;           // m: the map is coarsened to about this (0: as given)
   double footprint_radius = 0.0;          // m: where robots stood is marked free within this (0: not marked)
@@ -76,7 +77,7 @@ class Explorer {
   const RrtFrontierDetector& localTree(size_t robot) const { return *local_[robot]; }
   size_t goalsGiven() const { return given_; }
   size_t goalsFailed() const { return failed_; }
-  size_t sweepsThatFoundFrontiers() const { return sweeps_; }  // cycles the wavefront sweep kept it exploring
+  size_t sweepsThatFoundFrontiers() const { return sweeps_; }  // sweeps that found approachable frontiers
   double lastGlobalStepMs() const { return global_step_ms_; }  // per global RRT step, last cycle
 
  private:
