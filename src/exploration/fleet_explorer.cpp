@@ -28,6 +28,7 @@ const std::vector<RobotGoal>& FleetExplorer::update(const OccupancyGridData* mer
     const bool was = alone_[i];
     alone_[i] = !r.merged.available && r.own.available && r.own_map != nullptr;
     if (was && !alone_[i]) solo_[i]->release(0);  // placed (or gone): the fleet takes over
+    if (was && r.merged.available) fleet_.restartFinishCount();  // placed: its part of the merged map is new
     goals_[i] = merged_seen_ ? fleet_.goals()[i] : RobotGoal{};
     if (!alone_[i]) continue;
     goals_[i] = alone(i).update(*r.own_map, {r.own}, now)[0];

@@ -156,6 +156,25 @@ TEST(FleetExplorer, ExploredOnlyWhenTheRobotsAloneAreDoneToo) {
   EXPECT_TRUE(e.explored());
 }
 
+TEST(FleetExplorer, ARobotPlacedAfterEveryoneFinishedGetsTheMergedMapLookedAtAgain) {
+  // Both done (robot 0 in the merged map, robot 1 alone in its own): explored. Then the merger places robot 1: not
+  // explored again until finish_cycles cycles on the merged map (which now holds its part) found nothing.
+  const fm::OccupancyGridData closed = room(0.0, 0.0);
+  fe::FleetExplorer e(wavefront(), 2);
+  std::vector<fe::FleetRobotInput> in(2);
+  in[0].merged = {{1.0, 1.0}, true};
+  in[1].merged.available = false, in[1].own = {{1.0, 1.0}, true}, in[1].own_map = &closed;
+  for (int i = 0; i < 5; ++i) e.update(&closed, in, i);
+  ASSERT_TRUE(e.explored());
+  in[1].merged = {{2.0, 2.0}, true};
+  for (int i = 5; i < 5 + fe::ExplorerSettings{}.finish_cycles; ++i) {
+    e.update(&closed, in, i);
+    EXPECT_FALSE(e.explored()) << "cycle " << i;
+  }
+  e.update(&closed, in, 10);
+  EXPECT_TRUE(e.explored());
+}
+
 TEST(Explorer, BadSettingsAndInputsAreRefused) {
   fe::ExplorerSettings s = wavefront();
   s.no_progress_time = 0.0;

@@ -69,6 +69,8 @@ class Explorer {
   void goalDone(size_t robot, bool failed, double now);
   void release(size_t robot);  // its goal back to the others, not blacklisted (it could not be sent)
   bool explored() const { return empty_cycles_ >= s_.finish_cycles; }
+  // "Explored" again only after finish_cycles more cycles with nowhere to go (a robot joined the map).
+  void restartFinishCount() { empty_cycles_ = 0; }
   const std::vector<RobotGoal>& goals() const { return goals_; }
   const OccupancyGridData& map() const { return work_.map(); }  // the map the last cycle worked on (see ExplorationMap)
   const std::vector<Frontier>& frontiers() const { return frontiers_; }  // this cycle's, with an approach point
