@@ -16,6 +16,7 @@ matched_sigma_xy: 0.004   # m per frame along a direction the scan pins down (od
 matched_sigma_yaw: 0.002  # rad per frame when matched
 coast_sigma_fraction: 0.1 # of the commanded motion per frame along what is not pinned
 degenerate_below: 0.05    # scan-shape eigenvalue (0..0.5) under which a direction counts as not pinned
+blind_holds_position: true  # a frame with no valid point (camera against a wall): the commands' turn is coasted, not their drive
 motion:                   # how the tracks move the base: calibrate on the robot (the simulator's values here)
   turn_slip: 1.25         # yaw rate = (vr - vl) (1 - longitudinal_slip) / (track_width * turn_slip), as the simulator
   longitudinal_slip: 0.03 # fraction of track speed lost to the ground

@@ -180,10 +180,23 @@ void DepthOdometry::manageLocalMap(OdometryState state) {
   if (std::hypot(pose_.x - local_start_.x, pose_.y - local_start_.y) > s_.local_map_radius) startLocalMap(true);
 }
 
-OdometryEstimate DepthOdometry::update(const PointView& cloud, double stamp, const Pose2D& step) {
+namespace {
+// A frame of points none of which is valid: the camera is against something nearer than it measures.
+bool blind(const PointView& cloud) {
+  if (cloud.count == 0) return false;  // nothing sent: no evidence either way
+  for (size_t i = 0; i < cloud.count; ++i)
+    if (cloud.at(i).allFinite()) return false;
+  return true;
+}
+}  // namespace
+
+OdometryEstimate DepthOdometry::update(const PointView& cloud, double stamp, const Pose2D& commanded) {
   OdometryEstimate e;
-  e.why = refusal(stamp, step);
+  e.why = refusal(stamp, commanded);
   if (!e.why.empty()) return e;
+  // Blind, the robot is at an obstacle: the commands' turn is coasted, their drive forward or back is not.
+  const bool held = s_.blind_holds_position && blind(cloud);
+  const Pose2D step = held ? Pose2D{0.0, 0.0, commanded.yaw} : commanded;
   const double dt = started_ ? stamp - last_stamp_ : 0.0;
   const Pose2D before = pose_;
   commanded_ = compose(commanded_, step);
@@ -200,7 +213,7 @@ OdometryEstimate DepthOdometry::update(const PointView& cloud, double stamp, con
   started_ = true, last_stamp_ = stamp;
   const Pose2D moved = compose(inverse(before), pose_);
   e.v = dt > 0 ? moved.x / dt : 0.0, e.w = dt > 0 ? moved.yaw / dt : 0.0;
-  e.ok = true, e.pose = pose_, e.covariance = covariance_, e.match = r.match;
+  e.ok = true, e.pose = pose_, e.covariance = covariance_, e.match = r.match, e.blind = held;
   e.why = r.inserted ? r.match.why : r.why.empty() ? "frame gap of " + std::to_string(dt) + " s" : r.why;
   return e;
 }

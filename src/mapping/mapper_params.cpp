@@ -63,6 +63,7 @@ DepthOdometrySettings readDepthOdometrySettings(const ParamSource& p, DepthOdome
   p.read("matched_sigma_yaw", s.matched_sigma_yaw);
   p.read("coast_sigma_fraction", s.coast_sigma_fraction);
   p.read("degenerate_below", s.degenerate_below);
+  p.read("blind_holds_position", s.blind_holds_position);
   s.validate();
   return s;
 }

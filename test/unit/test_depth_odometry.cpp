@@ -130,6 +130,30 @@ TEST(DepthOdometryInSim, CallsABlankViewLostAndFindsItsPlaceAgainInItsLocalMap) 
   EXPECT_EQ(odometry.localMapsStarted(), 1u) << "found again in the map it had: no new one";
 }
 
+TEST(DepthOdometryInSim, BlindAgainstAWallItTurnsWithTheCommandsButDoesNotDriveOn) {
+  // Five good frames, then frames in which no pixel is valid (the camera against a wall nearer than it measures)
+  // while the commands still drive forward 0.1 m and turn 0.01 rad a frame: held, the pose turns but stays put; with
+  // blind_holds_position off it runs on through the wall. An empty cloud (nothing sent) is not blind.
+  const fs::World world = fs::loadWorldFile(fm_test::sourcePath("config/worlds/office.yaml"));
+  for (bool hold : {true, false}) {
+    StandingRobot robot(world, {1.5, 3.0, 0.0});
+    fmap::DepthOdometrySettings s;
+    s.blind_holds_position = hold;
+    fmap::DepthOdometry odometry(s, robotModel().base_T_camera);
+    double t = 0.0;
+    const std::vector<Eigen::Vector3f> seen = robot.frame(), nan(640 * 480, Eigen::Vector3f::Constant(NAN));
+    for (int k = 0; k < 5; ++k) odometry.update(fleet_mapping::PointView::of(seen), t += 0.1, {});
+    const Pose2D start = odometry.pose();
+    fmap::OdometryEstimate e;
+    for (int k = 0; k < 10; ++k) e = odometry.update(fleet_mapping::PointView::of(nan), t += 0.1, {0.1, 0.0, 0.01});
+    EXPECT_EQ(e.blind, hold);
+    EXPECT_NEAR(std::hypot(e.pose.x - start.x, e.pose.y - start.y), hold ? 0.0 : 1.0, 0.02) << "hold " << hold;
+    EXPECT_NEAR(e.pose.yaw - start.yaw, 0.1, 0.01);
+  }
+  fmap::DepthOdometry odometry(fmap::DepthOdometrySettings{}, robotModel().base_T_camera);
+  EXPECT_FALSE(odometry.update(fleet_mapping::PointView::of(std::vector<Eigen::Vector3f>{}), 1.0, {0.1, 0.0, 0.0}).blind);
+}
+
 TEST(DepthOdometryInSim, LostTooLongItStartsANewLocalMapWhereItIs) {
   const fs::World world = fs::loadWorldFile(fm_test::sourcePath("config/worlds/office.yaml"));
   StandingRobot robot(world, {2.0, 2.0, -2.356});

@@ -88,6 +88,10 @@ struct DepthOdometrySettings {
   double matched_sigma_yaw = 0.002;      // rad per frame when matched
   double coast_sigma_fraction = 0.1;     // of the commanded motion per frame when not pinned (plus the matched sigma)
   double degenerate_below = 0.05;        // scanConstraint eigenvalue under which its direction is not pinned
+  // A frame with no valid point at all (the camera against a wall nearer than its minimum range: a low camera
+  // looking level sees the floor from ~0.5 m otherwise) coasts the commands' turn but not their translation: the
+  // robot is at an obstacle. Coasting the drive instead ran the pose through walls the robot was pushing against.
+  bool blind_holds_position = true;
   void validate() const;
 };
 
@@ -112,6 +116,7 @@ struct OdometryEstimate {
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();  // x, y, yaw in odom
   OdometryState state = OdometryState::kTracking;
   MatchResult match;
+  bool blind = false;              // the frame had no valid point: the commands' translation was not coasted
   std::string why;
 };
 
@@ -121,7 +126,7 @@ class DepthOdometry {
 
   // cloud in the camera frame at `stamp` (s); commanded: the motion the track commands asked for since the last
   // frame (CommandedMotion), in the base frame.
-  OdometryEstimate update(const PointView& cloud, double stamp, const Pose2D& commanded);
+  OdometryEstimate update(const PointView& cloud, double stamp, const Pose2D& commanded);  // see blind_holds_position
 
   const Pose2D& pose() const { return pose_; }
   size_t localMapsStarted() const { return maps_started_; }
