@@ -41,6 +41,8 @@ changed_overlap_factor: 1.0       # the changed-building rule needs this many ti
 strict_first_placement: true      # a pair not both placed before (a first placement is kept): the changed-building
 first_placement_overlap: 0.0      # rule places it only with this many times its overlap (0: not at all; at 2, 1 of 4
                                   # quick demo runs placed robot2 2.3 m / 17.5 deg off)
+first_placement_strict_overlap: 1.0  # and the strict rule only with this many times its overlap (1: as any pair; at
+                                  # 1.5 quick run q19h placed nothing wrongly, and robot2 not at all)
 min_wall_across: 1.5              # m of agreeing wall across the weakest direction, both ways
 keep_placements: true             # a placement stays unless the walls contradict it: a pair that would move two
 kept_tolerance: 1.0               # kept maps more than this (m) or kept_tolerance_angle (rad, 5 deg) from each

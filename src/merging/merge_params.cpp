@@ -43,6 +43,8 @@ MergeSettings readMergeSettings(const ParamSource& p) {
   p.read("changed_overlap_factor", s.changed_overlap_factor);
   p.read("strict_first_placement", s.strict_first_placement);
   p.read("first_placement_overlap", s.first_placement_overlap);
+  p.read("first_placement_strict_overlap", s.first_placement_strict_overlap);
+  p.read("strict_overlap_factor", s.strict_overlap_factor);
   p.read("surface_cells", s.surface_cells);
   p.read("min_overlap_share", s.min_overlap_share);
   p.read("min_wall_across", s.min_wall_across);

@@ -37,6 +37,9 @@ void MergeSettings::validate() const {
   require(std::isfinite(evidence_range), "evidence_range", "must be finite (<= 0: anywhere)");
   require(min_overlap_walls >= 0, "min_overlap_walls", "must be >= 0 cells");
   require(std::isfinite(changed_overlap_factor) && changed_overlap_factor >= 1.0, "changed_overlap_factor", "must be >= 1");
+  require(std::isfinite(strict_overlap_factor) && strict_overlap_factor >= 1.0, "strict_overlap_factor", "must be >= 1");
+  require(std::isfinite(first_placement_strict_overlap) && first_placement_strict_overlap >= 1.0,
+          "first_placement_strict_overlap", "must be >= 1");
   require(std::isfinite(first_placement_overlap) && (first_placement_overlap == 0.0 || first_placement_overlap >= 1.0),
           "first_placement_overlap", "must be 0 (off) or >= 1");
   require(std::isfinite(kept_tolerance) && kept_tolerance > 0.0, "kept_tolerance", "must be > 0 m");

@@ -137,12 +137,13 @@ PairRecord MergingPipeline::estimate(size_t i, size_t j, bool strict) const {
   if (!p.estimate.ok && s_.search) {  // keypoints failed: placements that do not need them
     MergeSettings rules = s_;
     if (strict) rules.changed_building = s_.changed_building && s_.first_placement_overlap > 0.0,
-                rules.changed_overlap_factor = std::max(s_.changed_overlap_factor, s_.first_placement_overlap);
+                rules.changed_overlap_factor = std::max(s_.changed_overlap_factor, s_.first_placement_overlap),
+                rules.strict_overlap_factor = std::max(s_.strict_overlap_factor, s_.first_placement_strict_overlap);
     const PairEstimate searched = searchPair(features_[i].cells, features_[j].cells, coarse_resolution_, rules, margin_, evidence_);
     if (searched.ok) p.estimate = searched;
     else p.estimate.reason += "; " + searched.reason;
   }
-  if (strict && !p.estimate.ok) p.estimate.reason += " (a first placement online: the changed-building rule needs more overlap)";
+  if (strict && !p.estimate.ok) p.estimate.reason += " (a first placement online: it needs more overlap)";
   p.i_T_j = metric(p.estimate.j_to_i, coarse_[i], coarse_[j]);
   p.j_scale = p.estimate.scaled ? p.estimate.scale : 1.0;
   return p;

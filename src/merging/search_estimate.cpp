@@ -22,12 +22,12 @@ bool judgeable(const MutualAgreement& a, const MergeSettings& s) {
   return a.overlap() >= 4 * s.min_overlap_walls && std::max(a.on_i.overlapShare(), a.on_j.overlapShare()) >= s.min_overlap_share;
 }
 
-// Both ways: hits and conflicts as the strict rule (or the changed-building rule) asks, overlap enough (the
-// changed-building rule: changed_overlap_factor times as much).
+// Both ways: hits and conflicts as the strict rule (or the changed-building rule) asks, overlap enough (times
+// strict_overlap_factor, or changed_overlap_factor for the changed-building rule).
 bool agreesBarAcross(const MutualAgreement& a, const MergeSettings& s, bool changed) {
   return a.hitShare() >= (changed ? s.changed_min_hit_share : s.min_hit_share) &&
          a.conflictShare() <= (changed ? s.max_conflict : s.weak_max_conflict) && judgeable(a, s) &&
-         (!changed || a.overlap() >= s.changed_overlap_factor * 4 * s.min_overlap_walls);
+         a.overlap() >= (changed ? s.changed_overlap_factor : s.strict_overlap_factor) * 4 * s.min_overlap_walls;
 }
 
 bool agrees(const Judged& h, const MergeSettings& s, double metres_per_cell, bool changed = false) {

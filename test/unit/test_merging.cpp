@@ -6,6 +6,7 @@
 #include <fstream>
 #include <opencv2/imgproc.hpp>
 
+#include "fleet_mapping/common/settings_error.h"
 #include "fleet_mapping/common/map_file.h"
 #include "fleet_mapping/eval/merge_cases.h"
 #include "fleet_mapping/common/pose_lift.h"
@@ -482,6 +483,9 @@ TEST(Merging, OnlineAFirstPlacementByTheChangedBuildingRuleNeedsMoreOverlap) {
   EXPECT_NE(reason.find("first placement"), std::string::npos) << reason;
   EXPECT_FALSE(placedOnline(0.0, reason));
   EXPECT_EQ(mg::MergeSettings{}.first_placement_overlap, 0.0) << "a wrong merge is worse than none";
+  mg::MergeSettings below_one;  // a first placement by the strict rule needs at least the overlap any pair does
+  below_one.first_placement_strict_overlap = 0.5;
+  EXPECT_THROW(below_one.validate(), fm::SettingsError);
   mg::MergingPipeline offline{mg::MergeSettings{}};  // without ids: no first placement to hold back
   offline.feed(maps);
   mg::MergeSettings strict_everywhere;

@@ -38,6 +38,7 @@ struct MergeSettings {
                                        // the weaker way) this many times that of every other place
   bool changed_building = true;        // false: the changed-building rule places nothing
   double changed_overlap_factor = 1.0; // it needs this many times the strict rule's overlap
+  double strict_overlap_factor = 1.0;  // and the strict rule this many times 4 x min_overlap_walls
   int surface_cells = 2;              // there walls are cells this near a free cell (a filled-in solid is no wall)
   double min_overlap_share = 0.25;    // and of one grid's walls at least this share in the overlap
   double min_wall_across = 1.5;       // m of agreeing wall across the weakest direction, both ways (a straight
@@ -47,6 +48,9 @@ struct MergeSettings {
                                          // times its overlap (0: not at all): the quick demo's robot2 was placed 7 m
                                          // off by it from small early maps (201 walls, the least it takes is 200),
                                          // and at 2x 2.3 m / 17.5 deg off (522 walls) in 1 of 4 quick runs
+  double first_placement_strict_overlap = 1.0;  // and by the strict rule with this many times its overlap (1: as
+                                                // any pair): quick runs q19f and q19g placed robot2 turned 90 deg at
+                                                // 31.9 s from 224 and 204 walls (200 the least)
   bool keep_placements = true;        // online (grids with ids): a placement stays unless the walls contradict it; a
   double kept_tolerance = 1.0;        // pair that would move two kept grids more than this (m) or
   double kept_tolerance_angle = 0.0873;  // this (rad, 5 deg) from each other is refused
