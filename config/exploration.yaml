@@ -16,7 +16,7 @@ map_resolution: 0.05                  # m: the map is coarsened to this for expl
 footprint_radius: 0.0                 # m: where robots stood is marked free within this (0: the robot radius above)
 detector: rrt                         # rrt (global + one local tree per robot) | wavefront (the baseline)
 explored_map: ""                      # when set: the map the cycle worked on is saved there (<base>.pgm/.yaml) when explored
-wavefront_sweep: true                 # rrt: a cycle the trees leave without a frontier sweeps the map by wavefront too
+wavefront_sweep: true                 # rrt: a cycle the trees leave every robot without a goal sweeps the map by wavefront too
 global_iterations: 300                # global RRT steps per cycle
 local_iterations: 100                 # per robot
 approach_range: 2.4                   # m: the farthest a robot stands from the frontier it is sent to see

@@ -38,6 +38,7 @@ changed_min_hit_share: 0.7        # or, maps of a changed building (another run 
 min_distinctness: 1.5             # max_conflict, and net agreement this many times any other place's with half its overlap
 changed_building: true            # false: the changed-building rule places nothing
 changed_overlap_factor: 1.0       # the changed-building rule needs this many times the strict rule's overlap
+strict_overlap_factor: 1.0        # and the strict rule this many times 4 x min_overlap_walls
 strict_first_placement: true      # a pair not both placed before (a first placement is kept): the changed-building
 first_placement_overlap: 0.0      # rule places it only with this many times its overlap (0: not at all; at 2, 1 of 4
                                   # quick demo runs placed robot2 2.3 m / 17.5 deg off)

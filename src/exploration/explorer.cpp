@@ -11,6 +11,25 @@
 namespace fleet_mapping {
 namespace exploration {
 
+namespace {
+
+// Where the robots with a pose are.
+std::vector<Eigen::Vector2d> positionsOf(const std::vector<RobotInput>& robots) {
+  std::vector<Eigen::Vector2d> at;
+  for (const RobotInput& r : robots)
+    if (r.available) at.push_back(r.position);
+  return at;
+}
+
+// The wavefront detector's frontiers from those places, as raw frontier points.
+std::vector<Eigen::Vector2d> wavefrontPoints(const OccupancyGridData& g, const std::vector<Eigen::Vector2d>& at) {
+  std::vector<Eigen::Vector2d> points;
+  for (const Frontier& f : detectWavefrontFrontiers(g, at)) points.push_back(f.point);
+  return points;
+}
+
+}  // namespace
+
 void ExplorerSettings::validate() const {
   require(map_resolution >= 0.0 && footprint_radius >= 0.0, "map_resolution/footprint_radius", "must be >= 0 m");
   require(global_iterations >= 0 && local_iterations >= 0, "global/local_iterations", "must be >= 0");
@@ -36,9 +55,7 @@ Explorer::Explorer(const ExplorerSettings& s, size_t robots)
 const std::vector<RobotGoal>& Explorer::update(const OccupancyGridData& map, const std::vector<RobotInput>& robots,
                                                double now) {
   require(robots.size() == goals_.size(), "robots", "one input per robot the explorer was made for");
-  std::vector<Eigen::Vector2d> at;
-  for (const RobotInput& r : robots)
-    if (r.available) at.push_back(r.position);
+  const std::vector<Eigen::Vector2d> at = positionsOf(robots);
   const OccupancyGridData& g = work_.update(map, at);
   if (first_cycle_ < 0.0) first_cycle_ = now;
   for (RobotGoal& goal : goals_) goal.changed = false;
@@ -97,12 +114,9 @@ void Explorer::release(size_t robot) { goals_.at(robot) = RobotGoal{}; }
 
 // Raw frontier points: RRT (the global tree keeps growing; each local tree starts at its robot), or the wavefront.
 void Explorer::detect(const OccupancyGridData& g, const std::vector<RobotInput>& robots) {
-  std::vector<Eigen::Vector2d> at;
-  for (const RobotInput& r : robots)
-    if (r.available) at.push_back(r.position);
-  points_.clear();
+  const std::vector<Eigen::Vector2d> at = positionsOf(robots);
   if (!s_.rrt) {
-    for (const Frontier& f : detectWavefrontFrontiers(g, at)) points_.push_back(f.point);
+    points_ = wavefrontPoints(g, at);
     return;
   }
   if (global_.nodes() == 0 && !at.empty()) global_.reset(g, at);
@@ -120,11 +134,7 @@ void Explorer::detect(const OccupancyGridData& g, const std::vector<RobotInput>&
 // Every frontier the wavefront finds from the robots, filtered and kept as the trees' are (sweeps_ counts cycles it
 // found some).
 void Explorer::sweep(const OccupancyGridData& g, const std::vector<RobotInput>& robots) {
-  std::vector<Eigen::Vector2d> at;
-  for (const RobotInput& r : robots)
-    if (r.available) at.push_back(r.position);
-  points_.clear();
-  for (const Frontier& f : detectWavefrontFrontiers(g, at)) points_.push_back(f.point);
+  points_ = wavefrontPoints(g, positionsOf(robots));
   frontiers_ = filterFrontiers(g, points_, s_.filter);
   keepApproachable(g, robots);
   sweeps_ += !frontiers_.empty();
