@@ -141,6 +141,7 @@ add_library(fleet_mapping_merging
   src/merging/wall_agreement.cpp
   src/merging/search_estimate.cpp
   src/merging/placement_memory.cpp
+  src/merging/first_placement.cpp
   src/merging/transform_graph.cpp
   src/merging/grid_composer.cpp
   src/merging/merging_pipeline.cpp
@@ -331,6 +332,8 @@ if(X11_FOUND)
 endif()
 add_executable(merge_maps src/tools/merge_maps.cpp)
 target_link_libraries(merge_maps fleet_mapping_merge_eval)
+add_executable(replay_merging src/tools/replay_merging.cpp)
+target_link_libraries(replay_merging fleet_mapping_ros fleet_mapping_merging ${catkin_LIBRARIES})
 
 add_executable(map_accuracy src/eval/map_accuracy_tool.cpp)
 target_link_libraries(map_accuracy fleet_mapping_eval)

@@ -44,6 +44,14 @@ first_placement_overlap: 0.0      # rule places it only with this many times its
                                   # quick demo runs placed robot2 2.3 m / 17.5 deg off)
 first_placement_strict_overlap: 1.0  # and the strict rule only with this many times its overlap (1: as any pair; at
                                   # 1.5 quick run q19h placed nothing wrongly, and robot2 not at all)
+first_placement_evidence_range: 0.0  # m: a first placement online: walls in the other map's open space conflict this
+                                  # near its walls (<= 0: anywhere): a robot's map is evidence wherever it saw free space
+confirm_first_placement: true     # a first placement is taken only when found again at the same place once its
+confirm_growth: 0.5               # overlap grew by this share, in confirm_finds estimates in a row on maps whose walls
+confirm_finds: 3                  # changed by at most confirm_still_share between them, or when neither map changed,
+confirm_still_share: 0.01         # within confirm_tolerance (m)
+confirm_tolerance: 0.3
+confirm_tolerance_angle: 0.0524   # and this (rad, 3 deg) of where it was first found
 min_wall_across: 1.5              # m of agreeing wall across the weakest direction, both ways
 keep_placements: true             # a placement stays unless the walls contradict it: a pair that would move two
 kept_tolerance: 1.0               # kept maps more than this (m) or kept_tolerance_angle (rad, 5 deg) from each

@@ -19,6 +19,7 @@
   <arg name="rviz" default="false"/>
   <arg name="loop_closure" default="false"/>  <!-- each robot's mapper with submaps and a pose graph -->
   <arg name="monitor_required" default="true"/>  <!-- false: the rest keeps running when the monitor ends (fleet_quick.test) -->
+  <arg name="record_maps" default="false"/>  <!-- true: the robots' maps into <results_dir>/maps.bag (replay_merging) -->
   <arg name="robot_names" value="$(eval '[robot1, robot2, robot3]' if int(robots) == 3 else '[robot1, robot2]')"/>
   <arg name="depth" value="$(eval odometry == 'depth')"/>
   <include file="$(find fleet_mapping)/launch/sim.launch">
@@ -74,5 +75,7 @@
     <param name="results_dir" value="$(arg results_dir)"/>
     <param name="time_limit" value="$(arg time_limit)"/>
   </node>
+  <node if="$(arg record_maps)" pkg="rosbag" type="record" name="record_maps"
+        args="-q -O $(arg results_dir)/maps.bag -e '/robot[0-9]+/map(_updates)?'"/>
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find fleet_mapping)/config/fleet.rviz"/>
 </launch>

@@ -45,6 +45,13 @@ MergeSettings readMergeSettings(const ParamSource& p) {
   p.read("first_placement_overlap", s.first_placement_overlap);
   p.read("first_placement_strict_overlap", s.first_placement_strict_overlap);
   p.read("strict_overlap_factor", s.strict_overlap_factor);
+  p.read("first_placement_evidence_range", s.first_placement_evidence_range);
+  p.read("confirm_first_placement", s.confirm_first_placement);
+  p.read("confirm_growth", s.confirm_growth);
+  p.read("confirm_finds", s.confirm_finds);
+  p.read("confirm_still_share", s.confirm_still_share);
+  p.read("confirm_tolerance", s.confirm_tolerance);
+  p.read("confirm_tolerance_angle", s.confirm_tolerance_angle);
   p.read("surface_cells", s.surface_cells);
   p.read("min_overlap_share", s.min_overlap_share);
   p.read("min_wall_across", s.min_wall_across);

@@ -42,6 +42,13 @@ void MergeSettings::validate() const {
           "first_placement_strict_overlap", "must be >= 1");
   require(std::isfinite(first_placement_overlap) && (first_placement_overlap == 0.0 || first_placement_overlap >= 1.0),
           "first_placement_overlap", "must be 0 (off) or >= 1");
+  require(std::isfinite(confirm_growth) && confirm_growth >= 0.0, "confirm_growth", "must be >= 0");
+  require(std::isfinite(first_placement_evidence_range), "first_placement_evidence_range", "must be finite (<= 0: anywhere)");
+  require(confirm_finds >= 1, "confirm_finds", "must be >= 1");
+  require(std::isfinite(confirm_still_share) && confirm_still_share >= 0.0, "confirm_still_share", "must be >= 0");
+  require(std::isfinite(confirm_tolerance) && confirm_tolerance > 0.0, "confirm_tolerance", "must be > 0 m");
+  require(std::isfinite(confirm_tolerance_angle) && confirm_tolerance_angle > 0.0 && confirm_tolerance_angle <= M_PI,
+          "confirm_tolerance_angle", "must be in (0, pi] rad");
   require(std::isfinite(kept_tolerance) && kept_tolerance > 0.0, "kept_tolerance", "must be > 0 m");
   require(std::isfinite(kept_tolerance_angle) && kept_tolerance_angle > 0.0 && kept_tolerance_angle <= M_PI,
           "kept_tolerance_angle", "must be in (0, pi] rad");

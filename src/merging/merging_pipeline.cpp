@@ -106,11 +106,20 @@ void MergingPipeline::prepareEstimation() {
   }
   coarse_resolution_ = resolution_ * factor;
   margin_ = std::max(1, static_cast<int>(std::lround(s_.conflict_margin / coarse_resolution_)));
-  evidence_ = s_.evidence_range > 0.0 ? std::max(margin_ + 1, static_cast<int>(std::lround(s_.evidence_range / coarse_resolution_))) : 0;
+  evidence_ = evidenceCells(s_.evidence_range);
+  first_evidence_ = evidenceCells(s_.first_placement_evidence_range);
 }
 
 PairRecord MergingPipeline::cachedEstimate(size_t i, size_t j) {
   if (ids_[i].empty() || ids_[j].empty()) return estimate(i, j);
+  // Not both placed before: a first placement, and a kept one is hard to undo (strict_first_placement).
+  const bool first = !kept_placements_.count(ids_[i]) || !kept_placements_.count(ids_[j]);
+  PairRecord record = storedOrFreshEstimate(i, j, first);
+  if (first && s_.confirm_first_placement) holdUntilConfirmed(i, j, record);
+  return record;
+}
+
+PairRecord MergingPipeline::storedOrFreshEstimate(size_t i, size_t j, bool first) {
   const unsigned vi = cache_[ids_[i]].version, vj = cache_[ids_[j]].version;
   auto found = pair_cache_.find({ids_[i], ids_[j]});
   if (found != pair_cache_.end()) {
@@ -119,27 +128,30 @@ PairRecord MergingPipeline::cachedEstimate(size_t i, size_t j) {
       ++reused_pairs_, c.record.i = i, c.record.j = j;
       return c.record;
     }
-    PairRecord kept = c.record;
-    if (kept.estimate.ok && keptStillAgrees(i, j, kept)) {  // accepted once: stays unless the walls now disagree
+    PairRecord kept = c.record;  // accepted once: stays unless the walls now disagree (a held one is searched again)
+    if (kept.estimate.ok && !pending(i, j) && keptStillAgrees(i, j, kept)) {
       ++kept_pairs_, c = {vi, vj, kept};
       return kept;
     }
   }
-  // Not both placed before: a first placement, and a kept one is hard to undo (strict_first_placement).
-  const bool first = !kept_placements_.count(ids_[i]) || !kept_placements_.count(ids_[j]);
   const PairRecord fresh = estimate(i, j, s_.strict_first_placement && first);
   pair_cache_[{ids_[i], ids_[j]}] = {vi, vj, fresh};
   return fresh;
 }
 
+int MergingPipeline::evidenceCells(double range) const {
+  return range > 0.0 ? std::max(margin_ + 1, static_cast<int>(std::lround(range / coarse_resolution_))) : 0;
+}
+
 PairRecord MergingPipeline::estimate(size_t i, size_t j, bool strict) const {
-  PairRecord p{i, j, estimatePair(features_[i], features_[j], s_, margin_, evidence_), {}};
+  const int evidence = strict ? first_evidence_ : evidence_;  // a first placement online: a robot's free space counts
+  PairRecord p{i, j, estimatePair(features_[i], features_[j], s_, margin_, evidence), {}};
   if (!p.estimate.ok && s_.search) {  // keypoints failed: placements that do not need them
     MergeSettings rules = s_;
     if (strict) rules.changed_building = s_.changed_building && s_.first_placement_overlap > 0.0,
                 rules.changed_overlap_factor = std::max(s_.changed_overlap_factor, s_.first_placement_overlap),
                 rules.strict_overlap_factor = std::max(s_.strict_overlap_factor, s_.first_placement_strict_overlap);
-    const PairEstimate searched = searchPair(features_[i].cells, features_[j].cells, coarse_resolution_, rules, margin_, evidence_);
+    const PairEstimate searched = searchPair(features_[i].cells, features_[j].cells, coarse_resolution_, rules, margin_, evidence);
     if (searched.ok) p.estimate = searched;
     else p.estimate.reason += "; " + searched.reason;
   }

@@ -219,10 +219,11 @@ TEST(Merging, FedAgainItReusesPairsKeepsAgreeingOnesAndDropsContradictedOnes) {
   const std::vector<std::string> ids = {"robot1", "robot2"};
   mg::MergingPipeline p{mg::MergeSettings{}};
   p.feed({strip(0, W * 6 / 10), strip(W * 4 / 10, W * 5 / 10)}, ids);
-  ASSERT_TRUE(p.estimateTransforms(0)) << p.results()[1].reason;
+  EXPECT_FALSE(p.estimateTransforms(0)) << "a first placement is held until found again";
+  EXPECT_NE(p.results()[1].reason.find("held until found again"), std::string::npos) << p.results()[1].reason;
   EXPECT_EQ(p.reusedPairs(), 0u);
-  p.feed({strip(0, W * 6 / 10), strip(W * 4 / 10, W * 5 / 10)}, ids);
-  ASSERT_TRUE(p.estimateTransforms(0));
+  p.feed({strip(0, W * 6 / 10), strip(W * 4 / 10, W * 5 / 10)}, ids);  // unchanged: no more evidence is coming
+  ASSERT_TRUE(p.estimateTransforms(0)) << p.results()[1].reason;
   EXPECT_EQ(p.reusedPairs(), 1u);
   p.feed({strip(0, W * 6 / 10), strip(W * 4 / 10, W * 6 / 10)}, ids);  // robot2's map grew by 10 % of W
   ASSERT_TRUE(p.estimateTransforms(0));
@@ -237,6 +238,51 @@ TEST(Merging, FedAgainItReusesPairsKeepsAgreeingOnesAndDropsContradictedOnes) {
   p.estimateTransforms(0);
   EXPECT_EQ(p.keptPairs(), 0u);
   EXPECT_FALSE(p.results()[1].merged) << p.results()[1].reason;
+}
+
+// Online, small early maps fit in more than one place (quick runs q19f, q19g, q20g and q20h placed robot2 turned
+// round: the office's partition and door, seen from both rooms, agree with themselves so), and a placement is kept:
+// a first placement is taken only when found again at the same place once its overlap grew by confirm_growth, in
+// confirm_finds estimates in a row on maps whose walls stopped growing, or on grids that stopped changing. robot2's
+// strip grows into robot1's; a grid whose frame moved 2 m (found elsewhere) starts over.
+TEST(Merging, OnlineAFirstPlacementIsTakenWhenFoundAgainWithMoreOverlap) {
+  REQUIRE_DATA(data("willow/navigation_stage_willow-full-0.05.pgm"));
+  const auto known = mg::cropToKnown(willow(), 0);
+  const int W = known.width;
+  auto strip = [&](int x0, int x1) { return fm::cropGrid(known, x0, 0, x1 - x0, known.height); };
+  auto moved = [&](int x0, int x1) {  // its frame 2 m along x
+    fm::OccupancyGridData g = strip(x0, x1);
+    g.origin.x() += 2.0;
+    return g;
+  };
+  const std::vector<std::string> ids = {"robot1", "robot2"};
+  const fm::OccupancyGridData first = strip(0, W / 2);
+  mg::MergingPipeline p{mg::MergeSettings{}};
+  auto placed = [&](const fm::OccupancyGridData& second) {
+    p.feed({first, second}, ids);
+    return p.estimateTransforms(0);
+  };
+  const int end = W * 8 / 10;
+  EXPECT_FALSE(placed(strip(W * 4 / 10, end))) << "found once";
+  EXPECT_FALSE(placed(strip(W * 4 / 10 - 3, end))) << "found again, the overlap barely grew: " << p.results()[1].reason;
+  EXPECT_FALSE(placed(moved(W * 33 / 100, end))) << "found elsewhere with 1.7x the overlap: " << p.results()[1].reason;
+  EXPECT_NE(p.results()[1].reason.find("held until found again"), std::string::npos) << p.results()[1].reason;
+  ASSERT_TRUE(placed(moved(W * 22 / 100, end))) << "found there again with more overlap: " << p.results()[1].reason;
+  EXPECT_NEAR(p.results()[1].global_T_grid.x, -2.0, 0.1);
+  EXPECT_NEAR(p.results()[1].global_T_grid.yaw, 0.0, 0.5 * kDeg);
+  mg::MergingPipeline still{mg::MergeSettings{}};  // robots standing still: maps that change by a cell each time
+  const int finds = mg::MergeSettings{}.confirm_finds;
+  for (int k = 0; k <= finds; ++k) {
+    fm::OccupancyGridData second = strip(W * 4 / 10, end);
+    second.data[static_cast<size_t>(k)] = 100;
+    still.feed({first, second}, ids);
+    EXPECT_EQ(still.estimateTransforms(0), k == finds) << k << ": " << still.results()[1].reason;
+  }
+  mg::MergeSettings off;
+  off.confirm_first_placement = false;
+  mg::MergingPipeline at_once{off};
+  at_once.feed({first, strip(W * 4 / 10, end)}, ids);
+  EXPECT_TRUE(at_once.estimateTransforms(0)) << at_once.results()[1].reason;
 }
 
 // The cycle check: a third strip that overlaps both others, with walls drawn across the rooms of the part only the
@@ -281,8 +327,13 @@ TEST(Merging, APlacementAcceptedOnceStaysUntilTheWallsContradictIt) {
   const fm::OccupancyGridData first = strip(0, W * 4 / 10), second = strip(W * 3 / 10, W * 4 / 10);
   const fm::OccupancyGridData third = strip(W * 6 / 10, W * 4 / 10);
   mg::MergingPipeline p{mg::MergeSettings{}};
-  p.feed({first, second, third}, ids);
-  ASSERT_TRUE(p.estimateTransforms(0));
+  auto settled = [&](const std::vector<fm::OccupancyGridData>& grids) {  // fed twice: a first placement confirmed
+    p.feed(grids, ids);
+    p.estimateTransforms(0);
+    p.feed(grids, ids);
+    return p.estimateTransforms(0);
+  };
+  ASSERT_TRUE(settled({first, second, third}));
   ASSERT_TRUE(p.results()[2].merged) << p.results()[2].reason;
   ASSERT_NEAR(p.results()[2].global_T_grid.x, 0.0, 0.1) << p.results()[2].reason;
   const int copy = W * 28 / 100;  // the first strip's columns [0, copy) again, right of the third strip
@@ -305,8 +356,7 @@ TEST(Merging, APlacementAcceptedOnceStaysUntilTheWallsContradictIt) {
   for (int y = 6; y < H; y += 10)  // walls across the rooms it shares with the second strip
     for (int x = 0; x < W / 10; ++x)
       if (crossed.at(x, y) == 0) crossed.data[static_cast<size_t>(y) * crossed.width + x] = 100;
-  p.feed({first, second, crossed}, ids);
-  p.estimateTransforms(0);
+  settled({first, second, crossed});
   EXPECT_TRUE(p.results()[2].merged) << p.results()[2].reason;
   EXPECT_GT(std::abs(p.results()[2].global_T_grid.x), 1.0) << "contradicted, the kept placement should give way";
 }
@@ -473,6 +523,8 @@ TEST(Merging, OnlineAFirstPlacementByTheChangedBuildingRuleNeedsMoreOverlap) {
     s.first_placement_overlap = factor;
     mg::MergingPipeline p{s};
     p.feed(maps, {"robot1", "robot2"});
+    p.estimateTransforms(0);
+    p.feed(maps, {"robot1", "robot2"});  // unchanged: the held first placement is confirmed
     const bool merged = p.estimateTransforms(0);
     reason = p.results()[1].reason;
     return merged;

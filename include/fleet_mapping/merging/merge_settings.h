@@ -51,6 +51,17 @@ struct MergeSettings {
   double first_placement_strict_overlap = 1.0;  // and by the strict rule with this many times its overlap (1: as
                                                 // any pair): quick runs q19f and q19g placed robot2 turned 90 deg at
                                                 // 31.9 s from 224 and 204 walls (200 the least)
+  double first_placement_evidence_range = 0.0;  // m: and its walls in the other grid's open space conflict this near
+                                         // that grid's walls (<= 0: anywhere; evidence_range otherwise): a robot's map
+                                         // is evidence wherever it saw free space (the office's partition and door,
+                                         // seen from both rooms, fit turned round until robot2's east wall lands on
+                                         // room 1's open floor 2 m from robot1's walls)
+  bool confirm_first_placement = true;  // online: a first placement is taken only when found again at the same place
+  double confirm_growth = 0.5;          // once its overlap grew by this share, in confirm_finds estimates in a row
+  int confirm_finds = 3;                // on maps whose walls changed by at most confirm_still_share between them,
+  double confirm_still_share = 0.01;    // or on grids that stopped changing (no more evidence is coming),
+  double confirm_tolerance = 0.3;       // within this (m)
+  double confirm_tolerance_angle = 0.0524;  // and this (rad, 3 deg) of where it was first found
   bool keep_placements = true;        // online (grids with ids): a placement stays unless the walls contradict it; a
   double kept_tolerance = 1.0;        // pair that would move two kept grids more than this (m) or
   double kept_tolerance_angle = 0.0873;  // this (rad, 5 deg) from each other is refused

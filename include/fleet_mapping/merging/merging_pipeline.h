@@ -71,6 +71,7 @@ class MergingPipeline {
   PairRecord estimate(size_t i, size_t j, bool strict = false) const;  // ORB, then the correlative search (strict:
                                                                       // the changed-building rule asks for more overlap)
   PairRecord cachedEstimate(size_t i, size_t j);     // from the cache when it can (see feed)
+  PairRecord storedOrFreshEstimate(size_t i, size_t j, bool first);
   void placeAlongTree(const SpanningTree& tree, const std::vector<size_t>& edge_pair);
   // Grid g's walls against grid k's, each where the result puts it (the cycle check and the kept placements).
   MutualAgreement agreementBetween(size_t k, const GridResult& at_k, size_t g, const GridResult& at_g) const;
@@ -81,6 +82,11 @@ class MergingPipeline {
   std::vector<bool> keptPlacementsHold() const;
   void refuseAgainstKept();
   void rememberPlacements();
+  // Online, a first placement is held until found again at the same place on grown (or finished) grids
+  // (first_placement.cpp).
+  void holdUntilConfirmed(size_t i, size_t j, PairRecord& record);
+  bool pending(size_t i, size_t j) const;  // found once and not confirmed yet
+  size_t wallCells(size_t k) const;        // of its estimation grid
   std::string bestRefusal(size_t grid) const;                             // why its best pair failed
 
   MergeSettings s_;
@@ -104,12 +110,23 @@ class MergingPipeline {
   std::map<std::string, CachedGrid> cache_;
   std::map<std::pair<std::string, std::string>, CachedPair> pair_cache_;
   std::map<std::string, Pose2D> kept_placements_;  // by id: where the last estimate placed each grid (scale 1)
+  struct Candidate {                               // a first placement where it was first found
+    Pose2D i_T_j;
+    unsigned version_i = 0, version_j = 0;
+    double overlap = 0.0;                          // the estimate's overlap (wall cells) then
+    size_t last_walls = 0;                         // both grids' wall cells at the last find
+    int still_finds = 0;                           // finds in a row on walls that stopped growing
+    bool confirmed = false;
+  };
+  std::map<std::pair<std::string, std::string>, Candidate> candidates_;
   size_t reused_pairs_ = 0, kept_pairs_ = 0;       // last estimate: pairs taken from the cache, placed pairs kept
   std::vector<OccupancyGridData> scaled_;  // a placed grid at its estimated scale (empty at scale 1)
   std::vector<OccupancyGridData> coarse_;  // what pairs are estimated on (max-pooled to estimation_resolution)
   std::vector<GridFeatures> features_;
   double coarse_resolution_ = 0.0;
   int margin_ = 1, evidence_ = 0;          // conflict_margin, evidence_range in coarse cells
+  int first_evidence_ = 0;                 // first_placement_evidence_range in coarse cells
+  int evidenceCells(double range) const;   // 0 (anywhere) for a range <= 0
 };
 
 }  // namespace merging
