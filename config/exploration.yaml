@@ -24,6 +24,7 @@ approach_min_range: 1.0               # m: and the nearest where it can (the dep
 no_progress_time: 30.0                # s without progress_step nearer its goal: the goal failed
 progress_step: 0.2                    # m
 approach_moved: 0.3                   # m: a kept goal whose approach point moves this far is sent again
+keep_approach: true                   # a goal's approach point stays while a robot there still sees its frontier
 start_time: 5.0                       # s before "explored" can be said
 finish_cycles: 3                      # cycles with nowhere to go: explored
 retry_rounds: 2                       # only blacklisted frontiers left: forget the blacklist this often

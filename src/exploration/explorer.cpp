@@ -153,10 +153,24 @@ void Explorer::keepApproachable(const OccupancyGridData& g, const std::vector<Ro
   approach_.clear();
   for (const Frontier& f : frontiers_) {
     Eigen::Vector2d at;
-    if (!approachPoint(g, known, f.point, s_.approach_range, at, s_.approach_min_range)) continue;
+    if (!keptApproach(g, known, f.point, at) && !approachPoint(g, known, f.point, s_.approach_range, at, s_.approach_min_range))
+      continue;
     kept.push_back(f), approach_.push_back(at);
   }
   frontiers_ = std::move(kept);
+}
+
+// With keep_approach, the approach point of a robot's goal on the same frontier while it still sees the frontier from
+// there: the detectors' points move along a frontier every cycle, and the nearest place to see it from jumped around
+// a 1 m ring (office run q20c: robot1 sent 0.6-1.2 m elsewhere nearly every second for 40 s, never arriving).
+bool Explorer::keptApproach(const OccupancyGridData& g, const std::vector<uint8_t>& standable, const Eigen::Vector2d& frontier,
+                            Eigen::Vector2d& at) const {
+  if (!s_.keep_approach) return false;
+  for (const RobotGoal& goal : goals_)
+    if (goal.has_goal && (goal.frontier - frontier).norm() < s_.assigner.goal_match &&
+        stillApproaches(g, standable, goal.approach, frontier, s_.approach_range))
+      return at = goal.approach, true;
+  return false;
 }
 
 // Cells some robot can drive to keeping unknown_clearance from unseen cells and its radius from obstacles.

@@ -14,6 +14,7 @@ ExplorerSettings readExplorerSettings(const ParamSource& p) {
   require(detector == "rrt" || detector == "wavefront", "detector", "must be rrt or wavefront, not '" + detector + "'");
   s.rrt = detector == "rrt";
   p.read("wavefront_sweep", s.wavefront_sweep);
+  p.read("keep_approach", s.keep_approach);
   p.read("map_resolution", s.map_resolution);
   p.read("footprint_radius", s.footprint_radius);
   p.read("global_iterations", s.global_iterations);

@@ -67,6 +67,13 @@ bool approachPoint(const OccupancyGridData& g, const std::vector<uint8_t>& stand
   return false;
 }
 
+bool stillApproaches(const OccupancyGridData& g, const std::vector<uint8_t>& standable, const Eigen::Vector2d& at,
+                     const Eigen::Vector2d& p, double max_distance) {
+  const Eigen::Vector2i c = g.cellOf(at);
+  return standable.size() == g.cells() && g.inside(c.x(), c.y()) && standable[static_cast<size_t>(c.y()) * g.width + c.x()] &&
+         (at - p).norm() <= max_distance && lineOfSight(g, at, p);
+}
+
 TravelDistance::TravelDistance(const OccupancyGridData& g, const std::vector<uint8_t>& standable,
                                const Eigen::Vector2d& from, double escape_radius)
     : geometry_(g), metres_(g.cells(), std::numeric_limits<float>::infinity()) {

@@ -199,3 +199,26 @@ TEST(Explorer, ASmallFrontierTheTreesMissIsFoundByTheWavefrontSweep) {
     EXPECT_EQ(e.sweepsThatFoundFrontiers() > 0, sweep);
   }
 }
+
+// keep_approach: the frontier's point moves along it from cycle to cycle (here the door moves 0.4 m); the robot keeps
+// the place it was sent to see it from while it still sees the frontier there, and is not sent again. Without it
+// the approach point follows the point.
+TEST(Explorer, AGoalKeepsItsApproachPointWhileItStillSeesTheFrontierFromThere) {
+  for (const bool keep : {true, false}) {
+    fe::ExplorerSettings s = wavefront();
+    s.keep_approach = keep;
+    fe::Explorer e(s, 1);
+    const fe::RobotGoal first = e.update(room(4.5, 1.0), {{{1.0, 5.0}, true}}, 0.0)[0];
+    ASSERT_TRUE(first.has_goal);
+    const fe::RobotGoal next = e.update(room(4.9, 1.0), {{{1.0, 5.0}, true}}, 1.0)[0];
+    ASSERT_TRUE(next.has_goal);
+    EXPECT_GT((next.frontier - first.frontier).norm(), 0.1) << "the frontier point should have moved";
+    if (keep) {
+      EXPECT_EQ((next.approach - first.approach).norm(), 0.0) << keep;
+      EXPECT_FALSE(next.changed);
+    } else {
+      EXPECT_GE((next.approach - first.approach).norm(), fe::ExplorerSettings{}.approach_moved);
+      EXPECT_TRUE(next.changed);
+    }
+  }
+}

@@ -35,6 +35,7 @@ struct ExplorerSettings {
   double no_progress_time = 30.0;         // s
   double progress_step = 0.2;             // m nearer the approach point that counts as progress
   double approach_moved = 0.3;            // m: a kept goal whose approach point moves this far is sent again
+  bool keep_approach = true;              // a goal's approach point stays while a robot there still sees its frontier
   double start_time = 5.0;                // s after the first cycle before "explored" can be said
   int finish_cycles = 3;
   int retry_rounds = 2;                   // when only blacklisted frontiers are left, they are tried again this often
@@ -90,6 +91,8 @@ class Explorer {
   void sweep(const OccupancyGridData& g, const std::vector<RobotInput>& robots);
   void addCurrentGoals(const OccupancyGridData& g);
   void keepApproachable(const OccupancyGridData& g, const std::vector<RobotInput>& robots);
+  bool keptApproach(const OccupancyGridData& g, const std::vector<uint8_t>& standable, const Eigen::Vector2d& frontier,
+                    Eigen::Vector2d& at) const;
   std::vector<uint8_t> reachableThroughSeenSpace(const OccupancyGridData& g, const std::vector<RobotInput>& robots) const;
   void apply(size_t robot, const Assignment& a, double now);
   void checkProgress(size_t robot, const RobotInput& r, double now);

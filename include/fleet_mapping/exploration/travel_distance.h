@@ -39,6 +39,9 @@ std::vector<uint8_t> clearOfUnknown(const OccupancyGridData& g, double radius);
 // false when there is none.
 bool approachPoint(const OccupancyGridData& g, const std::vector<uint8_t>& standable, const Eigen::Vector2d& p,
                    double max_distance, Eigen::Vector2d& out, double min_distance = 0.0);
+// A robot at `at` (a standable cell within max_distance of p, in sight of it) still sees p from there.
+bool stillApproaches(const OccupancyGridData& g, const std::vector<uint8_t>& standable, const Eigen::Vector2d& at,
+                     const Eigen::Vector2d& p, double max_distance);
 
 }  // namespace exploration
 }  // namespace fleet_mapping
