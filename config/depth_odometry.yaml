@@ -17,6 +17,7 @@ matched_sigma_yaw: 0.002  # rad per frame when matched
 coast_sigma_fraction: 0.1 # of the commanded motion per frame along what is not pinned
 degenerate_below: 0.05    # scan-shape eigenvalue (0..0.5) under which a direction counts as not pinned
 blind_holds_position: true  # a frame with no valid point (camera against a wall): the commands' turn is coasted, not their drive
+blind_turn_time: 1.0        # s: and the turn only this long from the first blind frame in a row, then the pose holds
 motion:                   # how the tracks move the base: calibrate on the robot (the simulator's values here)
   turn_slip: 1.25         # yaw rate = (vr - vl) (1 - longitudinal_slip) / (track_width * turn_slip), as the simulator
   longitudinal_slip: 0.03 # fraction of track speed lost to the ground

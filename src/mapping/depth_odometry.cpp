@@ -81,6 +81,7 @@ void DepthOdometrySettings::validate() const {
   require(matched_sigma_xy > 0.0 && matched_sigma_yaw > 0.0, "matched_sigma_xy", "sigmas must be > 0");
   require(coast_sigma_fraction >= 0.0, "coast_sigma_fraction", "must be >= 0");
   require(degenerate_below >= 0.0 && degenerate_below <= 0.5, "degenerate_below", "must be in [0, 0.5]");
+  require(std::isfinite(blind_turn_time) && blind_turn_time >= 0.0, "blind_turn_time", "must be >= 0 s");
 }
 
 Eigen::Matrix2d scanConstraint(const BandScan& scan, double max_range, int span) {
@@ -194,9 +195,12 @@ OdometryEstimate DepthOdometry::update(const PointView& cloud, double stamp, con
   OdometryEstimate e;
   e.why = refusal(stamp, commanded);
   if (!e.why.empty()) return e;
-  // Blind, the robot is at an obstacle: the commands' turn is coasted, their drive forward or back is not.
+  // Blind, the robot is at an obstacle: the commands' turn is coasted for blind_turn_time, their drive not at all.
   const bool held = s_.blind_holds_position && blind(cloud);
-  const Pose2D step = held ? Pose2D{0.0, 0.0, commanded.yaw} : commanded;
+  if (!held) blind_since_ = -1.0;
+  else if (blind_since_ < 0.0) blind_since_ = stamp;
+  const bool turns = held && stamp - blind_since_ < s_.blind_turn_time;
+  const Pose2D step = held ? Pose2D{0.0, 0.0, turns ? commanded.yaw : 0.0} : commanded;
   const double dt = started_ ? stamp - last_stamp_ : 0.0;
   const Pose2D before = pose_;
   commanded_ = compose(commanded_, step);

@@ -64,6 +64,7 @@ DepthOdometrySettings readDepthOdometrySettings(const ParamSource& p, DepthOdome
   p.read("coast_sigma_fraction", s.coast_sigma_fraction);
   p.read("degenerate_below", s.degenerate_below);
   p.read("blind_holds_position", s.blind_holds_position);
+  p.read("blind_turn_time", s.blind_turn_time);
   s.validate();
   return s;
 }

@@ -132,8 +132,9 @@ TEST(DepthOdometryInSim, CallsABlankViewLostAndFindsItsPlaceAgainInItsLocalMap) 
 
 TEST(DepthOdometryInSim, BlindAgainstAWallItTurnsWithTheCommandsButDoesNotDriveOn) {
   // Five good frames, then frames in which no pixel is valid (the camera against a wall nearer than it measures)
-  // while the commands still drive forward 0.1 m and turn 0.01 rad a frame: held, the pose turns but stays put; with
-  // blind_holds_position off it runs on through the wall. An empty cloud (nothing sent) is not blind.
+  // while the commands still drive forward 0.1 m and turn 0.01 rad a frame: held, the pose turns but stays put, and
+  // after blind_turn_time (1 s) it stops turning too; with blind_holds_position off it runs on through the wall. An
+  // empty cloud (nothing sent) is not blind.
   const fs::World world = fs::loadWorldFile(fm_test::sourcePath("config/worlds/office.yaml"));
   for (bool hold : {true, false}) {
     StandingRobot robot(world, {1.5, 3.0, 0.0});
@@ -149,6 +150,8 @@ TEST(DepthOdometryInSim, BlindAgainstAWallItTurnsWithTheCommandsButDoesNotDriveO
     EXPECT_EQ(e.blind, hold);
     EXPECT_NEAR(std::hypot(e.pose.x - start.x, e.pose.y - start.y), hold ? 0.0 : 1.0, 0.02) << "hold " << hold;
     EXPECT_NEAR(e.pose.yaw - start.yaw, 0.1, 0.01);
+    for (int k = 0; k < 20; ++k) e = odometry.update(fleet_mapping::PointView::of(nan), t += 0.1, {0.1, 0.0, 0.01});
+    EXPECT_NEAR(e.pose.yaw - start.yaw, hold ? 0.1 : 0.3, 0.01) << "blind beyond blind_turn_time: held (pinned), hold " << hold;
   }
   fmap::DepthOdometry odometry(fmap::DepthOdometrySettings{}, robotModel().base_T_camera);
   EXPECT_FALSE(odometry.update(fleet_mapping::PointView::of(std::vector<Eigen::Vector3f>{}), 1.0, {0.1, 0.0, 0.0}).blind);

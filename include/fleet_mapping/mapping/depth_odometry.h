@@ -92,6 +92,10 @@ struct DepthOdometrySettings {
   // looking level sees the floor from ~0.5 m otherwise) coasts the commands' turn but not their translation: the
   // robot is at an obstacle. Coasting the drive instead ran the pose through walls the robot was pushing against.
   bool blind_holds_position = true;
+  // And the turn only this long (s) from the first blind frame in a row, then the pose holds: a robot still blind
+  // after turning that long is more likely pinned (office run q20g: robot1 against the bin for 80 s, its estimate
+  // turning with the commands while it did not, no stall seen, its map smeared round).
+  double blind_turn_time = 1.0;
   void validate() const;
 };
 
@@ -151,6 +155,7 @@ class DepthOdometry {
   Pose2D local_start_;
   Eigen::Matrix3d covariance_ = Eigen::Matrix3d::Zero();
   double last_stamp_ = 0.0;
+  double blind_since_ = -1.0;  // stamp of the first blind frame in a row (< 0: not blind)
   bool started_ = false;
   int misses_ = 0;
   double coasted_ = 0.0;           // m the commands moved it since it was lost
