@@ -27,7 +27,9 @@ approach_moved: 0.3                   # m: a kept goal whose approach point move
 keep_approach: true                   # a goal's approach point stays while a robot there still sees its frontier
 start_time: 5.0                       # s before "explored" can be said
 finish_cycles: 3                      # cycles with nowhere to go: explored
-retry_rounds: 2                       # only blacklisted frontiers left: forget the blacklist this often
+max_attempts: 3                       # a frontier a goal ended at this often is not offered again (only blacklisted
+                                      # ones left: the blacklist is forgotten)
+retry_elsewhere: 1.0                  # m: tried before, a frontier is approached at least this far from where it was
 unknown_clearance: -1.0               # m: approach points only where robots get through cells this far from unseen
                                       # ones (set it to the planners' unknown clearance when they keep out of unknown)
 rrt:

@@ -37,7 +37,8 @@ void ExplorerSettings::validate() const {
   require(no_progress_time > 0.0 && progress_step > 0.0, "no_progress_time/progress_step", "must be > 0");
   require(approach_moved > 0.0, "approach_moved", "must be > 0 m");
   require(start_time >= 0.0 && finish_cycles >= 1, "start_time/finish_cycles", "must be >= 0 s, >= 1");
-  require(retry_rounds >= 0, "retry_rounds", "must be >= 0");
+  require(max_attempts >= 1, "max_attempts", "must be >= 1");
+  require(retry_elsewhere >= 0.0, "retry_elsewhere", "must be >= 0 m");
   require(std::isfinite(unknown_clearance), "unknown_clearance", "must be a number of metres (< 0: not used)");
   rrt_settings.validate();
   filter.validate();
@@ -83,8 +84,8 @@ const std::vector<RobotGoal>& Explorer::update(const OccupancyGridData& map, con
     sweep(g, robots);
     a = assigner_.assign(frontiers_, plans, now);
   }
-  if (!given() && !busy && !frontiers_.empty() && retries_ < s_.retry_rounds) {  // only failed ones left
-    assigner_.clearBlacklist(), ++retries_;
+  if (!given() && !busy && !frontiers_.empty()) {  // only blacklisted ones left, each tried under max_attempts times
+    assigner_.clearBlacklist();
     a = assigner_.assign(frontiers_, plans, now);
   }
   bool any = false;
@@ -106,6 +107,7 @@ void Explorer::goalDone(size_t robot, bool failed, double now) {
   RobotGoal& goal = goals_.at(robot);
   if (!goal.has_goal) return;
   assigner_.blacklist(goal.frontier, now);
+  tried_.push_back({goal.frontier, goal.approach});
   failed_ += failed;
   goal = RobotGoal{};
 }
@@ -153,11 +155,22 @@ void Explorer::keepApproachable(const OccupancyGridData& g, const std::vector<Ro
   approach_.clear();
   for (const Frontier& f : frontiers_) {
     Eigen::Vector2d at;
-    if (!keptApproach(g, known, f.point, at) && !approachPoint(g, known, f.point, s_.approach_range, at, s_.approach_min_range))
+    const std::vector<Eigen::Vector2d> seen_from = triedFrom(f.point);
+    if (static_cast<int>(seen_from.size()) >= s_.max_attempts) continue;
+    if (!keptApproach(g, known, f.point, at) &&
+        !approachPoint(g, known, f.point, s_.approach_range, at, s_.approach_min_range, seen_from, s_.retry_elsewhere))
       continue;
     kept.push_back(f), approach_.push_back(at);
   }
   frontiers_ = std::move(kept);
+}
+
+// Where goals that ended at this frontier (within blacklist_radius) were approached from.
+std::vector<Eigen::Vector2d> Explorer::triedFrom(const Eigen::Vector2d& frontier) const {
+  std::vector<Eigen::Vector2d> from;
+  for (const Tried& t : tried_)
+    if ((t.frontier - frontier).norm() <= s_.assigner.blacklist_radius) from.push_back(t.approach);
+  return from;
 }
 
 // With keep_approach, the approach point of a robot's goal on the same frontier while it still sees the frontier from

@@ -26,7 +26,8 @@ ExplorerSettings readExplorerSettings(const ParamSource& p) {
   p.read("approach_moved", s.approach_moved);
   p.read("start_time", s.start_time);
   p.read("finish_cycles", s.finish_cycles);
-  p.read("retry_rounds", s.retry_rounds);
+  p.read("max_attempts", s.max_attempts);
+  p.read("retry_elsewhere", s.retry_elsewhere);
   p.read("unknown_clearance", s.unknown_clearance);
   p.read("rrt/eta", s.rrt_settings.eta);
   p.read("rrt/free_space_seeds", s.rrt_settings.free_space_seeds);

@@ -49,7 +49,11 @@ std::vector<uint8_t> clearOfUnknown(const OccupancyGridData& g, double radius) {
 }
 
 bool approachPoint(const OccupancyGridData& g, const std::vector<uint8_t>& standable, const Eigen::Vector2d& p,
-                   double max_distance, Eigen::Vector2d& out, double min_distance) {
+                   double max_distance, Eigen::Vector2d& out, double min_distance, const std::vector<Eigen::Vector2d>& avoid,
+                   double avoid_radius) {
+  const auto avoided = [&](const Eigen::Vector2d& c) {
+    return std::any_of(avoid.begin(), avoid.end(), [&](const Eigen::Vector2d& a) { return (a - c).norm() < avoid_radius; });
+  };
   if (standable.size() != g.cells()) return false;
   const Eigen::Vector2i c = g.cellOf(p);
   const int n = static_cast<int>(std::ceil(max_distance / g.resolution));
@@ -57,7 +61,8 @@ bool approachPoint(const OccupancyGridData& g, const std::vector<uint8_t>& stand
   for (int y = c.y() - n; y <= c.y() + n; ++y)
     for (int x = c.x() - n; x <= c.x() + n; ++x) {
       const int d2 = (x - c.x()) * (x - c.x()) + (y - c.y()) * (y - c.y());
-      if (d2 <= n * n && g.inside(x, y) && standable[static_cast<size_t>(y) * g.width + x]) candidates.push_back({d2, {x, y}});
+      if (d2 <= n * n && g.inside(x, y) && standable[static_cast<size_t>(y) * g.width + x] && !avoided(g.centreOf({x, y})))
+        candidates.push_back({d2, {x, y}});
     }
   std::sort(candidates.begin(), candidates.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   const double m = min_distance / g.resolution;

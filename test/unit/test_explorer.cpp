@@ -222,3 +222,24 @@ TEST(Explorer, AGoalKeepsItsApproachPointWhileItStillSeesTheFrontierFromThere) {
     }
   }
 }
+
+// A goal that ended with its frontier still there (reached, and the shadow behind a low table still unseen) is tried
+// again only when nothing else is left, each time from at least retry_elsewhere from where it was seen before, and
+// after max_attempts no more: then the map is explored.
+TEST(Explorer, AFrontierTriedBeforeIsApproachedFromElsewhereThenGivenUp) {
+  const fm::OccupancyGridData g = room(4.5, 1.0);  // the door is the only frontier
+  const fe::ExplorerSettings s = wavefront();
+  fe::Explorer e(s, 1);
+  std::vector<Eigen::Vector2d> approaches;
+  double t = 0.0;
+  for (int attempt = 0; attempt < s.max_attempts; ++attempt) {
+    const fe::RobotGoal goal = e.update(g, {{{1.0, 5.0}, true}}, t += 1.0)[0];
+    ASSERT_TRUE(goal.has_goal) << "attempt " << attempt;
+    for (const Eigen::Vector2d& before : approaches)
+      EXPECT_GE((goal.approach - before).norm(), s.retry_elsewhere) << "attempt " << attempt;
+    approaches.push_back(goal.approach);
+    e.goalDone(0, false, t);  // reached, the frontier still there
+  }
+  for (int k = 0; k < s.finish_cycles; ++k) EXPECT_FALSE(e.update(g, {{{1.0, 5.0}, true}}, t += 1.0)[0].has_goal);
+  EXPECT_TRUE(e.explored());
+}

@@ -5,7 +5,7 @@
 // and each robot's goal kept, changed or ended. A goal without progress_step of progress for no_progress_time has
 // failed; failed and reached goals are blacklisted (what is still unknown at a reached one cannot be seen from
 // there). A robot without a pose (no TF, nodes gone) gives its goal back. When only blacklisted frontiers are left the
-// blacklist is forgotten (retry_rounds times). Explored: no robot has had anywhere to go for finish_cycles cycles.
+// blacklist is forgotten, and a frontier is approached from elsewhere each time, max_attempts times at most. Explored: no robot has had anywhere to go for finish_cycles cycles.
 #include <Eigen/Core>
 #include <memory>
 #include <string>
@@ -38,7 +38,10 @@ struct ExplorerSettings {
   bool keep_approach = true;              // a goal's approach point stays while a robot there still sees its frontier
   double start_time = 5.0;                // s after the first cycle before "explored" can be said
   int finish_cycles = 3;
-  int retry_rounds = 2;                   // when only blacklisted frontiers are left, they are tried again this often
+  int max_attempts = 3;                   // a frontier a goal ended at (reached or failed) this often is not offered
+                                          // again; when only blacklisted ones are left the blacklist is forgotten
+  double retry_elsewhere = 1.0;           // m: tried before, it is approached at least this far from where it was
+                                          // (the shadow behind a low table is not seen again from the same side)
   double unknown_clearance = -1.0;        // m: approach points only where a robot gets through cells this far from
                                           // unknown ones (as a planner that keeps out of unseen space); < 0: anywhere
   RrtSettings rrt_settings;
@@ -91,6 +94,7 @@ class Explorer {
   void sweep(const OccupancyGridData& g, const std::vector<RobotInput>& robots);
   void addCurrentGoals(const OccupancyGridData& g);
   void keepApproachable(const OccupancyGridData& g, const std::vector<RobotInput>& robots);
+  std::vector<Eigen::Vector2d> triedFrom(const Eigen::Vector2d& frontier) const;
   bool keptApproach(const OccupancyGridData& g, const std::vector<uint8_t>& standable, const Eigen::Vector2d& frontier,
                     Eigen::Vector2d& at) const;
   std::vector<uint8_t> reachableThroughSeenSpace(const OccupancyGridData& g, const std::vector<RobotInput>& robots) const;
@@ -108,7 +112,11 @@ class Explorer {
   std::vector<Progress> progress_;
   std::vector<Eigen::Vector2d> points_, approach_;  // approach_[i]: frontiers_[i]'s
   std::vector<Frontier> frontiers_;
-  int empty_cycles_ = 0, retries_ = 0;
+  struct Tried {                                    // where a goal ended, and where it was seen from
+    Eigen::Vector2d frontier, approach;
+  };
+  std::vector<Tried> tried_;
+  int empty_cycles_ = 0;
   double first_cycle_ = -1.0, global_step_ms_ = 0.0;
   size_t given_ = 0, failed_ = 0, sweeps_ = 0;
 };

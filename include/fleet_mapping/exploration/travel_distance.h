@@ -37,8 +37,10 @@ std::vector<uint8_t> clearOfUnknown(const OccupancyGridData& g, double radius);
 // The standable cell nearest p within max_distance, with a clear line of sight to p over non-occupied cells
 // (a robot there sees p), at least min_distance away if there is such a cell (a depth camera is blind up close);
 // false when there is none.
+// Cells within avoid_radius of a point of avoid are not taken (it was seen from there before).
 bool approachPoint(const OccupancyGridData& g, const std::vector<uint8_t>& standable, const Eigen::Vector2d& p,
-                   double max_distance, Eigen::Vector2d& out, double min_distance = 0.0);
+                   double max_distance, Eigen::Vector2d& out, double min_distance = 0.0,
+                   const std::vector<Eigen::Vector2d>& avoid = {}, double avoid_radius = 0.0);
 // A robot at `at` (a standable cell within max_distance of p, in sight of it) still sees p from there.
 bool stillApproaches(const OccupancyGridData& g, const std::vector<uint8_t>& standable, const Eigen::Vector2d& at,
                      const Eigen::Vector2d& p, double max_distance);
