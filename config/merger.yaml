@@ -40,8 +40,9 @@ changed_building: true            # false: the changed-building rule places noth
 changed_overlap_factor: 1.0       # the changed-building rule needs this many times the strict rule's overlap
 strict_overlap_factor: 1.0        # and the strict rule this many times 4 x min_overlap_walls
 strict_first_placement: true      # a pair not both placed before (a first placement is kept): the changed-building
-first_placement_overlap: 2.0      # rule places it only with this many times its overlap (0: not at all; at 2 before
-                                  # the hold below, 1 of 4 quick runs placed robot2 2.3 m / 17.5 deg off)
+first_placement_overlap: 0.0      # rule places it only with this many times its overlap (0: not at all; at 2, 1 of 4
+                                  # quick runs placed robot2 2.3 m / 17.5 deg off, and merge_unknown.test, with the hold
+                                  # below, turned round)
 first_placement_strict_overlap: 1.0  # and the strict rule only with this many times its overlap (1: as any pair; at
                                   # 1.5 quick run q19h placed nothing wrongly, and robot2 not at all)
 first_placement_evidence_range: 0.0  # m: a first placement online: walls in the other map's open space conflict this

@@ -512,8 +512,8 @@ TEST(Merging, TwoRunsOfAChangedRoomArePlacedByTheSearchWhereTheirWallsAgree) {
 // Online (ids) a first placement is hard to undo (it is kept), so the changed-building rule needs more overlap for
 // it: the quick fleet demo's robot2, placed 7 m / 92 deg off by that rule from small early maps (201 walls of
 // overlap, 200 the least), stayed there. The two runs of a changed room (1102 walls) are placed online at twice the
-// usual overlap (800, the default since first placements are held and count evidence anywhere), refused at six
-// times (1200), and not at all with the rule off for first placements (0).
+// usual overlap (800), refused at six times (1200), and not at all with the rule off for first placements (the
+// default: at 2x merge_unknown.test placed robot2 turned round, though first placements are held).
 TEST(Merging, OnlineAFirstPlacementByTheChangedBuildingRuleNeedsMoreOverlap) {
   REQUIRE_DATA(data("olin_ac109/ac109_2.yaml"));
   const std::vector<fm::OccupancyGridData> maps = {fm::loadMapFile(data("olin_ac109/ac109_1.yaml")),
@@ -534,6 +534,7 @@ TEST(Merging, OnlineAFirstPlacementByTheChangedBuildingRuleNeedsMoreOverlap) {
   EXPECT_FALSE(placedOnline(6.0, reason));
   EXPECT_NE(reason.find("first placement"), std::string::npos) << reason;
   EXPECT_FALSE(placedOnline(0.0, reason)) << "0: the rule is off for first placements";
+  EXPECT_EQ(mg::MergeSettings{}.first_placement_overlap, 0.0) << "a wrong merge is worse than none";
   mg::MergeSettings below_one;  // a first placement by the strict rule needs at least the overlap any pair does
   below_one.first_placement_strict_overlap = 0.5;
   EXPECT_THROW(below_one.validate(), fm::SettingsError);

@@ -44,12 +44,13 @@ struct MergeSettings {
   double min_wall_across = 1.5;       // m of agreeing wall across the weakest direction, both ways (a straight
                                       // corridor or one room corner pins nothing down: small early maps fit anywhere)
   bool strict_first_placement = true;  // online (grids with ids): a pair not both placed before (a placement is kept,
-  double first_placement_overlap = 2.0;  // hard to undo) is placed by the changed-building rule only with this many
+  double first_placement_overlap = 0.0;  // hard to undo) is placed by the changed-building rule only with this many
                                          // times its overlap (0: not at all): the quick demo's robot2 was placed 7 m
                                          // off by it from small early maps (201 walls, the least it takes is 200),
-                                         // and at 2x 2.3 m / 17.5 deg off (522 walls) in 1 of 4 quick runs, both
-                                         // before the hold and the evidence below; with them, replayed on 5 quick
-                                         // runs' maps it placed robot2 in 5 (off: 1), none turned round
+                                         // and at 2x 2.3 m / 17.5 deg off (522 walls) in 1 of 4 quick runs; with the
+                                         // hold and the evidence below, 5 quick runs' maps replayed at 2x placed
+                                         // robot2 in 5 (off: 1), none turned round, but merge_unknown.test on a fresh
+                                         // clone placed it turned round at 159.5 s (confidence 0.77, 23 % conflict)
   double first_placement_strict_overlap = 1.0;  // and by the strict rule with this many times its overlap (1: as
                                                 // any pair): quick runs q19f and q19g placed robot2 turned 90 deg at
                                                 // 31.9 s from 224 and 204 walls (200 the least)
