@@ -45,9 +45,10 @@ first_placement_overlap: 0.0      # rule places it only with this many times its
                                   # below, turned round)
 first_placement_strict_overlap: 1.0  # and the strict rule only with this many times its overlap (1: as any pair; at
                                   # 1.5 quick run q19h placed nothing wrongly, and robot2 not at all)
-first_placement_evidence_range: 0.0  # m: a first placement online: walls in the other map's open space conflict this
-                                  # near its walls (<= 0: anywhere): a robot's map is evidence wherever it saw free space
-confirm_first_placement: true     # a first placement is taken only when found again at the same place once its
+first_placement_evidence_range: 1.0  # m: a first placement online: walls in the other map's open space conflict this
+                                  # near its walls (<= 0: anywhere; 0 with the hold below stopped the turned-round
+                                  # placements in replays, but merge_unknown.test then never placed robot2: off)
+confirm_first_placement: false     # a first placement is taken only when found again at the same place once its
 confirm_growth: 0.5               # overlap grew by this share, in confirm_finds estimates in a row on maps whose walls
 confirm_finds: 3                  # changed by at most confirm_still_share between them, or when neither map changed,
 confirm_still_share: 0.01         # within confirm_tolerance (m)

@@ -217,7 +217,9 @@ TEST(Merging, FedAgainItReusesPairsKeepsAgreeingOnesAndDropsContradictedOnes) {
   const int W = known.width;
   auto strip = [&](int x0, int w) { return fm::cropGrid(known, x0, 0, w, known.height); };
   const std::vector<std::string> ids = {"robot1", "robot2"};
-  mg::MergingPipeline p{mg::MergeSettings{}};
+  mg::MergeSettings held;
+  held.confirm_first_placement = true;
+  mg::MergingPipeline p{held};
   p.feed({strip(0, W * 6 / 10), strip(W * 4 / 10, W * 5 / 10)}, ids);
   EXPECT_FALSE(p.estimateTransforms(0)) << "a first placement is held until found again";
   EXPECT_NE(p.results()[1].reason.find("held until found again"), std::string::npos) << p.results()[1].reason;
@@ -257,7 +259,9 @@ TEST(Merging, OnlineAFirstPlacementIsTakenWhenFoundAgainWithMoreOverlap) {
   };
   const std::vector<std::string> ids = {"robot1", "robot2"};
   const fm::OccupancyGridData first = strip(0, W / 2);
-  mg::MergingPipeline p{mg::MergeSettings{}};
+  mg::MergeSettings held;  // off by default (see merge_settings.h)
+  held.confirm_first_placement = true;
+  mg::MergingPipeline p{held};
   auto placed = [&](const fm::OccupancyGridData& second) {
     p.feed({first, second}, ids);
     return p.estimateTransforms(0);
@@ -270,8 +274,8 @@ TEST(Merging, OnlineAFirstPlacementIsTakenWhenFoundAgainWithMoreOverlap) {
   ASSERT_TRUE(placed(moved(W * 22 / 100, end))) << "found there again with more overlap: " << p.results()[1].reason;
   EXPECT_NEAR(p.results()[1].global_T_grid.x, -2.0, 0.1);
   EXPECT_NEAR(p.results()[1].global_T_grid.yaw, 0.0, 0.5 * kDeg);
-  mg::MergingPipeline still{mg::MergeSettings{}};  // robots standing still: maps that change by a cell each time
-  const int finds = mg::MergeSettings{}.confirm_finds;
+  mg::MergingPipeline still{held};  // robots standing still: maps that change by a cell each time
+  const int finds = held.confirm_finds;
   for (int k = 0; k <= finds; ++k) {
     fm::OccupancyGridData second = strip(W * 4 / 10, end);
     second.data[static_cast<size_t>(k)] = 100;

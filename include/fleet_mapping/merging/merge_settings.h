@@ -54,12 +54,14 @@ struct MergeSettings {
   double first_placement_strict_overlap = 1.0;  // and by the strict rule with this many times its overlap (1: as
                                                 // any pair): quick runs q19f and q19g placed robot2 turned 90 deg at
                                                 // 31.9 s from 224 and 204 walls (200 the least)
-  double first_placement_evidence_range = 0.0;  // m: and its walls in the other grid's open space conflict this near
+  double first_placement_evidence_range = 1.0;  // m: and its walls in the other grid's open space conflict this near
                                          // that grid's walls (<= 0: anywhere; evidence_range otherwise): a robot's map
                                          // is evidence wherever it saw free space (the office's partition and door,
                                          // seen from both rooms, fit turned round until robot2's east wall lands on
-                                         // room 1's open floor 2 m from robot1's walls)
-  bool confirm_first_placement = true;  // online: a first placement is taken only when found again at the same place
+                                         // room 1's open floor 2 m from robot1's walls; 0 and the hold below
+                                         // stopped that in replays, but on a fresh clone merge_unknown.test then
+                                         // never placed robot2: both off by default)
+  bool confirm_first_placement = false;  // online: a first placement is taken only when found again at the same place
   double confirm_growth = 0.5;          // once its overlap grew by this share, in confirm_finds estimates in a row
   int confirm_finds = 3;                // on maps whose walls changed by at most confirm_still_share between them,
   double confirm_still_share = 0.01;    // or on grids that stopped changing (no more evidence is coming),
