@@ -16,11 +16,6 @@ namespace merging {
 
 namespace {
 
-bool samePlace(const Pose2D& a, const Pose2D& b, const MergeSettings& s) {
-  const Pose2D off = compose(inverse(a), b);
-  return std::hypot(off.x, off.y) <= s.confirm_tolerance && std::abs(off.yaw) <= s.confirm_tolerance_angle;
-}
-
 std::string heldReason(const Pose2D& at, double overlap, double overlap_needed, int finds, int finds_needed) {
   char text[300];
   std::snprintf(text, sizeof text, "a first placement, held until found again at (%.2f m, %.2f m, %.1f deg) once the "
@@ -51,7 +46,10 @@ void MergingPipeline::holdUntilConfirmed(size_t i, size_t j, PairRecord& record)
   const unsigned vi = cache_[ids_[i]].version, vj = cache_[ids_[j]].version;
   const size_t walls = wallCells(i) + wallCells(j);
   const double overlap = record.estimate.overlap_walls;
-  if (found == candidates_.end() || !samePlace(found->second.i_T_j, record.i_T_j, s_)) {  // new, or elsewhere now
+  const auto same_place = [&](const Pose2D& at) {
+    return withinOffset(compose(inverse(at), record.i_T_j), s_.confirm_tolerance, s_.confirm_tolerance_angle);
+  };
+  if (found == candidates_.end() || !same_place(found->second.i_T_j)) {  // new, or elsewhere now
     found = candidates_.insert_or_assign({ids_[i], ids_[j]}, Candidate{record.i_T_j, vi, vj, overlap, walls, 0, false}).first;
   } else {
     Candidate& c = found->second;

@@ -44,7 +44,7 @@ void MergingPipeline::refuseAgainstKept() {
     if (!p.estimate.ok || !holds[p.i] || !holds[p.j] || p.j_scale != 1.0) continue;
     const Pose2D kept = compose(inverse(kept_placements_.at(ids_[p.i])), kept_placements_.at(ids_[p.j]));
     const Pose2D off = compose(inverse(kept), p.i_T_j);
-    if (std::hypot(off.x, off.y) <= s_.kept_tolerance && std::abs(off.yaw) <= s_.kept_tolerance_angle) continue;
+    if (withinOffset(off, s_.kept_tolerance, s_.kept_tolerance_angle)) continue;
     p.estimate.ok = false;
     p.estimate.reason = "it would move both grids " + metresAndDegrees(off) +
                         " from where they were kept, and the walls there agree (confidence " +

@@ -29,4 +29,9 @@ inline Pose2D inverse(const Pose2D& a) {
   return {-(c * a.x + s * a.y), -(-s * a.x + c * a.y), wrapAngle(-a.yaw)};
 }
 
+// A pose offset (b in a's frame: compose(inverse(a), b)) at most metres and radians.
+inline bool withinOffset(const Pose2D& off, double metres, double radians) {
+  return std::hypot(off.x, off.y) <= metres && std::abs(off.yaw) <= radians;
+}
+
 }  // namespace fleet_mapping

@@ -5,7 +5,8 @@
 // and each robot's goal kept, changed or ended. A goal without progress_step of progress for no_progress_time has
 // failed; failed and reached goals are blacklisted (what is still unknown at a reached one cannot be seen from
 // there). A robot without a pose (no TF, nodes gone) gives its goal back. When only blacklisted frontiers are left the
-// blacklist is forgotten, and a frontier is approached from elsewhere each time, max_attempts times at most. Explored: no robot has had anywhere to go for finish_cycles cycles.
+// blacklist is forgotten, and a frontier is approached from elsewhere each time, max_attempts times at most.
+// Explored: no robot has had anywhere to go for finish_cycles cycles.
 #include <Eigen/Core>
 #include <memory>
 #include <string>
